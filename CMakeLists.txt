@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.20)
+project(orbifold VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ORB_BUILD_TESTS "Build the unit tests" ON)
+option(ORB_BUILD_BENCH "Build the benchmark executables" ON)
+option(ORB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(ORB_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+if(ORB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# SuiteSparse (CHOLMOD, UMFPACK) as shipped by Debian 12: no CMake config, plain libraries.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIB cholmod REQUIRED)
+find_library(UMFPACK_LIB umfpack REQUIRED)
+find_library(AMD_LIB amd REQUIRED)
+find_library(COLAMD_LIB colamd REQUIRED)
+find_library(CAMD_LIB camd REQUIRED)
+find_library(CCOLAMD_LIB ccolamd REQUIRED)
+find_library(SSCONFIG_LIB suitesparseconfig REQUIRED)
+add_library(suitesparse INTERFACE)
+target_include_directories(suitesparse INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(suitesparse INTERFACE ${CHOLMOD_LIB} ${UMFPACK_LIB} ${AMD_LIB} ${COLAMD_LIB}
+  ${CAMD_LIB} ${CCOLAMD_LIB} ${SSCONFIG_LIB})
+
+find_package(Threads REQUIRED)
+
+# Git revision, recorded in every experiment output folder.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE ORB_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ORB_GIT_REV)
+  set(ORB_GIT_REV "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(groups)
+add_subdirectory(embeddings)
+add_subdirectory(analysis)
+add_subdirectory(experiments)
+
+if(ORB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ORB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

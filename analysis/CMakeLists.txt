@@ -1,0 +1,5 @@
+# analysis: distortion measures, affine/diagonal shape fix, convergence studies, pictures.
+file(GLOB ORB_AN_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(orb_analysis STATIC ${ORB_AN_SRC})
+target_include_directories(orb_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(orb_analysis PUBLIC orb_embeddings PkgConfig::CAIRO)

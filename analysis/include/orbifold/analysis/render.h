@@ -1,0 +1,39 @@
+#pragma once
+// Pictures of an embedding in the plane: PNG (Cairo image surface) and SVG (Cairo SVG surface).
+#include <string>
+#include <vector>
+#include <Eigen/Core>
+#include "orbifold/core/mesh.h"
+#include "orbifold/groups/isometry.h"
+
+namespace orb {
+
+struct PictureOptions {
+  int width = 1200;               ///< pixels (PNG) / points (SVG); height follows the aspect ratio
+  bool draw_edges = true;         ///< mesh edges as thin dark lines (skipped above max_edges faces)
+  int max_edge_faces = 200000;
+  double distortion_cap = 3.0;    ///< colour scale for face values: 1 (white/blue) .. cap (red)
+  std::string title;              ///< drawn at the top left if non-empty
+  bool valid(std::string* why) const;
+};
+
+/// What to draw. uv: #UV by 2 positions; F: #F by 3 indices into uv; face_value: #F (e.g.
+/// conformal distortion sigma_max/sigma_min, >= 1) or empty for a flat colour; flipped faces
+/// (negative signed area) are drawn in black. tile: polygon outline (CCW); marks: points to circle
+/// with labels. elements: group elements whose images of the mesh are also drawn (tiling picture;
+/// the identity draws the embedding itself, others are drawn lighter).
+struct Picture {
+  const RowMat2d* uv = nullptr;
+  const RowMat3i* F = nullptr;
+  Eigen::VectorXd face_value;
+  std::vector<Eigen::Vector2d> tile;
+  std::vector<std::pair<Eigen::Vector2d, std::string>> marks;
+  std::vector<Isometry> elements;  ///< empty = identity only
+};
+
+/// Writes PNG and/or SVG (either path may be empty) atomically (temp name + rename).
+/// Throws IOError if a file cannot be written, InputError on inconsistent sizes.
+void write_picture(const Picture& pic, const PictureOptions& opt, const std::string& png_path,
+                   const std::string& svg_path);
+
+}  // namespace orb

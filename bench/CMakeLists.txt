@@ -1,0 +1,3 @@
+add_executable(orbifold_bench bench_main.cpp)
+target_link_libraries(orbifold_bench PRIVATE orb_experiments)
+set_target_properties(orbifold_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

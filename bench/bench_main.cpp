@@ -1,0 +1,2 @@
+#include <cstdio>
+int main() { std::fprintf(stderr, "bench under construction\n"); return 1; }

@@ -1,0 +1,33 @@
+#pragma once
+// Cutting primitives: shortest paths on the edge graph and cutting a mesh along a set of edges.
+// What to cut for which orbifold lives in embeddings/ (core knows nothing of groups).
+#include <vector>
+#include "orbifold/core/mesh.h"
+
+namespace orb {
+
+/// Dijkstra on edge lengths from `sources`, never entering a vertex with blocked[v] != 0 (sources
+/// and targets excepted). Returns the vertex path (source ... target) to the nearest target,
+/// or an empty vector if none is reachable. blocked_edges (optional, by edge id) are never used.
+std::vector<int> shortest_path(const TriMesh& m, const EdgeTopology& topo, const std::vector<int>& sources,
+                               const std::vector<char>& is_target, const std::vector<char>& blocked,
+                               const std::vector<char>* blocked_edges = nullptr);
+
+/// A mesh cut open along edges. Every vertex splits into one copy per fan ("wedge") of faces
+/// connected across uncut interior edges. If `orient` is set, faces are re-oriented consistently
+/// (possible when the cut result is orientable, e.g. a disk); flipped[f] says which were reversed.
+struct CutMesh {
+  RowMat3i F;                 ///< #F by 3 cut-vertex ids (rows possibly reversed, see flipped)
+  std::vector<int> orig;      ///< #Vc: original vertex of each cut vertex
+  std::vector<char> flipped;  ///< #F: 1 if face f's orientation was reversed
+  /// Boundary loops as cut-vertex lists, interior on the left (CCW for a disk).
+  std::vector<std::vector<int>> boundary_loops;
+  int num_vertices() const { return static_cast<int>(orig.size()); }
+  int euler_characteristic() const;
+};
+
+/// Cuts along edges with is_cut[e] != 0 (boundary edges are boundary anyway).
+/// Throws MeshError if orient is requested and the cut surface is not orientable.
+CutMesh cut_along_edges(const TriMesh& m, const EdgeTopology& topo, const std::vector<char>& is_cut, bool orient);
+
+}  // namespace orb

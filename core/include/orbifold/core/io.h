@@ -1,0 +1,38 @@
+#pragma once
+// Mesh file readers and writers: OBJ, OFF, PLY (ascii, binary little/big endian).
+// Readers never trust counts in a header for allocation beyond what the file can hold, and throw
+// IOError("file:line: what was expected, what was found") (byte offset for binary PLY).
+#include <string>
+#include "orbifold/core/mesh.h"
+
+namespace orb {
+
+/// Reads a polygon mesh; the format is chosen by extension (.obj .off .ply, case-insensitive).
+/// Throws IOError on unreadable/malformed files, out-of-range indices, non-finite coordinates.
+PolyMesh read_poly_mesh(const std::string& path);
+PolyMesh read_obj(const std::string& path);
+PolyMesh read_off(const std::string& path);
+PolyMesh read_ply(const std::string& path);
+
+/// Triangle mesh from a polygon mesh. Throws MeshError naming the first non-triangle face
+/// (use triangulate_polygons() to fan-split them on request).
+TriMesh to_trimesh(const PolyMesh& p);
+/// Fan-triangulates every polygon (no-op for triangles).
+PolyMesh triangulate_polygons(const PolyMesh& p);
+/// read_poly_mesh + to_trimesh.
+TriMesh read_mesh(const std::string& path);
+
+/// Writes OBJ; if uv (#corners... see below) is given, writes `vt` per entry of uv and faces as
+/// f v/vt. uv: #UV by 2, uv_index: #F by 3 into uv. Writes to path.tmp and renames on success.
+void write_obj(const std::string& path, const TriMesh& m, const RowMat2d* uv = nullptr,
+               const RowMat3i* uv_index = nullptr);
+void write_off(const std::string& path, const TriMesh& m);
+/// binary little-endian if binary, else ascii.
+void write_ply(const std::string& path, const TriMesh& m, bool binary = true);
+/// By extension.
+void write_mesh(const std::string& path, const TriMesh& m);
+
+/// Writes text atomically: to "<path>.tmp" then rename. Throws IOError.
+void write_text_file_atomic(const std::string& path, const std::string& content);
+
+}  // namespace orb

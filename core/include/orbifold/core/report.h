@@ -1,0 +1,55 @@
+#pragma once
+// Mesh report: every entry point uses it to reject what it cannot take, naming what it found.
+#include <string>
+#include <vector>
+#include "orbifold/core/mesh.h"
+
+namespace orb {
+
+enum class SurfaceType { Sphere, Disk, Torus, Annulus, MobiusBand, KleinBottle, ProjectivePlane, Other };
+/// "sphere", "disk", "torus", "annulus", "mobius band", "klein bottle", "projective plane", "other".
+const char* to_string(SurfaceType t);
+/// All values, for tests and listings.
+const std::vector<SurfaceType>& all_surface_types();
+
+struct MeshReport {
+  int vertices = 0, faces = 0, edges = 0;
+  int unreferenced_vertices = 0;
+  int non_triangle_faces = 0;
+  int components = 0;
+  int boundary_loops = 0;
+  int boundary_edges = 0;
+  int euler_characteristic = 0;  ///< V_referenced - E + F
+  bool edge_manifold = true;     ///< every edge has <= 2 faces
+  bool vertex_manifold = true;   ///< one fan per vertex
+  bool oriented = true;          ///< every interior edge used once in each direction
+  bool orientable = true;        ///< could be oriented consistently
+  int degenerate_faces = 0;      ///< repeated vertex index in a face or zero area
+  int duplicate_faces = 0;
+  int nonfinite_vertices = 0;    ///< NaN or Inf coordinates
+  int duplicate_vertices = 0;    ///< exact duplicate coordinates
+  int nonmanifold_edges = 0, nonmanifold_vertices = 0;
+  int genus = -1;                ///< orientable genus, or crosscap count if non-orientable; -1 if NA
+  SurfaceType surface = SurfaceType::Other;  ///< only for one clean manifold component
+  /// First few offending indices per problem, for messages.
+  std::vector<int> first_nonmanifold_edges_v;  ///< pairs of vertex ids
+  std::vector<int> first_nonmanifold_vertices, first_degenerate_faces, first_nonfinite_vertices,
+      first_unreferenced_vertices, first_non_triangle_faces, first_misoriented_edges_v;
+
+  /// True if the mesh is one manifold component of triangles with no degenerate faces or NaN.
+  bool clean() const;
+  /// One line per problem found ("3 non-manifold edges (first: 4-7, 8-9)"); empty if clean.
+  std::vector<std::string> problems() const;
+  /// Human-readable multi-line summary.
+  std::string text() const;
+  /// Short topology description, e.g. "sphere (chi=2, 0 boundary loops)".
+  std::string topology_string() const;
+};
+
+MeshReport make_report(const PolyMesh& m);
+MeshReport make_report(const TriMesh& m);
+
+/// Throws MeshError with the first problem of the report (one line), if any. `what` names the caller.
+void require_clean(const MeshReport& r, const std::string& what);
+
+}  // namespace orb

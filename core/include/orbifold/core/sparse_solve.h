@@ -1,0 +1,40 @@
+#pragma once
+// Sparse direct solves: CHOLMOD supernodal Cholesky for SPD systems, UMFPACK LU otherwise.
+// The object keeps the symbolic analysis and the numeric factor, so new right-hand sides and new
+// values with the same pattern re-solve cheaply.
+#include <Eigen/Sparse>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace orb {
+
+using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+enum class LinearSolver { Auto, Cholmod, EigenLDLT, UmfpackLU, EigenLU, ConjugateGradient };
+const char* to_string(LinearSolver s);  ///< "auto", "cholmod", "ldlt", "umfpack", "eigen-lu", "cg"
+LinearSolver linear_solver_from_string(const std::string&);
+const std::vector<LinearSolver>& all_linear_solvers();
+
+class SparseSolve {
+public:
+  /// symmetric: A is SPD (Cholesky paths allowed). Auto picks CHOLMOD for SPD, UMFPACK otherwise.
+  explicit SparseSolve(LinearSolver kind = LinearSolver::Auto, bool symmetric = true, double cg_tol = 1e-10);
+  ~SparseSolve();
+  SparseSolve(SparseSolve&&) noexcept;
+  SparseSolve& operator=(SparseSolve&&) noexcept;
+  /// Symbolic analysis (ordering). A: n by n, full storage (both triangles).
+  void analyze(const SpMat& A);
+  /// Numeric factorization; same pattern as analyze(). Throws SolverError (not SPD, singular).
+  void factorize(const SpMat& A);
+  void compute(const SpMat& A) { analyze(A); factorize(A); }
+  /// B: n by k. Throws SolverError if not factorized or the solve fails.
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
+  LinearSolver kind() const;  ///< the resolved kind (never Auto after analyze)
+  std::string description() const;
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace orb

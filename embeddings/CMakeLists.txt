@@ -1,0 +1,5 @@
+# embeddings: cut graph for a group, tile matching, the generic orbifold-Tutte solver.
+file(GLOB ORB_EMB_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(orb_embeddings STATIC ${ORB_EMB_SRC})
+target_include_directories(orb_embeddings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(orb_embeddings PUBLIC orb_groups)

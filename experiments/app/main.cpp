@@ -1,0 +1,2 @@
+#include <cstdio>
+int main() { std::fprintf(stderr, "orbifold: CLI under construction\n"); return 1; }

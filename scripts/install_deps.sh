@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages orbifold needs (idempotent; only missing packages are installed).
+set -euo pipefail
+PKGS=(build-essential cmake ninja-build pkg-config git
+      libeigen3-dev libsuitesparse-dev libopenblas0-pthread libopenblas-pthread-dev
+      nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+      libceres-dev libspectra-dev libcairo2-dev libcli11-dev)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install_deps: installing ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

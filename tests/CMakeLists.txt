@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# One executable per layer; test_support.h has the invariant kit and generated fixtures.
+set(ORB_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with shared/meshes (optional)")
+foreach(layer core groups embeddings analysis experiments)
+  file(GLOB T_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  if(T_SRC)
+    add_executable(test_${layer} ${T_SRC})
+    target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(test_${layer} PRIVATE orb_experiments GTest::gtest_main)
+    target_compile_definitions(test_${layer} PRIVATE ORB_SHARED_DIR="${ORB_SHARED_DIR}"
+      ORB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ORB_CLI="$<TARGET_FILE:orbifold>")
+    add_dependencies(test_${layer} orbifold)
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
