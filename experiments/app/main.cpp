@@ -1,2 +1,228 @@
-#include <cstdio>
-int main() { std::fprintf(stderr, "orbifold: CLI under construction\n"); return 1; }
+// orbifold: command-line front end. Exit codes (README "Exit codes"):
+//   0 success; 1 bad command line; 2 bad input (mesh, file, marks, config, topology);
+//   3 solver failure; 4 solved but the result is not usable (flips / residual; outputs written);
+//   5 internal error (a bug).
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include "orbifold/core/errors.h"
+#include "orbifold/core/generators.h"
+#include "orbifold/core/io.h"
+#include "orbifold/core/report.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/embed.h"
+#include "orbifold/experiments/experiment.h"
+#include "orbifold/experiments/outputs.h"
+#include "orbifold/experiments/version.h"
+#include "orbifold/groups/group_json.h"
+#include "orbifold/groups/verify.h"
+
+using namespace orb;
+
+namespace {
+
+std::vector<int> parse_marks(const std::string& s) {
+  std::vector<int> out;
+  if (s.empty() || s == "auto") return out;
+  std::stringstream ss(s);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    size_t pos = 0;
+    int v = 0;
+    try {
+      v = std::stoi(tok, &pos);
+    } catch (...) {
+      throw InputError("--cones: '" + tok + "' is not a vertex id (expected e.g. 12,40,77)");
+    }
+    if (pos != tok.size()) throw InputError("--cones: '" + tok + "' is not a vertex id (expected e.g. 12,40,77)");
+    out.push_back(v);
+  }
+  return out;
+}
+
+int cmd_info(const std::string& path, bool as_json) {
+  const PolyMesh p = read_poly_mesh(path);
+  const MeshReport r = make_report(p);
+  if (as_json) {
+    nlohmann::json j = {{"file", path}, {"vertices", r.vertices}, {"faces", r.faces}, {"edges", r.edges},
+                        {"components", r.components}, {"boundary_loops", r.boundary_loops},
+                        {"euler_characteristic", r.euler_characteristic}, {"genus", r.genus},
+                        {"surface", to_string(r.surface)}, {"edge_manifold", r.edge_manifold},
+                        {"vertex_manifold", r.vertex_manifold}, {"oriented", r.oriented}, {"orientable", r.orientable},
+                        {"degenerate_faces", r.degenerate_faces}, {"non_triangle_faces", r.non_triangle_faces},
+                        {"unreferenced_vertices", r.unreferenced_vertices}, {"clean", r.clean()},
+                        {"problems", r.problems()}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << path << "\n" << r.text();
+  }
+  return r.clean() ? 0 : 2;
+}
+
+int cmd_groups(bool as_json, bool verify) {
+  if (as_json) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& g : builtin_groups()) j.push_back(group_to_json(g));
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  int bad = 0;
+  std::printf("%-6s %-7s %-5s %-17s %-28s %s\n", "IUC", "Conway", "type", "topology", "user marks", verify ? "verify" : "tile");
+  for (const auto& g : builtin_groups()) {
+    std::string extra;
+    if (verify) {
+      const GroupCheck c = verify_group(g);
+      extra = c.ok ? "ok" : "FAILED: " + (c.failures.empty() ? std::string() : c.failures.front());
+      if (!c.ok) ++bad;
+    } else {
+      extra = g.tiles.front().name + " (" + std::to_string(g.tiles.front().vertices.size()) + " corners)";
+    }
+    std::printf("%-6s %-7s %-5s %-17s %-28s %s\n", g.iuc.c_str(), g.conway.c_str(),
+                g.paper_type ? std::to_string(g.paper_type).c_str() : "-", to_string(g.topology),
+                g.marks_string().c_str(), extra.c_str());
+  }
+  if (verify) std::printf("%d of %zu groups pass\n", static_cast<int>(builtin_groups().size()) - bad, builtin_groups().size());
+  return bad ? 2 : 0;
+}
+
+struct EmbedArgs {
+  std::string mesh, group = "442", group_file, cones = "auto", weights = "cotan", negative = "clamp",
+                    solver = "auto", out;
+  bool no_shape_fix = false, tiling = false, repair = false;
+  int width = 1200;
+};
+
+int cmd_embed(const EmbedArgs& a) {
+  EmbedOptions eo;
+  eo.weights = weight_type_from_string(a.weights);
+  eo.negative_weights = negative_policy_from_string(a.negative);
+  eo.solver = linear_solver_from_string(a.solver);
+  eo.shape_fix = !a.no_shape_fix;
+  std::string why;
+  if (!eo.valid(&why)) throw InputError(why);
+  OutputOptions oo;
+  oo.tiling = a.tiling;
+  oo.image_width = a.width;
+  if (!oo.valid(&why)) throw InputError(why);
+  const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
+  PolyMesh p = read_poly_mesh(a.mesh);
+  if (a.repair) p = triangulate_polygons(p);
+  const TriMesh m = to_trimesh(p);
+  std::vector<int> marks = parse_marks(a.cones);
+  if (marks.empty() && !g.marks().empty()) {
+    check_topology(m, g);
+    marks = suggest_marks(m, g);
+  }
+  const EmbedResult r = embed(m, g, marks, eo);
+  StagedDir stage(a.out);
+  write_embedding_outputs(stage.path(), m, g, r, eo, oo, {{"mesh", a.mesh}, {"marks", marks}});
+  stage.commit();
+  std::printf("%s -> %s: %s, group %s, tile %s%s, %d faces, distortion mean %.4f max %.3f, flips %d, "
+              "harmonic residual %.2e, twin %.2e, total %.3f s\n",
+              a.mesh.c_str(), a.out.c_str(), to_string(r.status), g.conway.c_str(), r.cut.tile.name.c_str(),
+              r.cut.mirrored ? " (mirrored)" : "", static_cast<int>(r.cut.cut.F.rows()), r.distortion_mean,
+              r.distortion_max, r.flipped_faces, r.residuals.harmonic, r.residuals.twin, r.times.total);
+  if (!r.usable()) {
+    std::fprintf(stderr, "orbifold: result not usable: %s\n", r.message.c_str());
+    return 4;
+  }
+  return 0;
+}
+
+int cmd_run(const std::string& file, std::string out) {
+  const ExperimentConfig c = load_experiment(file);
+  if (out.empty()) out = "results/" + c.name;
+  const ExperimentSummary s = run_experiment(c, out);
+  std::printf("experiment %s: %d runs, %d usable, results in %s\n", c.name.c_str(), s.runs, s.usable_runs,
+              s.out_dir.c_str());
+  return s.usable_runs == s.runs ? 0 : 4;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"orbifold: Tutte embeddings onto the 17 Euclidean orbifolds (version " + version_string() + ")"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", version_string() + " (" + git_revision() + ")");
+
+  std::string info_mesh;
+  bool info_json = false;
+  auto* info = app.add_subcommand("info", "Print the mesh report (topology, manifoldness, problems)");
+  info->add_option("mesh", info_mesh, "mesh file (OBJ, OFF, PLY)")->required();
+  info->add_flag("--json", info_json, "print JSON");
+
+  bool groups_json = false, groups_verify = false;
+  auto* groups = app.add_subcommand("groups", "List the 17 wallpaper groups and what each needs");
+  groups->add_flag("--json", groups_json, "export the group table as JSON");
+  groups->add_flag("--verify", groups_verify, "check every built-in group's tile data");
+
+  EmbedArgs ea;
+  auto* emb = app.add_subcommand("embed", "Embed a mesh onto an orbifold");
+  emb->add_option("mesh", ea.mesh, "mesh file (OBJ, OFF, PLY)")->required();
+  emb->add_option("--group,-g", ea.group, "group: Conway (442, *442), IUC (p4) or paper type (type1..type4)");
+  emb->add_option("--group-file", ea.group_file, "a group JSON file instead of a built-in group");
+  emb->add_option("--cones,--marks,-c", ea.cones, "marked vertex ids (0-based, Conway order), or auto");
+  emb->add_option("--weights,-w", ea.weights, "cotan | mvc | uniform");
+  emb->add_option("--negative-weights", ea.negative, "negative cotan weights: clamp | keep | mvc");
+  emb->add_option("--solver", ea.solver, "auto | cholmod | ldlt | umfpack | eigen-lu | cg");
+  emb->add_flag("--no-shape-fix", ea.no_shape_fix, "skip the affine/diagonal LSCM tile-shape fix");
+  emb->add_flag("--tiling", ea.tiling, "also draw the tiling picture");
+  emb->add_flag("--repair", ea.repair, "triangulate polygons before embedding");
+  emb->add_option("--width", ea.width, "picture width in pixels");
+  emb->add_option("--out,-o", ea.out, "output folder")->required();
+
+  std::string run_file, run_out;
+  auto* run = app.add_subcommand("run", "Run a JSON experiment file");
+  run->add_option("file", run_file, "experiment JSON")->required();
+  run->add_option("--out,-o", run_out, "output folder (default results/<name>)");
+
+  std::string gen_name, gen_out;
+  std::vector<std::string> gen_params;
+  auto* gen = app.add_subcommand("generate", "Write a generated mesh to a file");
+  gen->add_option("name", gen_name, "generator name")->required();
+  gen->add_option("--param,-p", gen_params, "key=value parameters");
+  gen->add_option("--out,-o", gen_out, "output mesh file")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  try {
+    if (*info) return cmd_info(info_mesh, info_json);
+    if (*groups) return cmd_groups(groups_json, groups_verify);
+    if (*emb) return cmd_embed(ea);
+    if (*run) return cmd_run(run_file, run_out);
+    if (*gen) {
+      std::map<std::string, double> params;
+      for (const auto& kv : gen_params) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos) throw InputError("--param: expected key=value, found '" + kv + "'");
+        try {
+          params[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
+        } catch (...) {
+          throw InputError("--param " + kv + ": value is not a number");
+        }
+      }
+      write_mesh(gen_out, make_generated(gen_name, params));
+      return 0;
+    }
+  } catch (const InternalError& e) {
+    std::fprintf(stderr, "orbifold: %s\n", e.what());
+    return 5;
+  } catch (const SolverError& e) {
+    std::fprintf(stderr, "orbifold: solver error: %s\n", e.what());
+    return 3;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "orbifold: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "orbifold: out of memory\n");
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orbifold: internal error: %s\n", e.what());
+    return 5;
+  }
+  return 1;
+}

@@ -3,6 +3,7 @@
 // Readers never trust counts in a header for allocation beyond what the file can hold, and throw
 // IOError("file:line: what was expected, what was found") (byte offset for binary PLY).
 #include <string>
+#include <string_view>
 #include "orbifold/core/mesh.h"
 
 namespace orb {
@@ -13,6 +14,11 @@ PolyMesh read_poly_mesh(const std::string& path);
 PolyMesh read_obj(const std::string& path);
 PolyMesh read_off(const std::string& path);
 PolyMesh read_ply(const std::string& path);
+/// The same readers on a file's bytes already in memory; `name` stands for the file in messages
+/// (the file readers above load the whole file and call these). Used by the fuzz targets.
+PolyMesh read_obj_buffer(std::string_view bytes, const std::string& name);
+PolyMesh read_off_buffer(std::string_view bytes, const std::string& name);
+PolyMesh read_ply_buffer(std::string_view bytes, const std::string& name);
 
 /// Triangle mesh from a polygon mesh. Throws MeshError naming the first non-triangle face
 /// (use triangulate_polygons() to fan-split them on request).
@@ -22,17 +28,23 @@ PolyMesh triangulate_polygons(const PolyMesh& p);
 /// read_poly_mesh + to_trimesh.
 TriMesh read_mesh(const std::string& path);
 
-/// Writes OBJ; if uv (#corners... see below) is given, writes `vt` per entry of uv and faces as
-/// f v/vt. uv: #UV by 2, uv_index: #F by 3 into uv. Writes to path.tmp and renames on success.
+/// Writes OBJ; if uv is given, writes `vt` per row of uv and faces as f v/vt.
+/// uv: #UV by 2, uv_index: #F by 3 into uv (if uv_index is null, uv must be #V by 2, one per
+/// vertex). Throws InputError on mismatched shapes or indices. Coordinates are written in the
+/// shortest form that reads back to the same double. Writes to path.tmp and renames on success.
 void write_obj(const std::string& path, const TriMesh& m, const RowMat2d* uv = nullptr,
                const RowMat3i* uv_index = nullptr);
 void write_off(const std::string& path, const TriMesh& m);
-/// binary little-endian if binary, else ascii.
+/// binary little-endian if binary, else ascii; coordinates as `double` (exact round trip), faces
+/// as `list uchar int vertex_indices`.
 void write_ply(const std::string& path, const TriMesh& m, bool binary = true);
 /// By extension.
 void write_mesh(const std::string& path, const TriMesh& m);
 
 /// Writes text atomically: to "<path>.tmp" then rename. Throws IOError.
 void write_text_file_atomic(const std::string& path, const std::string& content);
+/// Same for arbitrary bytes. Throws IOError if the folder does not exist or writing fails; no
+/// partial file is left under the final name.
+void write_binary_file_atomic(const std::string& path, const std::string& bytes);
 
 }  // namespace orb

@@ -13,6 +13,7 @@ const char* to_string(SurfaceType t);
 const std::vector<SurfaceType>& all_surface_types();
 
 struct MeshReport {
+  std::string source;            ///< PolyMesh::source, for messages (empty for a TriMesh)
   int vertices = 0, faces = 0, edges = 0;
   int unreferenced_vertices = 0;
   int non_triangle_faces = 0;
@@ -24,8 +25,11 @@ struct MeshReport {
   bool vertex_manifold = true;   ///< one fan per vertex
   bool oriented = true;          ///< every interior edge used once in each direction
   bool orientable = true;        ///< could be oriented consistently
-  int degenerate_faces = 0;      ///< repeated vertex index in a face or zero area
-  int duplicate_faces = 0;
+  int misoriented_edges = 0;     ///< interior edges whose two faces traverse them in the same direction
+  /// Repeated vertex index in a face, or zero area: |vector area| <= 1e-14 * (longest side)^2 of
+  /// that face (scale-invariant; rounding alone gives about 1e-16 * L^2 for collinear points).
+  int degenerate_faces = 0;
+  int duplicate_faces = 0;       ///< faces with the same vertex set as an earlier face
   int nonfinite_vertices = 0;    ///< NaN or Inf coordinates
   int duplicate_vertices = 0;    ///< exact duplicate coordinates
   int nonmanifold_edges = 0, nonmanifold_vertices = 0;
@@ -34,9 +38,13 @@ struct MeshReport {
   /// First few offending indices per problem, for messages.
   std::vector<int> first_nonmanifold_edges_v;  ///< pairs of vertex ids
   std::vector<int> first_nonmanifold_vertices, first_degenerate_faces, first_nonfinite_vertices,
-      first_unreferenced_vertices, first_non_triangle_faces, first_misoriented_edges_v;
+      first_unreferenced_vertices, first_non_triangle_faces, first_misoriented_edges_v,
+      first_duplicate_faces;
 
-  /// True if the mesh is one manifold component of triangles with no degenerate faces or NaN.
+  /// True if problems() is empty: faces present, all triangles, one component, edge- and
+  /// vertex-manifold, no degenerate or duplicate faces, no NaN/Inf, no unreferenced vertices,
+  /// and consistently oriented unless the surface is non-orientable (duplicate vertex positions
+  /// are reported in text() but are not a problem).
   bool clean() const;
   /// One line per problem found ("3 non-manifold edges (first: 4-7, 8-9)"); empty if clean.
   std::vector<std::string> problems() const;
@@ -46,6 +54,13 @@ struct MeshReport {
   std::string topology_string() const;
 };
 
+/// Works on any face soup (non-manifold, non-oriented, polygons). Components are connected
+/// through shared vertices; a fan is a set of faces around a vertex connected through edges with
+/// exactly two faces, so a vertex on a non-manifold edge is non-manifold; a mesh with a
+/// non-manifold edge is neither oriented nor orientable. genus: one component -> (2-chi-b)/2
+/// (orientable) or 2-chi-b (non-orientable); several orientable components -> sum of theirs;
+/// -1 if not edge- and vertex-manifold (or several components, non-orientable).
+/// Throws MeshError on vertex indices out of range or an inconsistent face_start.
 MeshReport make_report(const PolyMesh& m);
 MeshReport make_report(const TriMesh& m);
 

@@ -2,7 +2,7 @@
 // Edge weights of the convex-combination (Tutte) equations, computed once, in one place.
 #include <string>
 #include <vector>
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include "orbifold/core/mesh.h"
 
 namespace orb {

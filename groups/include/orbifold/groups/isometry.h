@@ -1,6 +1,6 @@
 #pragma once
 // A plane isometry g(x) = A x + t with A in O(2).
-#include <Eigen/Core>
+#include <Eigen/Dense>
 
 namespace orb {
 

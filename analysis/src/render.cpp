@@ -1,0 +1,693 @@
+// Pictures of a planar embedding with Cairo: PNG (image surface) and SVG (SVG surface).
+//
+// Layout (device units = pixels for PNG, points for SVG, y down on the device, y up in the
+// picture): outer margin | title band (if a title) | drawing area | colour-bar band (if face
+// values) | outer margin. The drawing area holds the bounding box of everything drawn (all mesh
+// images, all tile images, the marks), scaled uniformly and centred horizontally.
+//
+// Speed: faces are classified once (colour bin, flipped, degenerate, NaN), counting-sorted by
+// bin, and each bin is filled as one path per group element, so a million faces cost a few
+// hundred path fills rather than a million.
+#include "orbifold/analysis/render.h"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <system_error>
+
+#include "orbifold/core/errors.h"
+
+namespace orb {
+
+bool PictureOptions::valid(std::string* why) const {
+  auto fail = [&](const std::string& msg) {
+    if (why) *why = msg;
+    return false;
+  };
+  if (width < 16 || width > 20000)
+    return fail("picture width " + std::to_string(width) + " is outside [16, 20000]");
+  if (max_edge_faces < 0) return fail("max_edge_faces must be >= 0");
+  if (!std::isfinite(distortion_cap) || !(distortion_cap > 1.0))
+    return fail("distortion_cap must be a finite number > 1");
+  if (title.size() > 1000) return fail("title is longer than 1000 characters");
+  if (why) why->clear();
+  return true;
+}
+
+namespace {
+
+struct Rgb {
+  double r, g, b;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Colours.
+
+// CIE L*a*b* (D65 white) to clamped sRGB in [0,1].
+Rgb lab_to_srgb(double L, double a, double b) {
+  const double fy = (L + 16.0) / 116.0, fx = fy + a / 500.0, fz = fy - b / 200.0;
+  auto finv = [](double f) {
+    const double d = 6.0 / 29.0;
+    return f > d ? f * f * f : 3.0 * d * d * (f - 4.0 / 29.0);
+  };
+  const double X = 0.95047 * finv(fx), Y = finv(fy), Z = 1.08883 * finv(fz);
+  const double lin[3] = {3.2404542 * X - 1.5371385 * Y - 0.4985314 * Z,
+                         -0.9692660 * X + 1.8760108 * Y + 0.0415560 * Z,
+                         0.0556434 * X - 0.2040259 * Y + 1.0572252 * Z};
+  double out[3];
+  for (int k = 0; k < 3; ++k) {
+    const double c = std::clamp(lin[k], 0.0, 1.0);
+    out[k] = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+  }
+  return {out[0], out[1], out[2]};
+}
+
+constexpr int kBins = 256;
+
+// Sequential map built in CIE LCh: lightness falls linearly (so equal steps of the value look
+// like equal steps), the hue turns from a pale cream through orange to a dark red and the chroma
+// rises from almost grey to strong over the first part of the range.
+const std::array<Rgb, kBins>& colour_table() {
+  static const std::array<Rgb, kBins> table = [] {
+    std::array<Rgb, kBins> t{};
+    const double pi = 3.14159265358979323846;
+    for (int i = 0; i < kBins; ++i) {
+      const double s = static_cast<double>(i) / (kBins - 1);
+      const double L = 97.0 - 72.0 * s;
+      const double C = 7.0 + 55.0 * std::sin(0.5 * pi * std::min(1.0, s / 0.55));
+      const double h = (88.0 - 52.0 * s) * pi / 180.0;
+      t[i] = lab_to_srgb(L, C * std::cos(h), C * std::sin(h));
+    }
+    return t;
+  }();
+  return table;
+}
+
+const Rgb kFlipped{0.0, 0.0, 0.0};
+const Rgb kDegenerate{1.0, 0.0, 1.0};
+const Rgb kNaN{0.60, 0.60, 0.60};
+const Rgb kFlat{0.74, 0.82, 0.92};
+const Rgb kTile{0.08, 0.20, 0.55};
+const Rgb kMark{0.0, 0.55, 0.30};
+const Rgb kEdge{0.12, 0.12, 0.12};
+
+// Images of the mesh under non-identity elements are mixed half way to white.
+Rgb lighter(const Rgb& c) { return {0.5 + 0.5 * c.r, 0.5 + 0.5 * c.g, 0.5 + 0.5 * c.b}; }
+
+// Face classes: 0..kBins-1 colour bins, then the special classes. Classes are painted in this
+// order, and where faces are smaller than a pixel the later class wins, so flipped faces come
+// last among the fills (degenerate faces are stroked on top of everything).
+constexpr int kClassFlat = kBins;
+constexpr int kClassNaN = kBins + 1;
+constexpr int kClassFlipped = kBins + 2;
+constexpr int kClassDegenerate = kBins + 3;
+constexpr int kNumClasses = kBins + 4;
+
+Rgb class_colour(int c) {
+  if (c < kBins) return colour_table()[c];
+  switch (c) {
+    case kClassFlipped: return kFlipped;
+    case kClassNaN: return kNaN;
+    case kClassFlat: return kFlat;
+    default: return kDegenerate;
+  }
+}
+
+void set_rgb(cairo_t* cr, const Rgb& c, double alpha = 1.0) {
+  if (alpha >= 1.0)
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+  else
+    cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cairo handles.
+
+struct SurfaceDel {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDel {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDel>;
+using ContextPtr = std::unique_ptr<cairo_t, ContextDel>;
+
+// A temporary file that is removed unless committed (renamed onto its final name).
+class TempFile {
+public:
+  explicit TempFile(std::string final_path) : final_(std::move(final_path)), tmp_(final_ + ".tmp") {
+    // A stale temporary file (from a crash) is overwritten; anything else there is not ours.
+    std::error_code ec;
+    const auto st = std::filesystem::symlink_status(tmp_, ec);
+    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+      throw IOError("cannot write " + final_ + ": " + tmp_ + " exists and is not a regular file");
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  ~TempFile() {
+    if (committed_) return;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(std::filesystem::symlink_status(tmp_, ec)))
+      std::filesystem::remove(tmp_, ec);
+  }
+  const std::string& tmp() const { return tmp_; }
+  void commit() {
+    std::error_code ec;
+    std::filesystem::rename(tmp_, final_, ec);
+    if (ec) throw IOError("cannot rename " + tmp_ + " to " + final_ + ": " + ec.message());
+    committed_ = true;
+  }
+
+private:
+  std::string final_, tmp_;
+  bool committed_ = false;
+};
+
+void check_folder(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.filename().empty()) throw IOError("picture path has no file name: " + path);
+  fs::path dir = p.parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw IOError("cannot write " + path + ": folder " + dir.string() + " does not exist");
+  if (fs::is_directory(p, ec)) throw IOError("cannot write " + path + ": it is a folder");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Input checks and face classification.
+
+bool finite2(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+bool is_identity(const Isometry& g) {
+  return (g.A - Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff() <= 1e-12 &&
+         g.t.cwiseAbs().maxCoeff() <= 1e-12;
+}
+
+void check_input(const Picture& pic, const PictureOptions& opt) {
+  std::string why;
+  if (!opt.valid(&why)) throw InputError("picture options: " + why);
+  if ((pic.uv == nullptr) != (pic.F == nullptr))
+    throw InputError("picture: uv and F must both be given (or both left empty)");
+  const Eigen::Index nf = pic.F ? pic.F->rows() : 0;
+  if (pic.face_value.size() != 0 && pic.face_value.size() != nf)
+    throw InputError("picture: face_value has " + std::to_string(pic.face_value.size()) +
+                     " entries for " + std::to_string(nf) + " faces");
+  if (pic.uv) {
+    const RowMat2d& uv = *pic.uv;
+    const RowMat3i& F = *pic.F;
+    if (uv.rows() > std::numeric_limits<int>::max() / 2 || F.rows() > std::numeric_limits<int>::max() / 4)
+      throw InputError("picture: mesh too large");
+    for (Eigen::Index i = 0; i < uv.rows(); ++i)
+      if (!std::isfinite(uv(i, 0)) || !std::isfinite(uv(i, 1)))
+        throw InputError("picture: uv row " + std::to_string(i) + " is not finite");
+    const int nv = static_cast<int>(uv.rows());
+    for (Eigen::Index f = 0; f < F.rows(); ++f)
+      for (int k = 0; k < 3; ++k)
+        if (F(f, k) < 0 || F(f, k) >= nv)
+          throw InputError("picture: face " + std::to_string(f) + " has vertex index " +
+                           std::to_string(F(f, k)) + " outside [0, " + std::to_string(nv) + ")");
+  }
+  for (size_t i = 0; i < pic.tile.size(); ++i)
+    if (!finite2(pic.tile[i])) throw InputError("picture: tile point " + std::to_string(i) + " is not finite");
+  for (size_t i = 0; i < pic.marks.size(); ++i)
+    if (!finite2(pic.marks[i].first)) throw InputError("picture: mark " + std::to_string(i) + " is not finite");
+  for (size_t i = 0; i < pic.elements.size(); ++i) {
+    const Isometry& g = pic.elements[i];
+    if (!g.A.allFinite() || !g.t.allFinite())
+      throw InputError("picture: group element " + std::to_string(i) + " is not finite");
+  }
+}
+
+struct Classified {
+  std::vector<int> order;        // faces sorted by class
+  std::array<int, kNumClasses + 1> start{};  // class c holds order[start[c] .. start[c+1])
+  int flipped = 0, degenerate = 0, nan = 0;
+  int count(int c) const { return start[c + 1] - start[c]; }
+};
+
+Classified classify(const Picture& pic, const PictureOptions& opt) {
+  Classified out;
+  if (!pic.F) return out;
+  const RowMat2d& uv = *pic.uv;
+  const RowMat3i& F = *pic.F;
+  const int nf = static_cast<int>(F.rows());
+  std::vector<std::uint16_t> cls(nf);
+  const bool has_value = pic.face_value.size() != 0;
+  const double cap = opt.distortion_cap;
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::Vector2d a = uv.row(F(f, 0)), b = uv.row(F(f, 1)), c = uv.row(F(f, 2));
+    const Eigen::Vector2d e1 = b - a, e2 = c - a, e3 = c - b;
+    const double cross = e1.x() * e2.y() - e1.y() * e2.x();
+    const double longest2 = std::max({e1.squaredNorm(), e2.squaredNorm(), e3.squaredNorm()});
+    int k;
+    if (!(std::abs(cross) > 1e-12 * longest2)) {
+      k = kClassDegenerate;
+    } else if (cross < 0) {
+      k = kClassFlipped;
+    } else if (!has_value) {
+      k = kClassFlat;
+    } else {
+      const double v = pic.face_value[f];
+      if (std::isnan(v)) {
+        k = kClassNaN;
+      } else {
+        const double t = std::clamp((v - 1.0) / (cap - 1.0), 0.0, 1.0);
+        k = std::min(kBins - 1, static_cast<int>(t * (kBins - 1) + 0.5));
+      }
+    }
+    cls[f] = static_cast<std::uint16_t>(k);
+  }
+  for (int f = 0; f < nf; ++f) ++out.start[cls[f] + 1];
+  for (int c = 0; c < kNumClasses; ++c) out.start[c + 1] += out.start[c];
+  std::array<int, kNumClasses + 1> pos = out.start;
+  out.order.resize(nf);
+  for (int f = 0; f < nf; ++f) out.order[pos[cls[f]]++] = f;
+  out.flipped = out.count(kClassFlipped);
+  out.degenerate = out.count(kClassDegenerate);
+  out.nan = out.count(kClassNaN);
+  return out;
+}
+
+// Unique undirected edges as (min, max) pairs.
+std::vector<std::uint64_t> unique_edges(const RowMat3i& F) {
+  std::vector<std::uint64_t> e;
+  e.reserve(static_cast<size_t>(F.rows()) * 3);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t u = static_cast<std::uint32_t>(F(f, k));
+      const std::uint32_t v = static_cast<std::uint32_t>(F(f, (k + 1) % 3));
+      if (u == v) continue;
+      const std::uint64_t lo = std::min(u, v), hi = std::max(u, v);
+      e.push_back(lo << 32 | hi);
+    }
+  std::sort(e.begin(), e.end());
+  e.erase(std::unique(e.begin(), e.end()), e.end());
+  return e;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Layout.
+
+struct View {
+  double xmin = 0, ymax = 1;   // world corner mapped to (ox, oy)
+  double s = 1;                // device units per world unit
+  double ox = 0, oy = 0;       // device position of (xmin, ymax)
+  int width = 0, height = 0;
+  double u = 1;                // line/font unit
+  double font = 12;
+  double margin = 0;
+  double title_base = 0;       // baseline of the title
+  double bar_top = 0;          // top of the colour-bar band
+  double dx(double x) const { return ox + s * (x - xmin); }
+  double dy(double y) const { return oy + s * (ymax - y); }
+};
+
+struct Box {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
+  double x1 = -x0, y1 = -x0;
+  void add(const Eigen::Vector2d& p) {
+    x0 = std::min(x0, p.x());
+    x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y());
+    y1 = std::max(y1, p.y());
+  }
+  bool empty() const { return !(x0 <= x1); }
+};
+
+std::vector<Isometry> elements_of(const Picture& pic) {
+  if (pic.elements.empty()) return {Isometry::identity()};
+  // Non-identity images first so that the embedding itself is painted on top.
+  std::vector<Isometry> out;
+  for (const Isometry& g : pic.elements)
+    if (!is_identity(g)) out.push_back(g);
+  for (const Isometry& g : pic.elements)
+    if (is_identity(g)) out.push_back(g);
+  return out;
+}
+
+View make_view(const Picture& pic, const PictureOptions& opt, const std::vector<Isometry>& elems,
+               bool colour_bar) {
+  Box box;
+  if (pic.uv) {
+    const RowMat2d& uv = *pic.uv;
+    const RowMat3i& F = *pic.F;
+    std::vector<char> used(uv.rows(), 0);
+    for (Eigen::Index f = 0; f < F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) used[F(f, k)] = 1;
+    // Box of the used vertices, then of its images: each image of a box is bounded by the images
+    // of the vertices themselves, so transform the vertices (the box of a rotated box is larger).
+    for (const Isometry& g : elems)
+      for (Eigen::Index i = 0; i < uv.rows(); ++i)
+        if (used[i]) box.add(g(Eigen::Vector2d(uv(i, 0), uv(i, 1))));
+  }
+  for (const Isometry& g : elems)
+    for (const Eigen::Vector2d& p : pic.tile) box.add(g(p));
+  for (const auto& m : pic.marks) box.add(m.first);
+  if (box.empty()) box = Box{0, 0, 1, 1};
+  double bw = box.x1 - box.x0, bh = box.y1 - box.y0;
+  const double big = std::max(bw, bh);
+  if (big <= 0) {
+    bw = bh = 1;
+    box.x0 -= 0.5;
+    box.y0 -= 0.5;
+    box.x1 = box.x0 + 1;
+    box.y1 = box.y0 + 1;
+  } else {
+    // Very thin boxes get a minimum extent so the picture keeps a usable shape.
+    const double minext = big / 4.0;
+    if (bw < minext) {
+      box.x0 -= 0.5 * (minext - bw);
+      bw = minext;
+    }
+    if (bh < minext) {
+      box.y1 += 0.5 * (minext - bh);
+      box.y0 = box.y1 - minext;
+      bh = minext;
+    }
+  }
+
+  View v;
+  v.width = opt.width;
+  v.u = std::max(0.5, opt.width / 1000.0);
+  v.font = std::max(10.0, 14.0 * v.u);
+  v.margin = std::max(6.0, std::round(0.035 * opt.width));
+  const double title_h = opt.title.empty() ? 0.0 : std::round(1.8 * v.font);
+  const double bar_h = colour_bar ? std::round(3.2 * v.font) : 0.0;
+  const double avail_w = std::max(1.0, opt.width - 2.0 * v.margin);
+  const double max_h = std::max(1.0, std::min(4.0 * avail_w, 20000.0 - 2 * v.margin - title_h - bar_h));
+  v.s = std::min(avail_w / bw, max_h / bh);
+  const double draw_h = std::ceil(v.s * bh);
+  v.height = std::max(16, static_cast<int>(std::ceil(2 * v.margin + title_h + bar_h + draw_h)));
+  v.xmin = box.x0;
+  v.ymax = box.y1;
+  v.ox = v.margin + 0.5 * (avail_w - v.s * bw);
+  v.oy = v.margin + title_h;
+  v.title_base = v.margin + v.font;
+  v.bar_top = v.oy + draw_h + 0.6 * v.font;
+  return v;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Drawing.
+
+struct Scene {
+  const Picture* pic;
+  const PictureOptions* opt;
+  std::vector<Isometry> elems;
+  Classified cls;
+  std::vector<std::uint64_t> edges;  // empty when edges are not drawn
+  View view;
+  double edge_alpha = 0.5;
+};
+
+void add_triangle(cairo_t* cr, const double* P, int a, int b, int c) {
+  const double ax = P[2 * a], ay = P[2 * a + 1];
+  double bx = P[2 * b], by = P[2 * b + 1], cx = P[2 * c], cy = P[2 * c + 1];
+  // All subpaths get the same winding, so the nonzero fill is the union of the triangles.
+  if ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax) < 0) {
+    std::swap(bx, cx);
+    std::swap(by, cy);
+  }
+  cairo_move_to(cr, ax, ay);
+  cairo_line_to(cr, bx, by);
+  cairo_line_to(cr, cx, cy);
+  cairo_close_path(cr);
+}
+
+void draw_mesh_image(cairo_t* cr, const Scene& sc, const Isometry& g, bool full, bool raster,
+                     std::vector<double>& P) {
+  const RowMat2d& uv = *sc.pic->uv;
+  const RowMat3i& F = *sc.pic->F;
+  const View& v = sc.view;
+  const Eigen::Index nv = uv.rows();
+  P.resize(2 * static_cast<size_t>(nv));
+  for (Eigen::Index i = 0; i < nv; ++i) {
+    const Eigen::Vector2d q = g(Eigen::Vector2d(uv(i, 0), uv(i, 1)));
+    P[2 * i] = v.dx(q.x());
+    P[2 * i + 1] = v.dy(q.y());
+  }
+  // Without edge lines, antialiased neighbouring fills would leave light seams (and tiny faces
+  // would wash out), so raster fills are then aliased; lines and text stay antialiased.
+  const bool aliased = raster && sc.edges.empty();
+  cairo_save(cr);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  if (aliased) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+  for (int c = 0; c < kNumClasses; ++c) {
+    if (c == kClassDegenerate || sc.cls.count(c) == 0) continue;
+    cairo_new_path(cr);
+    for (int i = sc.cls.start[c]; i < sc.cls.start[c + 1]; ++i) {
+      const int f = sc.cls.order[i];
+      add_triangle(cr, P.data(), F(f, 0), F(f, 1), F(f, 2));
+    }
+    const Rgb col = full ? class_colour(c) : lighter(class_colour(c));
+    set_rgb(cr, col);
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+
+  if (!sc.edges.empty()) {
+    cairo_new_path(cr);
+    for (std::uint64_t e : sc.edges) {
+      const auto a = static_cast<size_t>(e >> 32), b = static_cast<size_t>(e & 0xffffffffu);
+      cairo_move_to(cr, P[2 * a], P[2 * a + 1]);
+      cairo_line_to(cr, P[2 * b], P[2 * b + 1]);
+    }
+    cairo_set_line_width(cr, std::max(0.6, 0.5 * v.u));
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    set_rgb(cr, kEdge, full ? sc.edge_alpha : 0.5 * sc.edge_alpha);
+    cairo_stroke(cr);
+  }
+
+  if (sc.cls.degenerate > 0) {
+    // Zero-area faces cannot be filled: stroke them (round caps make even a point visible).
+    cairo_new_path(cr);
+    for (int i = sc.cls.start[kClassDegenerate]; i < sc.cls.start[kClassDegenerate + 1]; ++i) {
+      const int f = sc.cls.order[i];
+      const int a = F(f, 0), b = F(f, 1), c = F(f, 2);
+      cairo_move_to(cr, P[2 * a], P[2 * a + 1]);
+      cairo_line_to(cr, P[2 * b], P[2 * b + 1]);
+      cairo_line_to(cr, P[2 * c], P[2 * c + 1]);
+      cairo_close_path(cr);
+    }
+    cairo_set_line_width(cr, std::max(1.5, 2.0 * v.u));
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    set_rgb(cr, full ? kDegenerate : lighter(kDegenerate));
+    cairo_stroke(cr);
+  }
+}
+
+void draw_tile(cairo_t* cr, const Scene& sc, const Isometry& g, bool full) {
+  const auto& tile = sc.pic->tile;
+  if (tile.size() < 2) return;
+  const View& v = sc.view;
+  cairo_new_path(cr);
+  for (size_t i = 0; i < tile.size(); ++i) {
+    const Eigen::Vector2d q = g(tile[i]);
+    if (i == 0)
+      cairo_move_to(cr, v.dx(q.x()), v.dy(q.y()));
+    else
+      cairo_line_to(cr, v.dx(q.x()), v.dy(q.y()));
+  }
+  cairo_close_path(cr);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_width(cr, full ? std::max(2.5, 3.0 * v.u) : std::max(1.0, 1.2 * v.u));
+  set_rgb(cr, full ? kTile : lighter(kTile));
+  cairo_stroke(cr);
+}
+
+// Text with a thin white halo so it stays readable over any face colour.
+void halo_text(cairo_t* cr, double x, double y, const std::string& text, const View& v) {
+  cairo_move_to(cr, x, y);
+  cairo_text_path(cr, text.c_str());
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_set_line_width(cr, std::max(1.5, 2.5 * v.u));
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_stroke(cr);
+  cairo_move_to(cr, x, y);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_show_text(cr, text.c_str());
+}
+
+void draw_marks(cairo_t* cr, const Scene& sc) {
+  const View& v = sc.view;
+  const double r = std::max(3.0, 5.0 * v.u);
+  cairo_set_font_size(cr, v.font);
+  for (const auto& m : sc.pic->marks) {
+    const double x = v.dx(m.first.x()), y = v.dy(m.first.y());
+    cairo_new_path(cr);
+    cairo_arc(cr, x, y, r, 0, 2 * 3.14159265358979323846);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill_preserve(cr);
+    cairo_set_line_width(cr, std::max(1.2, 1.8 * v.u));
+    set_rgb(cr, kMark);
+    cairo_stroke(cr);
+    if (m.second.empty()) continue;
+    // Label to the upper right, moved to the other side where it would leave the picture.
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, m.second.c_str(), &ext);
+    double tx = x + 1.4 * r, ty = y - 1.2 * r;
+    if (tx + ext.x_advance > v.width - 2.0) tx = x - 1.4 * r - ext.x_advance;
+    if (ty - v.font < 2.0) ty = y + 1.2 * r + v.font;
+    halo_text(cr, tx, ty, m.second, v);
+  }
+}
+
+std::string fmt_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+void draw_colour_bar(cairo_t* cr, const Scene& sc) {
+  const View& v = sc.view;
+  const double cap = sc.opt->distortion_cap;
+  const double x0 = v.margin, y0 = v.bar_top;
+  const double bw = std::max(40.0, std::min(260.0 * v.u, 0.4 * v.width)), bh = 0.9 * v.font;
+  cairo_pattern_t* grad = cairo_pattern_create_linear(x0, 0, x0 + bw, 0);
+  const auto& tab = colour_table();
+  for (int i = 0; i <= 16; ++i) {
+    const Rgb& c = tab[std::min(kBins - 1, i * (kBins - 1) / 16)];
+    cairo_pattern_add_color_stop_rgb(grad, i / 16.0, c.r, c.g, c.b);
+  }
+  cairo_new_path(cr);
+  cairo_rectangle(cr, x0, y0, bw, bh);
+  cairo_set_source(cr, grad);
+  cairo_fill_preserve(cr);
+  cairo_pattern_destroy(grad);
+  cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+  cairo_set_line_width(cr, std::max(0.5, 0.6 * v.u));
+  cairo_stroke(cr);
+
+  cairo_set_font_size(cr, 0.85 * v.font);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  const double ty = y0 + bh + 1.0 * v.font;
+  const std::string lo = "1", mid = fmt_number(0.5 * (1 + cap)), hi = ">= " + fmt_number(cap);
+  cairo_text_extents_t ext;
+  cairo_move_to(cr, x0, ty);
+  cairo_show_text(cr, lo.c_str());
+  cairo_text_extents(cr, mid.c_str(), &ext);
+  cairo_move_to(cr, x0 + 0.5 * bw - 0.5 * ext.x_advance, ty);
+  cairo_show_text(cr, mid.c_str());
+  cairo_text_extents(cr, hi.c_str(), &ext);
+  cairo_move_to(cr, x0 + bw - ext.x_advance, ty);
+  cairo_show_text(cr, hi.c_str());
+
+  // Legend swatches for the special classes that occur.
+  double x = x0 + bw + 1.2 * v.font;
+  auto swatch = [&](const Rgb& c, const std::string& label) {
+    if (x + 2 * v.font > v.width) return;
+    cairo_new_path(cr);
+    cairo_rectangle(cr, x, y0, bh, bh);
+    set_rgb(cr, c);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, x + bh + 0.3 * v.font, y0 + bh);
+    cairo_show_text(cr, label.c_str());
+    cairo_text_extents(cr, label.c_str(), &ext);
+    x += bh + 0.3 * v.font + ext.x_advance + v.font;
+  };
+  if (sc.cls.flipped) swatch(kFlipped, "flipped " + std::to_string(sc.cls.flipped));
+  if (sc.cls.degenerate) swatch(kDegenerate, "degenerate " + std::to_string(sc.cls.degenerate));
+  if (sc.cls.nan) swatch(kNaN, "NaN " + std::to_string(sc.cls.nan));
+}
+
+void draw_scene(cairo_t* cr, const Scene& sc, bool raster) {
+  const View& v = sc.view;
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+
+  if (sc.pic->F && sc.pic->F->rows() > 0) {
+    std::vector<double> P;
+    for (const Isometry& g : sc.elems) draw_mesh_image(cr, sc, g, is_identity(g), raster, P);
+  }
+  for (const Isometry& g : sc.elems)
+    if (!is_identity(g)) draw_tile(cr, sc, g, false);
+  for (const Isometry& g : sc.elems)
+    if (is_identity(g)) draw_tile(cr, sc, g, true);
+  draw_marks(cr, sc);
+  if (sc.pic->face_value.size() != 0) draw_colour_bar(cr, sc);
+  if (!sc.opt->title.empty()) {
+    cairo_set_font_size(cr, v.font);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, v.margin, v.title_base);
+    cairo_show_text(cr, sc.opt->title.c_str());
+  }
+}
+
+void check_cairo(cairo_status_t st, const std::string& what, const std::string& path) {
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw IOError("cannot write " + path + ": " + what + ": " + cairo_status_to_string(st));
+}
+
+}  // namespace
+
+void write_picture(const Picture& pic, const PictureOptions& opt, const std::string& png_path,
+                   const std::string& svg_path) {
+  check_input(pic, opt);
+  if (png_path.empty() && svg_path.empty()) return;
+  if (!png_path.empty()) check_folder(png_path);
+  if (!svg_path.empty()) check_folder(svg_path);
+
+  Scene sc;
+  sc.pic = &pic;
+  sc.opt = &opt;
+  sc.elems = elements_of(pic);
+  sc.cls = classify(pic, opt);
+  sc.view = make_view(pic, opt, sc.elems, pic.face_value.size() != 0);
+  if (pic.F && opt.draw_edges && pic.F->rows() > 0 && pic.F->rows() <= opt.max_edge_faces) {
+    sc.edges = unique_edges(*pic.F);
+    // Fade the lines when edges get short on the device, so dense meshes do not turn grey.
+    const RowMat2d& uv = *pic.uv;
+    double len = 0;
+    const size_t step = std::max<size_t>(1, sc.edges.size() / 4096);
+    size_t n = 0;
+    for (size_t i = 0; i < sc.edges.size(); i += step, ++n)
+      len += (uv.row(sc.edges[i] >> 32) - uv.row(sc.edges[i] & 0xffffffffu)).norm();
+    const double mean_px = n ? sc.view.s * len / n : 0.0;
+    sc.edge_alpha = std::clamp(0.08 * mean_px, 0.1, 0.6);
+  }
+
+  // Both files are rendered to temporary names first and only renamed once both are complete.
+  std::unique_ptr<TempFile> png_tmp, svg_tmp;
+  if (!png_path.empty()) {
+    png_tmp = std::make_unique<TempFile>(png_path);
+    SurfacePtr surf(cairo_image_surface_create(CAIRO_FORMAT_RGB24, sc.view.width, sc.view.height));
+    check_cairo(cairo_surface_status(surf.get()), "image surface", png_path);
+    {
+      ContextPtr cr(cairo_create(surf.get()));
+      draw_scene(cr.get(), sc, true);
+      check_cairo(cairo_status(cr.get()), "drawing", png_path);
+    }
+    cairo_surface_flush(surf.get());
+    check_cairo(cairo_surface_write_to_png(surf.get(), png_tmp->tmp().c_str()), "PNG", png_path);
+  }
+  if (!svg_path.empty()) {
+    svg_tmp = std::make_unique<TempFile>(svg_path);
+    SurfacePtr surf(cairo_svg_surface_create(svg_tmp->tmp().c_str(), sc.view.width, sc.view.height));
+    check_cairo(cairo_surface_status(surf.get()), "SVG surface", svg_path);
+    {
+      ContextPtr cr(cairo_create(surf.get()));
+      draw_scene(cr.get(), sc, false);
+      check_cairo(cairo_status(cr.get()), "drawing", svg_path);
+    }
+    cairo_surface_finish(surf.get());
+    check_cairo(cairo_surface_status(surf.get()), "SVG", svg_path);
+  }
+  if (png_tmp) png_tmp->commit();
+  if (svg_tmp) svg_tmp->commit();
+}
+
+}  // namespace orb

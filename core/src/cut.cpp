@@ -1,0 +1,167 @@
+#include "orbifold/core/cut.h"
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <sstream>
+#include "orbifold/core/errors.h"
+
+namespace orb {
+
+std::vector<int> shortest_path(const TriMesh& m, const EdgeTopology& topo, const std::vector<int>& sources,
+                               const std::vector<char>& is_target, const std::vector<char>& blocked,
+                               const std::vector<char>* blocked_edges) {
+  const int n = m.num_vertices();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+  for (int s : sources) {
+    ORB_ASSERT(s >= 0 && s < n, "source out of range");
+    dist[s] = 0;
+    pq.push({0.0, s});
+  }
+  int found = -1;
+  while (!pq.empty()) {
+    auto [d, v] = pq.top();
+    pq.pop();
+    if (d > dist[v]) continue;
+    if (is_target[v] && !(std::find(sources.begin(), sources.end(), v) != sources.end() && d == 0)) {
+      found = v;
+      break;
+    }
+    const bool is_source = d == 0 && std::find(sources.begin(), sources.end(), v) != sources.end();
+    if (blocked[v] && !is_source) continue;  // may end here (target) but not pass through
+    for (int i = topo.vert_edge_start[v]; i < topo.vert_edge_start[v + 1]; ++i) {
+      const int e = topo.vert_edge[i];
+      if (blocked_edges && (*blocked_edges)[e]) continue;
+      const int w = topo.edge_v[e][0] == v ? topo.edge_v[e][1] : topo.edge_v[e][0];
+      if (blocked[w] && !is_target[w]) continue;
+      const double nd = d + (m.V.row(v) - m.V.row(w)).norm();
+      if (nd < dist[w]) {
+        dist[w] = nd;
+        parent[w] = v;
+        pq.push({nd, w});
+      }
+    }
+  }
+  std::vector<int> path;
+  if (found < 0) return path;
+  for (int v = found; v >= 0; v = parent[v]) path.push_back(v);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+int CutMesh::euler_characteristic() const {
+  // V - E + F with E from the face sides (interior sides counted once, boundary sides once).
+  const int nf = static_cast<int>(F.rows());
+  int boundary = 0;
+  for (const auto& l : boundary_loops) boundary += static_cast<int>(l.size());
+  const int e = (3 * nf + boundary) / 2;
+  return num_vertices() - e + nf;
+}
+
+namespace {
+struct DSU {
+  std::vector<int> p;
+  explicit DSU(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  int find(int x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  }
+  void unite(int a, int b) { p[find(a)] = find(b); }
+};
+inline int corner_of(const TriMesh& m, int f, int v) {
+  for (int k = 0; k < 3; ++k)
+    if (m.F(f, k) == v) return 3 * f + k;
+  ORB_ASSERT(false, "vertex not in face");
+}
+}  // namespace
+
+CutMesh cut_along_edges(const TriMesh& m, const EdgeTopology& topo, const std::vector<char>& is_cut, bool orient) {
+  const int nf = m.num_faces();
+  ORB_ASSERT(static_cast<int>(is_cut.size()) == topo.num_edges(), "cut flags size");
+  DSU dsu(3 * nf);
+  for (int e = 0; e < topo.num_edges(); ++e) {
+    if (is_cut[e] || topo.is_boundary(e)) continue;
+    const int f1 = topo.edge_face[e][0], f2 = topo.edge_face[e][1];
+    for (int v : topo.edge_v[e]) dsu.unite(corner_of(m, f1, v), corner_of(m, f2, v));
+  }
+  CutMesh cm;
+  std::vector<int> id(3 * nf, -1);
+  cm.F.resize(nf, 3);
+  for (int c = 0; c < 3 * nf; ++c) {
+    const int r = dsu.find(c);
+    if (id[r] < 0) {
+      id[r] = cm.num_vertices();
+      cm.orig.push_back(m.F(c / 3, c % 3));
+    }
+    cm.F(c / 3, c % 3) = id[r];
+  }
+  cm.flipped.assign(nf, 0);
+  if (orient) {
+    std::vector<char> seen(nf, 0);
+    std::vector<int> stack;
+    for (int f0 = 0; f0 < nf; ++f0) {
+      if (seen[f0]) continue;
+      seen[f0] = 1;
+      stack.push_back(f0);
+      while (!stack.empty()) {
+        const int f = stack.back();
+        stack.pop_back();
+        for (int k = 0; k < 3; ++k) {
+          const int e = topo.face_edge[3 * f + k];
+          if (is_cut[e] || topo.is_boundary(e)) continue;
+          const int g = topo.edge_face[e][0] == f ? topo.edge_face[e][1] : topo.edge_face[e][0];
+          const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
+          const int kg = corner_of(m, g, a) % 3;
+          const bool same_dir = m.F(g, (kg + 1) % 3) == b;  // g also runs a -> b
+          const char want = cm.flipped[f] ^ static_cast<char>(same_dir);
+          if (!seen[g]) {
+            seen[g] = 1;
+            cm.flipped[g] = want;
+            stack.push_back(g);
+          } else if (cm.flipped[g] != want) {
+            std::ostringstream s;
+            s << "the cut surface is not orientable (faces " << f << " and " << g << " across edge " << a
+              << "-" << b << ")";
+            throw MeshError(s.str());
+          }
+        }
+      }
+    }
+    for (int f = 0; f < nf; ++f)
+      if (cm.flipped[f]) std::swap(cm.F(f, 1), cm.F(f, 2));
+  }
+  // Boundary loops: a face side is on the cut boundary iff its original edge is boundary or cut.
+  const int nv = cm.num_vertices();
+  std::vector<int> next(nv, -1);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = cm.F(f, k), b = cm.F(f, (k + 1) % 3);
+      const int e = topo.find_edge(cm.orig[a], cm.orig[b]);
+      ORB_ASSERT(e >= 0, "face side without edge");
+      if (is_cut[e] || topo.is_boundary(e)) {
+        if (next[a] >= 0) {
+          std::ostringstream s;
+          s << "cut mesh is not manifold at vertex " << cm.orig[a];
+          throw MeshError(s.str());
+        }
+        next[a] = b;
+      }
+    }
+  std::vector<char> used(nv, 0);
+  for (int v = 0; v < nv; ++v) {
+    if (next[v] < 0 || used[v]) continue;
+    std::vector<int> loop;
+    for (int w = v; !used[w]; w = next[w]) {
+      used[w] = 1;
+      loop.push_back(w);
+      ORB_ASSERT(next[w] >= 0, "open boundary chain");
+    }
+    cm.boundary_loops.push_back(std::move(loop));
+  }
+  return cm;
+}
+
+}  // namespace orb

@@ -1,0 +1,136 @@
+#include "orbifold/core/weights.h"
+#include <cmath>
+#include <sstream>
+#include "orbifold/core/errors.h"
+
+namespace orb {
+
+namespace {
+struct WeightName { WeightType t; const char* name; };
+const WeightName kWeightNames[] = {{WeightType::Uniform, "uniform"}, {WeightType::Cotan, "cotan"},
+                                   {WeightType::MeanValue, "mvc"}};
+struct PolicyName { NegativeWeightPolicy p; const char* name; };
+const PolicyName kPolicyNames[] = {{NegativeWeightPolicy::Keep, "keep"},
+                                   {NegativeWeightPolicy::Clamp, "clamp"},
+                                   {NegativeWeightPolicy::MeanValueFallback, "mvc"}};
+}  // namespace
+
+const char* to_string(WeightType w) {
+  for (const auto& e : kWeightNames) if (e.t == w) return e.name;
+  ORB_ASSERT(false, "weight type missing from table");
+}
+WeightType weight_type_from_string(const std::string& s) {
+  for (const auto& e : kWeightNames) if (s == e.name) return e.t;
+  if (s == "cot" || s == "cotangent") return WeightType::Cotan;
+  if (s == "mean-value" || s == "meanvalue") return WeightType::MeanValue;
+  throw InputError("unknown weights '" + s + "' (expected uniform, cotan or mvc)");
+}
+const std::vector<WeightType>& all_weight_types() {
+  static const std::vector<WeightType> v = {WeightType::Uniform, WeightType::Cotan, WeightType::MeanValue};
+  return v;
+}
+const char* to_string(NegativeWeightPolicy p) {
+  for (const auto& e : kPolicyNames) if (e.p == p) return e.name;
+  ORB_ASSERT(false, "policy missing from table");
+}
+NegativeWeightPolicy negative_policy_from_string(const std::string& s) {
+  for (const auto& e : kPolicyNames) if (s == e.name) return e.p;
+  throw InputError("unknown negative-weight policy '" + s + "' (expected keep, clamp or mvc)");
+}
+const std::vector<NegativeWeightPolicy>& all_negative_policies() {
+  static const std::vector<NegativeWeightPolicy> v = {NegativeWeightPolicy::Keep, NegativeWeightPolicy::Clamp,
+                                                      NegativeWeightPolicy::MeanValueFallback};
+  return v;
+}
+
+namespace {
+void fill(const TriMesh& m, const EdgeTopology& topo, WeightType type, FaceWeights& W) {
+  const int nf = m.num_faces();
+  W.resize(nf, 6);
+  for (int f = 0; f < nf; ++f) {
+    Eigen::Vector3d p[3];
+    for (int k = 0; k < 3; ++k) p[k] = m.V.row(m.F(f, k)).transpose();
+    for (int k = 0; k < 3; ++k) {
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      switch (type) {
+        case WeightType::Uniform: {
+          const int e = topo.face_edge[3 * f + k];
+          const double w = topo.is_boundary(e) ? 1.0 : 0.5;
+          W(f, 2 * k) = w;
+          W(f, 2 * k + 1) = w;
+          break;
+        }
+        case WeightType::Cotan: {
+          // angle at corner k2, opposite side k (p[k] -> p[k1])
+          const Eigen::Vector3d a = p[k] - p[k2], b = p[k1] - p[k2];
+          const double c = 0.5 * a.dot(b) / a.cross(b).norm();
+          W(f, 2 * k) = c;
+          W(f, 2 * k + 1) = c;
+          break;
+        }
+        case WeightType::MeanValue: {
+          // row of p[k]: tan(theta_k / 2) / |e|, theta_k = angle at k; row of p[k1]: angle at k1.
+          auto half_tan = [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+            const double s = u.cross(v).norm(), c = u.dot(v);
+            // tan(theta/2) = sin / (1 + cos) with normalized vectors = s / (|u||v| + c)
+            return s / (u.norm() * v.norm() + c);
+          };
+          const Eigen::Vector3d e = p[k1] - p[k];
+          const double len = e.norm();
+          W(f, 2 * k) = half_tan(p[k1] - p[k], p[k2] - p[k]) / len;
+          W(f, 2 * k + 1) = half_tan(p[k] - p[k1], p[k2] - p[k1]) / len;
+          break;
+        }
+      }
+    }
+  }
+  for (int f = 0; f < nf; ++f)
+    for (int j = 0; j < 6; ++j)
+      if (!std::isfinite(W(f, j))) {
+        std::ostringstream s;
+        s << to_string(type) << " weight of face " << f << " is not finite (degenerate triangle "
+          << m.F(f, 0) << "," << m.F(f, 1) << "," << m.F(f, 2) << ")";
+        throw MeshError(s.str());
+      }
+}
+}  // namespace
+
+FaceWeights compute_face_weights(const TriMesh& m, const EdgeTopology& topo, WeightType type,
+                                 NegativeWeightPolicy policy, WeightStats* stats) {
+  FaceWeights W;
+  fill(m, topo, type, W);
+  WeightStats st;
+  if (type == WeightType::Cotan) {
+    // Sum per edge (both faces); negative sums are the hazard, single negative halves are fine.
+    const int ne = topo.num_edges();
+    std::vector<double> sum(ne, 0.0);
+    double total = 0;
+    for (int f = 0; f < m.num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        sum[topo.face_edge[3 * f + k]] += W(f, 2 * k);
+        total += std::abs(W(f, 2 * k));
+      }
+    for (int e = 0; e < ne; ++e) if (sum[e] < 0) ++st.negative_edges;
+    if (st.negative_edges > 0 && policy == NegativeWeightPolicy::Clamp) {
+      // As the authors' code: a negative edge weight is replaced by a tiny positive one.
+      const double eps = 1e-8 * total / std::max(1, 3 * m.num_faces());
+      for (int f = 0; f < m.num_faces(); ++f)
+        for (int k = 0; k < 3; ++k) {
+          const int e = topo.face_edge[3 * f + k];
+          if (sum[e] < 0) {
+            const double share = topo.is_boundary(e) ? eps : 0.5 * eps;
+            W(f, 2 * k) = share;
+            W(f, 2 * k + 1) = share;
+          }
+        }
+      st.clamped_edges = st.negative_edges;
+    } else if (st.negative_edges > 0 && policy == NegativeWeightPolicy::MeanValueFallback) {
+      fill(m, topo, WeightType::MeanValue, W);
+      st.fell_back_to_mvc = true;
+    }
+  }
+  if (stats) *stats = st;
+  return W;
+}
+
+}  // namespace orb

@@ -1,0 +1,94 @@
+#pragma once
+// The generic orbifold-Tutte solver (Aigerman & Lipman 2015, eqs. 7-9, generalized to all 17
+// wallpaper groups). It consumes a WallpaperGroup's data only: cones/corners are pinned to the
+// tile (eq. 8), twin seam copies are tied by the side isometry (9b), and the convex-combination
+// equation holds on the glued mesh at every non-pinned vertex (7, 9a); mirror vertices stay on
+// their line and are harmonic w.r.t. their reflected star. Twin and pinned variables are
+// eliminated, so for symmetric weights the matrix is the SPD glued Laplacian.
+#include <memory>
+#include <string>
+#include <vector>
+#include "orbifold/core/sparse_solve.h"
+#include "orbifold/core/weights.h"
+#include "orbifold/embeddings/orbifold_cut.h"
+
+namespace orb {
+
+struct EmbedOptions {
+  WeightType weights = WeightType::Cotan;
+  NegativeWeightPolicy negative_weights = NegativeWeightPolicy::Clamp;
+  LinearSolver solver = LinearSolver::Auto;
+  bool shape_fix = true;        ///< affine (o, 2222) / diagonal (1-modulus groups) LSCM fix
+  double max_residual = 1e-8;   ///< relative harmonic residual above which the result is not usable
+  double cg_tolerance = 1e-12;  ///< relative residual target of the iterative path
+  bool valid(std::string* why) const;
+};
+
+enum class EmbedStatus { Ok, InaccurateSolve, FlippedFaces };
+const char* to_string(EmbedStatus s);  ///< "ok", "inaccurate-solve", "flipped-faces"
+const std::vector<EmbedStatus>& all_embed_statuses();
+
+/// Max-norm residuals of every equation family, measured on the returned UVs.
+struct Residuals {
+  double twin = 0;       ///< max |u(b) - g(u(a))| over seam pairs (9b)
+  double fixed = 0;      ///< max distance of cone/corner copies from their tile point (8)
+  double mirror = 0;     ///< max distance of mirror-side copies from their line
+  double harmonic = 0;   ///< max |glued convex-combination residual| / (sum of weights * tile diameter) (7, 9a)
+  double area = 0;       ///< |sum of signed face areas - tile area| / tile area
+};
+
+struct StageTimes {
+  double validate = 0, cut = 0, weights = 0, assemble = 0, analyze = 0, factorize = 0, solve = 0,
+         shape_fix = 0, measure = 0, total = 0;  ///< seconds
+};
+
+struct EmbedResult {
+  EmbedStatus status = EmbedStatus::Ok;
+  std::string message;            ///< why the status is not ok
+  OrbifoldCut cut;                ///< cut mesh, seams, mirrors, tile used
+  RowMat2d uv;                    ///< #Vc by 2, one UV per cut vertex; corner (f,k) has uv(cut.cut.F(f,k))
+  Eigen::Matrix2d shape_map = Eigen::Matrix2d::Identity();  ///< linear map applied by the shape fix
+  Tile tile;                      ///< tile of the result (the matched tile mapped by shape_map)
+  Residuals residuals;
+  int flipped_faces = 0, degenerate_faces = 0;
+  Eigen::VectorXd distortion;     ///< #F conformal distortion sigma_max / sigma_min (inf if degenerate)
+  double distortion_mean = 0;     ///< area-weighted mean (3D areas)
+  double distortion_max = 0;
+  double lscm_before = 0, lscm_after = 0;  ///< normalized LSCM energy before / after the shape fix
+  WeightStats weight_stats;
+  int unknowns = 0;
+  std::string solver;             ///< which linear-solver path ran
+  StageTimes times;
+  bool usable() const { return status == EmbedStatus::Ok; }
+};
+
+/// One-off embedding. mesh: as read (its topology must be the group's); marks: vertex ids in the
+/// group's mark order (e.g. 442: order-4, order-4, order-2 cone). Throws MeshError / InputError /
+/// SolverError; a solved-but-suspicious result comes back with status != Ok and a message.
+EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
+                  const EmbedOptions& options = {});
+
+/// Factors once, re-solves: new tiles of the same group shape (e.g. other moduli) reuse the
+/// factorization, since only right-hand sides change.
+class OrbifoldSolver {
+public:
+  OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
+                 const EmbedOptions& options = {});
+  ~OrbifoldSolver();
+  OrbifoldSolver(OrbifoldSolver&&) noexcept;
+  /// Solves with the matched tile.
+  EmbedResult solve();
+  /// Solves with the matched tile mapped by the linear map D (must commute with the point group,
+  /// e.g. diag(s1,s2) for rectangular groups); reuses the factorization.
+  EmbedResult solve_with_shape(const Eigen::Matrix2d& D);
+  const OrbifoldCut& cut() const;
+  const StageTimes& setup_times() const;
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Checks the mesh (report) against the group's topology; throws MeshError naming both.
+void check_topology(const TriMesh& mesh, const WallpaperGroup& group);
+
+}  // namespace orb

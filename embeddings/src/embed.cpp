@@ -1,0 +1,430 @@
+#include "orbifold/embeddings/embed.h"
+#include <Eigen/Dense>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include "orbifold/core/distortion.h"
+#include "orbifold/core/errors.h"
+#include "orbifold/core/report.h"
+
+namespace orb {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+struct StatusName { EmbedStatus s; const char* name; };
+const StatusName kStatusNames[] = {{EmbedStatus::Ok, "ok"},
+                                   {EmbedStatus::InaccurateSolve, "inaccurate-solve"},
+                                   {EmbedStatus::FlippedFaces, "flipped-faces"}};
+}  // namespace
+
+const char* to_string(EmbedStatus s) {
+  for (const auto& e : kStatusNames) if (e.s == s) return e.name;
+  ORB_ASSERT(false, "status missing from table");
+}
+const std::vector<EmbedStatus>& all_embed_statuses() {
+  static const std::vector<EmbedStatus> v = {EmbedStatus::Ok, EmbedStatus::InaccurateSolve, EmbedStatus::FlippedFaces};
+  return v;
+}
+
+bool EmbedOptions::valid(std::string* why) const {
+  auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
+  if (!(max_residual > 0) || !std::isfinite(max_residual)) return fail("max_residual must be a positive number");
+  if (!(cg_tolerance > 0) || cg_tolerance >= 1) return fail("cg_tolerance must be in (0, 1)");
+  if (weights == WeightType::MeanValue &&
+      (solver == LinearSolver::Cholmod || solver == LinearSolver::EigenLDLT || solver == LinearSolver::ConjugateGradient))
+    return fail(std::string("mean-value weights give a non-symmetric system; solver '") + to_string(solver) +
+                "' needs a symmetric one (use umfpack, eigen-lu or auto)");
+  return true;
+}
+
+void check_topology(const TriMesh& mesh, const WallpaperGroup& group) {
+  const MeshReport r = make_report(mesh);
+  require_clean(r, "mesh");
+  if (r.surface != group.topology) {
+    std::ostringstream s;
+    s << "group " << group.conway << " (" << group.iuc << ") needs a " << to_string(group.topology)
+      << " mesh, but this mesh is a " << to_string(r.surface) << " (" << r.topology_string() << ")";
+    throw MeshError(s.str());
+  }
+}
+
+struct OrbifoldSolver::Impl {
+  TriMesh mesh;
+  WallpaperGroup group;
+  EmbedOptions opt;
+  std::unique_ptr<EdgeTopology> topo;
+  OrbifoldCut oc;
+  FaceWeights W;
+  WeightStats wstats;
+  bool symmetric = true;
+  StageTimes setup;
+  // Frames: per mesh vertex, u_ref = P z + q with z of size k.
+  std::vector<int> k, offset;
+  std::vector<Eigen::Matrix2d> P;
+  std::vector<Eigen::Vector2d> q;
+  int n = 0;
+  SpMat K;
+  std::unique_ptr<SparseSolve> solver;
+  std::vector<int> corner_cut;  // 3*#F: cut vertex of original corner (f,k)
+
+  Impl(const TriMesh& m, const WallpaperGroup& g, const std::vector<int>& marks, const EmbedOptions& o)
+      : mesh(m), group(g), opt(o) {
+    std::string why;
+    if (!opt.valid(&why)) throw InputError("invalid embed options: " + why);
+    auto t0 = Clock::now();
+    check_topology(mesh, group);
+    topo = std::make_unique<EdgeTopology>(mesh);
+    setup.validate = seconds_since(t0);
+    t0 = Clock::now();
+    oc = make_orbifold_cut(mesh, *topo, group, marks);
+    setup.cut = seconds_since(t0);
+    t0 = Clock::now();
+    W = compute_face_weights(mesh, *topo, opt.weights, opt.negative_weights, &wstats);
+    symmetric = is_symmetric(opt.weights) && !wstats.fell_back_to_mvc;
+    setup.weights = seconds_since(t0);
+    const int nf = mesh.num_faces();
+    corner_cut.resize(3 * nf);
+    for (int f = 0; f < nf; ++f)
+      for (int c = 0; c < 3; ++c) {
+        const int cc = oc.cut.flipped[f] ? (c == 0 ? 0 : 3 - c) : c;
+        corner_cut[3 * f + c] = oc.cut.F(f, cc);
+        ORB_ASSERT(oc.cut.orig[corner_cut[3 * f + c]] == mesh.F(f, c), "corner map");
+      }
+    t0 = Clock::now();
+    build_frames(Eigen::Matrix2d::Identity());
+    assemble_matrix();
+    setup.assemble = seconds_since(t0);
+    t0 = Clock::now();
+    solver = std::make_unique<SparseSolve>(opt.solver, symmetric, opt.cg_tolerance);
+    solver->analyze(K);
+    setup.analyze = seconds_since(t0);
+    t0 = Clock::now();
+    solver->factorize(K);
+    setup.factorize = seconds_since(t0);
+  }
+
+  /// The tile mapped by D, with conjugated isometries.
+  Tile mapped_tile(const Eigen::Matrix2d& D) const {
+    Tile t = oc.tile;
+    const Eigen::Matrix2d Di = D.inverse();
+    for (auto& v : t.vertices) v.pos = D * v.pos;
+    for (auto& s : t.sides) s.g = Isometry{D * s.g.A * Di, D * s.g.t};
+    return t;
+  }
+  Isometry conj(const Isometry& g, const Eigen::Matrix2d& D) const {
+    return Isometry{D * g.A * D.inverse(), D * g.t};
+  }
+
+  void build_frames(const Eigen::Matrix2d& D) {
+    const int nv = mesh.num_vertices();
+    k.assign(nv, 0);
+    offset.assign(nv, -1);
+    P.assign(nv, Eigen::Matrix2d::Zero());
+    q.assign(nv, Eigen::Vector2d::Zero());
+    const Tile t = mapped_tile(D);
+    // Pins by mesh vertex.
+    std::vector<std::vector<Eigen::Vector2d>> pin_dirs(nv);
+    for (const Pin& p : t.pins) {
+      auto it = oc.role_vertex.find(p.role);
+      ORB_ASSERT(it != oc.role_vertex.end(), "pin role has no vertex");
+      for (const auto& d : p.directions) pin_dirs[it->second].push_back(d);
+    }
+    n = 0;
+    for (int v = 0; v < nv; ++v) {
+      const int r = oc.reference_copy[v];
+      if (r < 0 || oc.kind[v] == VertexKind::Fixed) continue;
+      std::vector<Eigen::Vector2d> rows;
+      std::vector<double> vals;
+      if (oc.kind[v] == VertexKind::Sliding) {
+        const MirrorSide& ms = oc.mirrors[oc.mirror_side_of[r]];
+        const Eigen::Vector2d p = D * ms.point, d = (D * ms.dir).normalized();
+        const Eigen::Vector2d nrm(-d.y(), d.x());
+        rows.push_back(nrm);
+        vals.push_back(nrm.dot(p));
+      }
+      if (!pin_dirs[v].empty()) {
+        ORB_ASSERT(oc.tile_vertex[r] >= 0, "pinned reference copy is not at a tile vertex");
+        const Eigen::Vector2d pos = t.vertices[oc.tile_vertex[r]].pos;
+        for (const auto& e : pin_dirs[v]) { rows.push_back(e); vals.push_back(e.dot(pos)); }
+      }
+      if (rows.empty()) {
+        k[v] = 2;
+        P[v] = Eigen::Matrix2d::Identity();
+      } else if (rows.size() == 1) {
+        const Eigen::Vector2d nr = rows[0].normalized();
+        k[v] = 1;
+        P[v].col(0) = Eigen::Vector2d(-nr.y(), nr.x());
+        q[v] = nr * (vals[0] / rows[0].norm());
+      } else {
+        ORB_ASSERT(rows.size() == 2, "more than two constraints on one vertex");
+        Eigen::Matrix2d C;
+        C.row(0) = rows[0].transpose();
+        C.row(1) = rows[1].transpose();
+        ORB_ASSERT(std::abs(C.determinant()) > 1e-12, "parallel constraints on one vertex");
+        k[v] = 0;
+        q[v] = C.inverse() * Eigen::Vector2d(vals[0], vals[1]);
+      }
+      if (k[v] > 0) { offset[v] = n; n += k[v]; }
+    }
+  }
+
+  /// u_c = B_c z + b_c for cut vertex c (B_c is 2 x k).
+  void copy_affine(int c, const Eigen::Matrix2d& D, const Tile& t, Eigen::Matrix2d& B, Eigen::Vector2d& b) const {
+    const int v = oc.cut.orig[c];
+    if (oc.kind[v] == VertexKind::Fixed || k[v] == 0) {
+      if (oc.kind[v] == VertexKind::Fixed) {
+        ORB_ASSERT(oc.tile_vertex[c] >= 0, "fixed copy not at a tile vertex");
+        b = t.vertices[oc.tile_vertex[c]].pos;
+      } else {
+        const Isometry g = conj(oc.copy_map[c], D);
+        b = g(q[v]);
+      }
+      B.setZero();
+      return;
+    }
+    const Isometry g = conj(oc.copy_map[c], D);
+    B = g.A * P[v];
+    b = g.A * q[v] + g.t;
+  }
+
+  template <class F>
+  void for_each_contribution(F&& fn) const {
+    for (int f = 0; f < mesh.num_faces(); ++f)
+      for (int s = 0; s < 3; ++s) {
+        const int a = corner_cut[3 * f + s], b = corner_cut[3 * f + (s + 1) % 3];
+        fn(a, b, W(f, 2 * s));
+        fn(b, a, W(f, 2 * s + 1));
+      }
+  }
+
+  void assemble_matrix() {
+    const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+    const Tile t = mapped_tile(I);
+    const int nvc = oc.cut.num_vertices();
+    std::vector<Eigen::Matrix2d> B(nvc);
+    std::vector<Eigen::Vector2d> bb(nvc);
+    for (int c = 0; c < nvc; ++c) copy_affine(c, I, t, B[c], bb[c]);
+    std::vector<Eigen::Triplet<double>> trip;
+    trip.reserve(static_cast<size_t>(mesh.num_faces()) * 6 * 6);
+    for_each_contribution([&](int a, int b, double w) {
+      const int va = oc.cut.orig[a], vb = oc.cut.orig[b];
+      if (k[va] == 0) return;
+      const Eigen::Matrix2d BaBa = B[a].transpose() * B[a];
+      const Eigen::Matrix2d BaBb = B[a].transpose() * B[b];
+      for (int i = 0; i < k[va]; ++i) {
+        for (int j = 0; j < k[va]; ++j) trip.emplace_back(offset[va] + i, offset[va] + j, w * BaBa(i, j));
+        for (int j = 0; j < k[vb]; ++j) trip.emplace_back(offset[va] + i, offset[vb] + j, -w * BaBb(i, j));
+      }
+    });
+    K.resize(n, n);
+    K.setFromTriplets(trip.begin(), trip.end());
+    K.makeCompressed();
+  }
+
+  Eigen::VectorXd assemble_rhs(const Eigen::Matrix2d& D) const {
+    const Tile t = mapped_tile(D);
+    const int nvc = oc.cut.num_vertices();
+    std::vector<Eigen::Matrix2d> B(nvc);
+    std::vector<Eigen::Vector2d> bb(nvc);
+    for (int c = 0; c < nvc; ++c) copy_affine(c, D, t, B[c], bb[c]);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    for_each_contribution([&](int a, int b, double w) {
+      const int va = oc.cut.orig[a];
+      if (k[va] == 0) return;
+      const Eigen::Vector2d r = w * (B[a].transpose() * (bb[b] - bb[a]));
+      for (int i = 0; i < k[va]; ++i) rhs[offset[va] + i] += r[i];
+    });
+    return rhs;
+  }
+
+  RowMat2d reconstruct(const Eigen::VectorXd& z, const Eigen::Matrix2d& D) const {
+    const Tile t = mapped_tile(D);
+    const int nvc = oc.cut.num_vertices();
+    RowMat2d uv(nvc, 2);
+    Eigen::Matrix2d B;
+    Eigen::Vector2d b;
+    for (int c = 0; c < nvc; ++c) {
+      copy_affine(c, D, t, B, b);
+      const int v = oc.cut.orig[c];
+      Eigen::Vector2d u = b;
+      for (int i = 0; i < k[v]; ++i) u += B.col(i) * z[offset[v] + i];
+      uv.row(c) = u.transpose();
+    }
+    return uv;
+  }
+
+  /// Residuals of every equation family, flips, area, distortion.
+  void measure(EmbedResult& r, const Eigen::Matrix2d& D) const {
+    const Tile& t = r.tile;
+    const RowMat2d& uv = r.uv;
+    double diam = 0;
+    for (const auto& a : t.vertices)
+      for (const auto& b : t.vertices) diam = std::max(diam, (a.pos - b.pos).norm());
+    Residuals& res = r.residuals;
+    for (const SeamPair& sp : oc.seams) {
+      const Isometry g = conj(sp.g, D);
+      for (size_t i = 0; i < sp.a.size(); ++i) {
+        const Eigen::Vector2d ua = uv.row(sp.a[i]), ub = uv.row(sp.b[i]);
+        res.twin = std::max(res.twin, (ub - g(ua)).norm());
+      }
+    }
+    for (int c = 0; c < oc.cut.num_vertices(); ++c)
+      if (oc.kind[oc.cut.orig[c]] == VertexKind::Fixed)
+        res.fixed = std::max(res.fixed, (Eigen::Vector2d(uv.row(c)) - t.vertices[oc.tile_vertex[c]].pos).norm());
+    for (const MirrorSide& ms : oc.mirrors) {
+      const Eigen::Vector2d p = D * ms.point, d = (D * ms.dir).normalized();
+      const Eigen::Vector2d nrm(-d.y(), d.x());
+      for (int c : ms.vertices) res.mirror = std::max(res.mirror, std::abs(nrm.dot(Eigen::Vector2d(uv.row(c)) - p)));
+    }
+    // Glued harmonic residual: sum over copies of P^T A_c^T (L u)_c, per non-fixed vertex.
+    const int nv = mesh.num_vertices();
+    std::vector<Eigen::Vector2d> acc(nv, Eigen::Vector2d::Zero());
+    std::vector<double> wsum(nv, 0.0);
+    std::vector<Eigen::Matrix2d> At(oc.cut.num_vertices());
+    for (int c = 0; c < oc.cut.num_vertices(); ++c) At[c] = conj(oc.copy_map[c], D).A.transpose();
+    for_each_contribution([&](int a, int b, double w) {
+      const int va = oc.cut.orig[a];
+      if (k[va] == 0) return;
+      acc[va] += w * (At[a] * (Eigen::Vector2d(uv.row(b)) - Eigen::Vector2d(uv.row(a))));
+      wsum[va] += std::abs(w);
+    });
+    for (int v = 0; v < nv; ++v) {
+      if (k[v] == 0) continue;
+      const Eigen::VectorXd rv = P[v].leftCols(k[v]).transpose() * acc[v];
+      res.harmonic = std::max(res.harmonic, rv.norm() / (wsum[v] * diam));
+    }
+    // Areas and flips.
+    const double tile_area = t.area();
+    double total = 0;
+    const RowMat3i& F = oc.cut.F;
+    for (int f = 0; f < F.rows(); ++f) {
+      const Eigen::Vector2d a = uv.row(F(f, 0)), b = uv.row(F(f, 1)), c = uv.row(F(f, 2));
+      const double ar = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+      total += ar;
+      if (std::abs(ar) <= 1e-15 * tile_area) ++r.degenerate_faces;
+      else if (ar < 0) ++r.flipped_faces;
+    }
+    res.area = std::abs(total - tile_area) / tile_area;
+    // Distortion.
+    RowMat3i F3(F.rows(), 3);
+    for (int f = 0; f < F.rows(); ++f)
+      for (int j = 0; j < 3; ++j) F3(f, j) = oc.cut.orig[F(f, j)];
+    const Eigen::VectorXd area3 = face_areas(mesh.V, F3);
+    r.distortion.resize(F.rows());
+    double wsum_a = 0, mean = 0, mx = 0;
+    for (int f = 0; f < F.rows(); ++f) {
+      const double d = conformal_distortion(face_jacobian(mesh.V, F3, uv, F, f));
+      r.distortion[f] = d;
+      mx = std::max(mx, d);
+      if (std::isfinite(d)) { mean += area3[f] * d; wsum_a += area3[f]; }
+    }
+    r.distortion_mean = wsum_a > 0 ? mean / wsum_a : 0;
+    r.distortion_max = mx;
+  }
+
+  /// LSCM-minimizing linear map (affine: any 2x2; diagonal: diag(s1,s2)), normalized to det 1.
+  Eigen::Matrix2d shape_fix_map(const RowMat2d& uv, double* before, double* after) const {
+    const RowMat3i& F = oc.cut.F;
+    RowMat3i F3(F.rows(), 3);
+    for (int f = 0; f < F.rows(); ++f)
+      for (int j = 0; j < 3; ++j) F3(f, j) = oc.cut.orig[F(f, j)];
+    std::vector<Eigen::Matrix2d> J(F.rows());
+    for (int f = 0; f < F.rows(); ++f) J[f] = face_jacobian(mesh.V, F3, uv, F, f);
+    const Eigen::Matrix4d Q = lscm_quadratic_form(J, face_areas(mesh.V, F3));
+    Eigen::Vector4d l;
+    if (group.shape_fix == ShapeFix::Affine) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(Q);
+      l = es.eigenvectors().col(0);
+    } else {
+      Eigen::Matrix2d Q2;
+      Q2 << Q(0, 0), Q(0, 3), Q(3, 0), Q(3, 3);
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(Q2);
+      l = Eigen::Vector4d(es.eigenvectors()(0, 0), 0, 0, es.eigenvectors()(1, 0));
+    }
+    const Eigen::Vector4d id(1, 0, 0, 1);
+    const double ev = l.dot(Q * l) / l.squaredNorm();
+    const double e0 = id.dot(Q * id) / id.squaredNorm();
+    Eigen::Matrix2d L;
+    L << l[0], l[1], l[2], l[3];
+    if (L.determinant() < 0) {
+      // An orientation-reversing minimizer cannot be used; keep the identity.
+      if (before) *before = e0;
+      if (after) *after = e0;
+      return Eigen::Matrix2d::Identity();
+    }
+    L /= std::sqrt(L.determinant());
+    if (before) *before = e0;
+    if (after) *after = ev;
+    return L;
+  }
+
+  EmbedResult run(const Eigen::Matrix2d& D, bool allow_fix) {
+    EmbedResult r;
+    r.times = setup;
+    r.weight_stats = wstats;
+    r.unknowns = n;
+    r.solver = solver->description();
+    auto t0 = Clock::now();
+    const Eigen::VectorXd rhs = assemble_rhs(D);
+    const Eigen::VectorXd z = n > 0 ? Eigen::VectorXd(solver->solve(rhs)) : Eigen::VectorXd();
+    r.uv = reconstruct(z, D);
+    r.times.solve = seconds_since(t0);
+    r.shape_map = D;
+    if (allow_fix && opt.shape_fix && group.shape_fix != ShapeFix::None) {
+      t0 = Clock::now();
+      const Eigen::Matrix2d L = shape_fix_map(r.uv, &r.lscm_before, &r.lscm_after);
+      r.uv = (r.uv * L.transpose()).eval();
+      r.shape_map = L * D;
+      r.times.shape_fix = seconds_since(t0);
+    }
+    r.tile = mapped_tile(r.shape_map);
+    r.cut = oc;
+    t0 = Clock::now();
+    measure(r, r.shape_map);
+    r.times.measure = seconds_since(t0);
+    r.times.total = r.times.validate + r.times.cut + r.times.weights + r.times.assemble + r.times.analyze +
+                    r.times.factorize + r.times.solve + r.times.shape_fix + r.times.measure;
+    const double twin_tol = 1e-9 * std::sqrt(r.tile.area());
+    std::ostringstream msg;
+    if (r.residuals.harmonic > opt.max_residual || r.residuals.twin > twin_tol || !r.uv.allFinite()) {
+      r.status = EmbedStatus::InaccurateSolve;
+      msg << "residual too large (harmonic " << r.residuals.harmonic << ", twin " << r.residuals.twin
+          << "): the result is not usable";
+    } else if (r.flipped_faces + r.degenerate_faces > 0) {
+      r.status = EmbedStatus::FlippedFaces;
+      msg << r.flipped_faces << " flipped and " << r.degenerate_faces << " degenerate faces: not a bijective map"
+          << (r.weight_stats.negative_edges > 0 && opt.negative_weights == NegativeWeightPolicy::Keep
+                  ? " (negative cotan weights were kept)" : "");
+    }
+    r.message = msg.str();
+    return r;
+  }
+};
+
+OrbifoldSolver::OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
+                               const EmbedOptions& options)
+    : impl_(new Impl(mesh, group, marks, options)) {}
+OrbifoldSolver::~OrbifoldSolver() = default;
+OrbifoldSolver::OrbifoldSolver(OrbifoldSolver&&) noexcept = default;
+EmbedResult OrbifoldSolver::solve() { return impl_->run(Eigen::Matrix2d::Identity(), true); }
+EmbedResult OrbifoldSolver::solve_with_shape(const Eigen::Matrix2d& D) {
+  if (!(std::abs(D.determinant()) > 1e-12)) throw InputError("shape map must be invertible");
+  for (const auto& s : impl_->oc.tile.sides) {
+    if ((D * s.g.A - s.g.A * D).norm() > 1e-9 * D.norm())
+      throw InputError("shape map does not commute with the group's point group (tile side maps)");
+  }
+  return impl_->run(D, false);
+}
+const OrbifoldCut& OrbifoldSolver::cut() const { return impl_->oc; }
+const StageTimes& OrbifoldSolver::setup_times() const { return impl_->setup; }
+
+EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
+                  const EmbedOptions& options) {
+  OrbifoldSolver s(mesh, group, marks, options);
+  return s.solve();
+}
+
+}  // namespace orb

@@ -1,0 +1,422 @@
+#include "orbifold/embeddings/orbifold_cut.h"
+#include <algorithm>
+#include <deque>
+#include <set>
+#include <sstream>
+#include "orbifold/core/errors.h"
+
+namespace orb {
+
+namespace {
+struct KindName { VertexKind k; const char* name; };
+const KindName kKindNames[] = {{VertexKind::Free, "free"}, {VertexKind::Sliding, "sliding"}, {VertexKind::Fixed, "fixed"}};
+
+std::vector<char> boundary_vertices(const TriMesh& m, const EdgeTopology& topo) {
+  std::vector<char> b(m.num_vertices(), 0);
+  for (int e = 0; e < topo.num_edges(); ++e)
+    if (topo.is_boundary(e)) b[topo.edge_v[e][0]] = b[topo.edge_v[e][1]] = 1;
+  return b;
+}
+
+/// Vertex sets of the boundary loops (components of the boundary-edge graph), largest first.
+std::vector<std::vector<int>> boundary_loop_sets(const TriMesh& m, const EdgeTopology& topo) {
+  const int n = m.num_vertices();
+  std::vector<int> comp(n, -1);
+  std::vector<std::vector<int>> adj(n);
+  for (int e = 0; e < topo.num_edges(); ++e)
+    if (topo.is_boundary(e)) {
+      adj[topo.edge_v[e][0]].push_back(topo.edge_v[e][1]);
+      adj[topo.edge_v[e][1]].push_back(topo.edge_v[e][0]);
+    }
+  std::vector<std::vector<int>> loops;
+  for (int v = 0; v < n; ++v) {
+    if (adj[v].empty() || comp[v] >= 0) continue;
+    std::vector<int> loop;
+    std::vector<int> st = {v};
+    comp[v] = static_cast<int>(loops.size());
+    while (!st.empty()) {
+      int x = st.back();
+      st.pop_back();
+      loop.push_back(x);
+      for (int y : adj[x])
+        if (comp[y] < 0) { comp[y] = comp[v]; st.push_back(y); }
+    }
+    std::sort(loop.begin(), loop.end());
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+bool is_mark(RoleKind k) { return k == RoleKind::Cone || k == RoleKind::Corner; }
+
+}  // namespace
+
+const char* to_string(VertexKind k) {
+  for (const auto& e : kKindNames) if (e.k == k) return e.name;
+  ORB_ASSERT(false, "vertex kind missing from table");
+}
+const std::vector<VertexKind>& all_vertex_kinds() {
+  static const std::vector<VertexKind> v = {VertexKind::Free, VertexKind::Sliding, VertexKind::Fixed};
+  return v;
+}
+
+void validate_marks(const TriMesh& m, const EdgeTopology& topo, const WallpaperGroup& group,
+                    const std::vector<int>& marks) {
+  const auto want = group.marks();
+  std::ostringstream s;
+  if (marks.size() != want.size()) {
+    s << "group " << group.conway << " (" << group.iuc << ") needs " << want.size() << " marked vertices ("
+      << group.marks_string() << "), got " << marks.size();
+    throw InputError(s.str());
+  }
+  const auto onb = boundary_vertices(m, topo);
+  std::set<int> seen;
+  for (size_t i = 0; i < marks.size(); ++i) {
+    const int v = marks[i];
+    if (v < 0 || v >= m.num_vertices()) {
+      s << "marked vertex " << v << " (position " << i + 1 << ") is out of range: the mesh has "
+        << m.num_vertices() << " vertices (ids are 0-based)";
+      throw InputError(s.str());
+    }
+    if (!seen.insert(v).second) {
+      s << "vertex " << v << " is marked twice";
+      throw InputError(s.str());
+    }
+    if (want[i].kind == RoleKind::Cone && onb[v]) {
+      s << "cone " << want[i].name << " (vertex " << v << ") lies on the mesh boundary; cones must be interior vertices";
+      throw InputError(s.str());
+    }
+    if (want[i].kind == RoleKind::Corner && !onb[v]) {
+      s << "corner " << want[i].name << " (vertex " << v << ") is an interior vertex; corners must lie on the mesh boundary";
+      throw InputError(s.str());
+    }
+  }
+}
+
+namespace {
+
+struct Cutter {
+  const TriMesh& m;
+  const EdgeTopology& topo;
+  const WallpaperGroup& group;
+  std::vector<char> on_boundary;
+  std::vector<std::vector<int>> loops;
+  std::vector<char> is_cut;
+  std::vector<char> on_cut;       // vertices on the cut graph
+  std::vector<char> role_vertex;  // vertices that are roles
+  std::map<std::string, int> roles;
+
+  Cutter(const TriMesh& mm, const EdgeTopology& t, const WallpaperGroup& g)
+      : m(mm), topo(t), group(g), on_boundary(boundary_vertices(mm, t)), loops(boundary_loop_sets(mm, t)),
+        is_cut(t.num_edges(), 0), on_cut(mm.num_vertices(), 0), role_vertex(mm.num_vertices(), 0) {}
+
+  void add_path(const std::vector<int>& path) {
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      const int e = topo.find_edge(path[i], path[i + 1]);
+      ORB_ASSERT(e >= 0, "path step is not an edge");
+      is_cut[e] = 1;
+    }
+    for (int v : path) on_cut[v] = 1;
+  }
+
+  std::vector<char> loop_mask(int loop) const {
+    std::vector<char> t(m.num_vertices(), 0);
+    if (loop < 0) {
+      for (int v = 0; v < m.num_vertices(); ++v) t[v] = on_boundary[v];
+    } else {
+      for (int v : loops.at(loop)) t[v] = 1;
+    }
+    return t;
+  }
+
+  /// Interior path between two vertices, avoiding the boundary, other roles and the cut so far.
+  std::vector<int> path_between(int a, int b, const std::string& what) {
+    std::vector<char> target(m.num_vertices(), 0), blocked(m.num_vertices(), 0);
+    target[b] = 1;
+    for (int v = 0; v < m.num_vertices(); ++v) blocked[v] = on_boundary[v] || on_cut[v] || role_vertex[v];
+    auto p = shortest_path(m, topo, {a}, target, blocked);
+    if (p.empty()) {
+      std::ostringstream s;
+      s << "cannot cut from " << what << ": no path from vertex " << a << " to vertex " << b
+        << " avoiding the boundary, the other marks and the cut so far (marks too close together?)";
+      throw InputError(s.str());
+    }
+    return p;
+  }
+
+  void run_path() {
+    const auto& path = group.cut.path;
+    // Resolve boundary points first.
+    std::vector<int> verts(path.size(), -1);
+    for (size_t i = 0; i < path.size(); ++i) {
+      auto it = roles.find(path[i]);
+      if (it != roles.end()) verts[i] = it->second;
+    }
+    for (size_t i = 0; i < path.size(); ++i) {
+      if (verts[i] >= 0) continue;
+      const Role& r = group.role(path[i]);
+      ORB_ASSERT(r.kind == RoleKind::BoundaryPoint, "unresolved non-boundary role in cut path");
+      // Nearest boundary vertex (of the requested loop) to the neighbouring resolved role, or,
+      // if both ends are boundary points, the closest pair between their loops.
+      const int nb = (i + 1 < path.size() && verts[i + 1] >= 0) ? verts[i + 1] : (i > 0 ? verts[i - 1] : -1);
+      std::vector<char> blocked(m.num_vertices(), 0);
+      for (int v = 0; v < m.num_vertices(); ++v) blocked[v] = role_vertex[v] || on_boundary[v];
+      std::vector<int> p;
+      if (nb >= 0) {
+        p = shortest_path(m, topo, {nb}, loop_mask(r.boundary_loop), blocked);
+        if (p.empty()) throw InputError("no interior path from vertex " + std::to_string(nb) + " to the boundary");
+        verts[i] = p.back();
+      } else {
+        ORB_ASSERT(i + 1 < path.size(), "boundary point without neighbour");
+        const Role& r2 = group.role(path[i + 1]);
+        ORB_ASSERT(r2.kind == RoleKind::BoundaryPoint, "expected two boundary points");
+        if (r.boundary_loop < 0 || r2.boundary_loop < 0 || r.boundary_loop == r2.boundary_loop)
+          throw InputError("group " + group.conway + ": this cut (an arc between points of one boundary loop) is not supported yet");
+        const auto src = loops.at(r.boundary_loop);
+        p = shortest_path(m, topo, src, loop_mask(r2.boundary_loop), blocked);
+        if (p.empty()) throw MeshError("no interior path between the two boundary loops");
+        verts[i] = p.front();
+        verts[i + 1] = p.back();
+        roles[path[i + 1]] = p.back();
+        role_vertex[p.back()] = 1;
+      }
+      roles[path[i]] = verts[i];
+      role_vertex[verts[i]] = 1;
+    }
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      // Let the path touch its own two ends.
+      role_vertex[verts[i]] = role_vertex[verts[i + 1]] = 0;
+      on_cut[verts[i]] = 0;
+      auto p = path_between(verts[i], verts[i + 1], path[i] + " to " + path[i + 1]);
+      role_vertex[verts[i]] = role_vertex[verts[i + 1]] = 1;
+      add_path(p);
+    }
+  }
+};
+
+/// Matches the disk boundary against a tile. Returns false (with a reason) if it does not fit.
+struct Matcher {
+  const TriMesh& m;
+  const EdgeTopology& topo;
+  const WallpaperGroup& group;
+  const OrbifoldCut& oc;
+  std::vector<std::string> vertex_role;  // per mesh vertex, "" if none
+
+  bool try_tile(const Tile& t, std::vector<int>& corner_pos, std::string& why) const {
+    const auto& L = oc.cut.boundary_loops[0];
+    const int nb = static_cast<int>(L.size());
+    std::vector<int> pos;
+    for (int i = 0; i < nb; ++i)
+      if (!vertex_role[oc.cut.orig[L[i]]].empty()) pos.push_back(i);
+    const int n = static_cast<int>(t.vertices.size());
+    if (static_cast<int>(pos.size()) != n) {
+      why = "tile '" + t.name + "' has " + std::to_string(n) + " corners, the cut boundary has " +
+            std::to_string(pos.size()) + " marked positions";
+      return false;
+    }
+    int best_score = -1;
+    for (int s = 0; s < n; ++s) {
+      std::map<std::string, int> assign;  // tile role -> mesh vertex
+      std::set<int> used;
+      bool ok = true;
+      int score = 0;
+      for (int j = 0; j < n && ok; ++j) {
+        const int v = oc.cut.orig[L[pos[(s + j) % n]]];
+        const Role& tr = group.role(t.vertices[j].role);
+        const Role& mr = group.role(vertex_role[v]);
+        if (tr.kind != mr.kind || tr.order != mr.order) { ok = false; break; }
+        auto it = assign.find(tr.name);
+        if (it == assign.end()) {
+          if (!used.insert(v).second) { ok = false; break; }
+          assign[tr.name] = v;
+          if (mr.name == tr.name) ++score;
+        } else if (it->second != v) {
+          ok = false;
+        }
+      }
+      if (!ok) continue;
+      // Sides: kinds and twin correspondence.
+      auto segment = [&](int j) {
+        std::vector<int> seg;
+        const int a = pos[(s + j) % n], b = pos[(s + j + 1) % n];
+        for (int i = a;; i = (i + 1) % nb) {
+          seg.push_back(L[i]);
+          if (i == b) break;
+        }
+        return seg;
+      };
+      for (int j = 0; j < n && ok; ++j) {
+        const auto seg = segment(j);
+        for (size_t i = 0; i + 1 < seg.size() && ok; ++i) {
+          const int e = topo.find_edge(oc.cut.orig[seg[i]], oc.cut.orig[seg[i + 1]]);
+          const bool orig_boundary = topo.is_boundary(e);
+          if ((t.sides[j].kind == SideKind::Mirror) != orig_boundary) ok = false;
+        }
+        if (ok && t.sides[j].kind == SideKind::Paired) {
+          const auto tw = segment(t.sides[j].twin);
+          if (tw.size() != seg.size()) { ok = false; break; }
+          const bool reversed = t.sides[j].g.det() > 0;
+          for (size_t i = 0; i < seg.size() && ok; ++i) {
+            const int o = reversed ? static_cast<int>(seg.size() - 1 - i) : static_cast<int>(i);
+            if (oc.cut.orig[seg[i]] != oc.cut.orig[tw[o]]) ok = false;
+          }
+        }
+      }
+      if (!ok) continue;
+      if (score > best_score) {
+        best_score = score;
+        corner_pos.assign(n, 0);
+        for (int j = 0; j < n; ++j) corner_pos[j] = pos[(s + j) % n];
+      }
+    }
+    if (best_score < 0) {
+      why = "the cut boundary does not follow tile '" + t.name + "'s side pattern";
+      return false;
+    }
+    return true;
+  }
+};
+
+Eigen::Vector2d line_dir(const Tile& t, int side) {
+  const int n = static_cast<int>(t.vertices.size());
+  return (t.vertices[(side + 1) % n].pos - t.vertices[side].pos).normalized();
+}
+
+}  // namespace
+
+OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const WallpaperGroup& group,
+                              const std::vector<int>& marks) {
+  validate_marks(m, topo, group, marks);
+  Cutter cutter(m, topo, group);
+  const auto want = group.marks();
+  for (size_t i = 0; i < marks.size(); ++i) {
+    cutter.roles[want[i].name] = marks[i];
+    cutter.role_vertex[marks[i]] = 1;
+  }
+  if (group.cut.loops > 0)
+    throw InputError("group " + group.conway + ": cutting along loops (torus, Klein bottle, projective plane) is not implemented yet");
+  cutter.run_path();
+
+  OrbifoldCut oc;
+  oc.is_cut_edge = cutter.is_cut;
+  oc.role_vertex = cutter.roles;
+  oc.cut = cut_along_edges(m, topo, cutter.is_cut, /*orient=*/true);
+  const int chi = oc.cut.euler_characteristic();
+  if (oc.cut.boundary_loops.size() != 1 || chi != 1) {
+    std::ostringstream s;
+    s << "cutting for group " << group.conway << " did not give a disk (chi=" << chi << ", "
+      << oc.cut.boundary_loops.size() << " boundary loops): the mesh topology does not fit the group";
+    throw MeshError(s.str());
+  }
+
+  // Match a tile.
+  Matcher mt{m, topo, group, oc, std::vector<std::string>(m.num_vertices())};
+  for (const auto& [name, v] : oc.role_vertex) mt.vertex_role[v] = name;
+  std::string why, all_why;
+  bool matched = false;
+  for (size_t ti = 0; ti < group.tiles.size() && !matched; ++ti) {
+    for (int mirror = 0; mirror < 2 && !matched; ++mirror) {
+      Tile t = mirror ? group.tiles[ti].mirrored() : group.tiles[ti];
+      std::vector<int> cp;
+      if (mt.try_tile(t, cp, why)) {
+        matched = true;
+        oc.tile_index = static_cast<int>(ti);
+        oc.mirrored = mirror != 0;
+        oc.tile = t;
+        oc.corner_position = cp;
+      } else if (all_why.find(why) == std::string::npos) {
+        all_why += (all_why.empty() ? "" : "; ") + why;
+      }
+    }
+  }
+  if (!matched) throw MeshError("group " + group.conway + ": the cut does not match the tile (" + all_why + ")");
+
+  // Seams, mirror sides, copy maps.
+  const Tile& t = oc.tile;
+  const auto& L = oc.cut.boundary_loops[0];
+  const int nb = static_cast<int>(L.size());
+  const int n = static_cast<int>(t.vertices.size());
+  const int nvc = oc.cut.num_vertices();
+  auto segment = [&](int j) {
+    std::vector<int> seg;
+    for (int i = oc.corner_position[j];; i = (i + 1) % nb) {
+      seg.push_back(L[i]);
+      if (i == oc.corner_position[(j + 1) % n]) break;
+    }
+    return seg;
+  };
+  oc.tile_vertex.assign(nvc, -1);
+  for (int j = 0; j < n; ++j) oc.tile_vertex[L[oc.corner_position[j]]] = j;
+  oc.mirror_side_of.assign(nvc, -1);
+  // Twin graph over cut vertices.
+  std::vector<std::vector<std::pair<int, Isometry>>> adj(nvc);
+  for (int j = 0; j < n; ++j) {
+    const TileSide& sd = t.sides[j];
+    const auto seg = segment(j);
+    if (sd.kind == SideKind::Mirror) {
+      MirrorSide ms;
+      ms.side = j;
+      ms.point = t.vertices[j].pos;
+      ms.dir = line_dir(t, j);
+      ms.vertices = seg;
+      for (int c : seg) if (oc.mirror_side_of[c] < 0) oc.mirror_side_of[c] = static_cast<int>(oc.mirrors.size());
+      oc.mirrors.push_back(std::move(ms));
+      continue;
+    }
+    if (sd.twin < j) continue;  // each pair once
+    SeamPair sp;
+    sp.side = j;
+    sp.twin = sd.twin;
+    sp.g = sd.g;
+    sp.a = seg;
+    auto tw = segment(sd.twin);
+    if (sd.g.det() > 0) std::reverse(tw.begin(), tw.end());
+    sp.b = tw;
+    for (size_t i = 0; i < sp.a.size(); ++i) {
+      adj[sp.a[i]].push_back({sp.b[i], sp.g});
+      adj[sp.b[i]].push_back({sp.a[i], sp.g.inverse()});
+    }
+    oc.seams.push_back(std::move(sp));
+  }
+  // Copies of each mesh vertex.
+  std::vector<std::vector<int>> copies(m.num_vertices());
+  for (int c = 0; c < nvc; ++c) copies[oc.cut.orig[c]].push_back(c);
+  oc.kind.assign(m.num_vertices(), VertexKind::Free);
+  oc.reference_copy.assign(m.num_vertices(), -1);
+  oc.copy_map.assign(nvc, Isometry::identity());
+  std::vector<char> done(nvc, 0);
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    const auto& cs = copies[v];
+    if (cs.empty()) continue;  // unreferenced
+    int ref = cs[0];
+    bool sliding = false;
+    for (int c : cs)
+      if (oc.mirror_side_of[c] >= 0) { ref = c; sliding = true; break; }
+    const std::string& role = mt.vertex_role[v];
+    const bool fixed = !role.empty() && is_mark(group.role(role).kind);
+    oc.kind[v] = fixed ? VertexKind::Fixed : sliding ? VertexKind::Sliding : VertexKind::Free;
+    oc.reference_copy[v] = ref;
+    std::deque<int> q = {ref};
+    done[ref] = 1;
+    while (!q.empty()) {
+      const int c = q.front();
+      q.pop_front();
+      for (const auto& [d, g] : adj[c]) {
+        const Isometry gd = g * oc.copy_map[c];
+        if (!done[d]) {
+          done[d] = 1;
+          oc.copy_map[d] = gd;
+          q.push_back(d);
+        } else if (!fixed && gd.distance(oc.copy_map[d]) > 1e-9) {
+          std::ostringstream s;
+          s << "inconsistent seam transforms around vertex " << v << " (tile '" << t.name << "')";
+          ORB_ASSERT(false, s.str());
+        }
+      }
+    }
+    for (int c : cs) ORB_ASSERT(done[c] || fixed, "copy not reached by the twin relations");
+  }
+  return oc;
+}
+
+}  // namespace orb

@@ -1,0 +1,148 @@
+#include "orbifold/experiments/outputs.h"
+#include <filesystem>
+#include <system_error>
+#include <unistd.h>
+#include "orbifold/analysis/render.h"
+#include "orbifold/core/errors.h"
+#include "orbifold/core/io.h"
+#include "orbifold/groups/verify.h"
+#include "orbifold/experiments/version.h"
+
+namespace fs = std::filesystem;
+
+namespace orb {
+
+bool OutputOptions::valid(std::string* why) const {
+  if (image_width < 16 || image_width > 20000) {
+    if (why) *why = "image_width must be in [16, 20000]";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+nlohmann::json mat2(const Eigen::Matrix2d& m) { return {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}}; }
+double finite_or(double x, double alt) { return std::isfinite(x) ? x : alt; }
+}  // namespace
+
+nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, const EmbedOptions& o) {
+  nlohmann::json j;
+  j["status"] = to_string(r.status);
+  j["usable"] = r.usable();
+  j["message"] = r.message;
+  j["group"] = {{"conway", g.conway}, {"iuc", g.iuc}, {"paper_type", g.paper_type}};
+  j["tile"] = {{"name", r.cut.tile.name}, {"mirrored", r.cut.mirrored}, {"area", r.tile.area()}};
+  nlohmann::json verts = nlohmann::json::array();
+  for (const auto& v : r.tile.vertices) verts.push_back({{"role", v.role}, {"pos", {v.pos.x(), v.pos.y()}}});
+  j["tile"]["vertices"] = verts;
+  nlohmann::json roles = nlohmann::json::object();
+  for (const auto& [name, v] : r.cut.role_vertex) roles[name] = v;
+  j["roles"] = roles;
+  j["weights"] = to_string(o.weights);
+  j["negative_weight_policy"] = to_string(o.negative_weights);
+  j["negative_cotan_edges"] = r.weight_stats.negative_edges;
+  j["clamped_edges"] = r.weight_stats.clamped_edges;
+  j["fell_back_to_mvc"] = r.weight_stats.fell_back_to_mvc;
+  j["solver"] = r.solver;
+  j["unknowns"] = r.unknowns;
+  j["cut_vertices"] = r.cut.cut.num_vertices();
+  j["faces"] = r.cut.cut.F.rows();
+  int seam_pairs = 0;
+  for (const auto& s : r.cut.seams) seam_pairs += static_cast<int>(s.a.size());
+  j["seam_vertex_pairs"] = seam_pairs;
+  j["residuals"] = {{"twin", r.residuals.twin},       {"fixed", r.residuals.fixed},
+                    {"mirror", r.residuals.mirror},   {"harmonic", r.residuals.harmonic},
+                    {"area", r.residuals.area}};
+  j["flipped_faces"] = r.flipped_faces;
+  j["degenerate_faces"] = r.degenerate_faces;
+  j["distortion"] = {{"area_weighted_mean", r.distortion_mean}, {"max", finite_or(r.distortion_max, -1)}};
+  j["shape_fix"] = {{"applied", o.shape_fix && g.shape_fix != ShapeFix::None},
+                    {"kind", to_string(g.shape_fix)},
+                    {"map", mat2(r.shape_map)},
+                    {"lscm_before", r.lscm_before},
+                    {"lscm_after", r.lscm_after}};
+  const auto& t = r.times;
+  j["timings_s"] = {{"validate", t.validate}, {"cut", t.cut},         {"weights", t.weights},
+                    {"assemble", t.assemble}, {"analyze", t.analyze}, {"factorize", t.factorize},
+                    {"solve", t.solve},       {"shape_fix", t.shape_fix}, {"measure", t.measure},
+                    {"total", t.total}};
+  return j;
+}
+
+void write_embedding_outputs(const std::string& dir, const TriMesh& mesh, const WallpaperGroup& g,
+                             const EmbedResult& r, const EmbedOptions& eo, const OutputOptions& oo,
+                             const nlohmann::json& extra) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IOError(dir + ": cannot create folder (" + ec.message() + ")");
+  // Cut mesh: vertices are the original 3D positions of the cut copies; vt per cut vertex.
+  TriMesh cut;
+  cut.V.resize(r.cut.cut.num_vertices(), 3);
+  for (int c = 0; c < r.cut.cut.num_vertices(); ++c) cut.V.row(c) = mesh.V.row(r.cut.cut.orig[c]);
+  cut.F = r.cut.cut.F;
+  if (oo.obj) write_obj(dir + "/embedding.obj", cut, &r.uv, &r.cut.cut.F);
+  Picture pic;
+  pic.uv = &r.uv;
+  pic.F = &r.cut.cut.F;
+  pic.face_value = r.distortion;
+  for (const auto& v : r.tile.vertices) pic.tile.push_back(v.pos);
+  for (const auto& [name, v] : r.cut.role_vertex) {
+    const Role& role = g.role(name);
+    if (role.kind != RoleKind::Cone && role.kind != RoleKind::Corner) continue;
+    for (int c = 0; c < r.cut.cut.num_vertices(); ++c)
+      if (r.cut.cut.orig[c] == v) pic.marks.push_back({Eigen::Vector2d(r.uv.row(c)), name});
+  }
+  PictureOptions po;
+  po.width = oo.image_width;
+  po.title = g.conway + " (" + g.iuc + "), " + to_string(eo.weights) + " weights, mean distortion " +
+             std::to_string(r.distortion_mean).substr(0, 6);
+  if (oo.png || oo.svg) write_picture(pic, po, oo.png ? dir + "/tile.png" : "", oo.svg ? dir + "/tile.svg" : "");
+  if (oo.tiling) {
+    double diam = 0;
+    for (const auto& a : r.tile.vertices)
+      for (const auto& b : r.tile.vertices) diam = std::max(diam, (a.pos - b.pos).norm());
+    pic.elements = group_elements_near(r.tile, 2.0 * diam);
+    pic.marks.clear();
+    po.title = g.conway + " tiling";
+    write_picture(pic, po, oo.png ? dir + "/tiling.png" : "", oo.svg ? dir + "/tiling.svg" : "");
+  }
+  if (oo.summary) {
+    nlohmann::json j = result_to_json(r, g, eo);
+    j["git_revision"] = git_revision();
+    for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
+    write_text_file_atomic(dir + "/summary.json", j.dump(2) + "\n");
+  }
+}
+
+StagedDir::StagedDir(const std::string& final_dir) : final_(final_dir) {
+  fs::path f(final_dir);
+  if (f.filename().empty()) f = f.parent_path();
+  final_ = f.string();
+  tmp_ = final_ + ".partial-" + std::to_string(::getpid());
+  std::error_code ec;
+  fs::remove_all(tmp_, ec);
+  fs::create_directories(tmp_, ec);
+  if (ec) throw IOError(final_ + ": cannot create output folder (" + ec.message() + ")");
+}
+
+StagedDir::~StagedDir() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(tmp_, ec);
+  }
+}
+
+void StagedDir::commit() {
+  std::error_code ec;
+  const std::string old = final_ + ".old-" + std::to_string(::getpid());
+  if (fs::exists(final_)) {
+    fs::rename(final_, old, ec);
+    if (ec) throw IOError(final_ + ": cannot replace existing folder (" + ec.message() + ")");
+  }
+  fs::rename(tmp_, final_, ec);
+  if (ec) throw IOError(final_ + ": cannot move results into place (" + ec.message() + ")");
+  fs::remove_all(old, ec);
+  committed_ = true;
+}
+
+}  // namespace orb

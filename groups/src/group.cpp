@@ -1,0 +1,181 @@
+#include "orbifold/groups/group.h"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+#include "orbifold/core/errors.h"
+
+namespace orb {
+
+namespace {
+
+template <class E>
+struct NameTable {
+  E value;
+  const char* name;
+};
+
+const NameTable<RoleKind> kRoleKinds[] = {{RoleKind::Cone, "cone"},
+                                          {RoleKind::Corner, "corner"},
+                                          {RoleKind::Base, "base"},
+                                          {RoleKind::BoundaryPoint, "boundary_point"}};
+const NameTable<SideKind> kSideKinds[] = {{SideKind::Paired, "paired"}, {SideKind::Mirror, "mirror"}};
+const NameTable<ShapeFix> kShapeFixes[] = {
+    {ShapeFix::None, "none"}, {ShapeFix::Affine, "affine"}, {ShapeFix::Diagonal, "diagonal"}};
+
+template <class E, size_t N>
+const char* lookup_name(const NameTable<E> (&table)[N], E v, const char* what) {
+  for (const auto& e : table)
+    if (e.value == v) return e.name;
+  ORB_ASSERT(false, std::string("to_string: ") + what + " value out of range");
+  return "";
+}
+
+template <class E, size_t N>
+E lookup_value(const NameTable<E> (&table)[N], const std::string& s, const char* what) {
+  for (const auto& e : table)
+    if (s == e.name) return e.value;
+  std::string valid;
+  for (const auto& e : table) valid += std::string(valid.empty() ? "" : ", ") + e.name;
+  throw InputError("unknown " + std::string(what) + " '" + s + "' (valid: " + valid + ")");
+}
+
+template <class E, size_t N>
+std::vector<E> all_values(const NameTable<E> (&table)[N]) {
+  std::vector<E> v;
+  for (const auto& e : table) v.push_back(e.value);
+  return v;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string join_ints(const std::vector<int>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v[i]);
+  return s;
+}
+
+}  // namespace
+
+const char* to_string(RoleKind k) { return lookup_name(kRoleKinds, k, "RoleKind"); }
+const std::vector<RoleKind>& all_role_kinds() {
+  static const std::vector<RoleKind> v = all_values(kRoleKinds);
+  return v;
+}
+RoleKind role_kind_from_string(const std::string& s) { return lookup_value(kRoleKinds, s, "role kind"); }
+
+const char* to_string(SideKind k) { return lookup_name(kSideKinds, k, "SideKind"); }
+const std::vector<SideKind>& all_side_kinds() {
+  static const std::vector<SideKind> v = all_values(kSideKinds);
+  return v;
+}
+SideKind side_kind_from_string(const std::string& s) { return lookup_value(kSideKinds, s, "side kind"); }
+
+const char* to_string(ShapeFix s) { return lookup_name(kShapeFixes, s, "ShapeFix"); }
+const std::vector<ShapeFix>& all_shape_fixes() {
+  static const std::vector<ShapeFix> v = all_values(kShapeFixes);
+  return v;
+}
+ShapeFix shape_fix_from_string(const std::string& s) { return lookup_value(kShapeFixes, s, "shape fix"); }
+
+double Tile::area() const {
+  double a = 0.0;
+  const size_t n = vertices.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = vertices[i].pos;
+    const Eigen::Vector2d& q = vertices[(i + 1) % n].pos;
+    a += p.x() * q.y() - p.y() * q.x();
+  }
+  return 0.5 * a;
+}
+
+Tile Tile::mirrored() const {
+  // M = diag(1,-1). New vertex k = M * old vertex (n-k) mod n, so new side k runs along old side
+  // n-1-k backwards; side maps are conjugated by M (M g M keeps det and the endpoint rule).
+  Eigen::Matrix2d M;
+  M << 1, 0, 0, -1;
+  const int n = static_cast<int>(vertices.size());
+  Tile m;
+  m.name = name + "-mirrored";
+  for (int k = 0; k < n; ++k) {
+    TileVertex v = vertices[(n - k) % n];
+    v.pos = M * v.pos;
+    m.vertices.push_back(v);
+  }
+  const int ns = static_cast<int>(sides.size());
+  for (int k = 0; k < ns; ++k) {
+    const TileSide& old = sides[ns - 1 - k];
+    TileSide s;
+    s.kind = old.kind;
+    s.twin = (old.kind == SideKind::Paired && old.twin >= 0 && old.twin < ns) ? ns - 1 - old.twin : old.twin;
+    s.g.A = M * old.g.A * M;
+    s.g.t = M * old.g.t;
+    m.sides.push_back(s);
+  }
+  for (const Pin& p : pins) {
+    Pin q{p.role, {}};
+    for (const auto& d : p.directions) q.directions.push_back(M * d);
+    m.pins.push_back(q);
+  }
+  for (const auto& b : lattice) m.lattice.push_back(M * b);
+  return m;
+}
+
+std::vector<Role> WallpaperGroup::marks() const {
+  std::vector<Role> m;
+  for (const Role& r : roles)
+    if (r.kind == RoleKind::Cone || r.kind == RoleKind::Corner) m.push_back(r);
+  std::stable_sort(m.begin(), m.end(), [](const Role& a, const Role& b) { return a.mark_index < b.mark_index; });
+  return m;
+}
+
+const Role& WallpaperGroup::role(const std::string& name) const {
+  for (const Role& r : roles)
+    if (r.name == name) return r;
+  std::string valid;
+  for (const Role& r : roles) valid += (valid.empty() ? "" : ", ") + r.name;
+  throw InputError("group " + conway + " (" + iuc + ") has no role '" + name + "' (roles: " +
+                   (valid.empty() ? "none" : valid) + ")");
+}
+
+const Tile& WallpaperGroup::tile(const std::string& name) const {
+  for (const Tile& t : tiles)
+    if (t.name == name) return t;
+  std::string valid;
+  for (const Tile& t : tiles) valid += (valid.empty() ? "" : ", ") + t.name;
+  throw InputError("group " + conway + " (" + iuc + ") has no tile '" + name + "' (tiles: " +
+                   (valid.empty() ? "none" : valid) + ")");
+}
+
+std::string WallpaperGroup::marks_string() const {
+  std::vector<int> cones, corners;
+  for (const Role& r : marks()) (r.kind == RoleKind::Cone ? cones : corners).push_back(r.order);
+  std::string s;
+  if (!cones.empty()) s += (cones.size() == 1 ? "cone " : "cones ") + join_ints(cones);
+  if (!corners.empty()) s += (s.empty() ? "" : ", ") + std::string(corners.size() == 1 ? "corner " : "corners ") + join_ints(corners);
+  return s.empty() ? "none" : s;
+}
+
+const WallpaperGroup& find_group(const std::string& name) {
+  static const char* const kRoman[] = {"i", "ii", "iii", "iv"};
+  const std::string key = lower(name);
+  int type = 0;
+  for (int k = 1; k <= 4; ++k)
+    if (key == "type" + std::to_string(k) || key == kRoman[k - 1]) type = k;
+  const auto& groups = builtin_groups();
+  for (const WallpaperGroup& g : groups) {
+    if (name == g.conway || key == lower(g.iuc) || key == lower(g.conway)) return g;
+    if (type != 0 && g.paper_type == type) return g;
+  }
+  std::ostringstream s;
+  s << "unknown wallpaper group '" << name << "'; valid names (Conway / IUC):";
+  for (size_t i = 0; i < groups.size(); ++i) s << (i ? ", " : " ") << groups[i].conway << " / " << groups[i].iuc;
+  s << "; paper types type1..type4 or i..iv";
+  throw InputError(s.str());
+}
+
+}  // namespace orb

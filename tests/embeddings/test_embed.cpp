@@ -1,0 +1,64 @@
+// Orbifold-Tutte embeddings: the mathematics of the result, per group and weight type.
+#include <gtest/gtest.h>
+#include "orbifold/core/errors.h"
+#include "orbifold/core/generators.h"
+#include "orbifold/core/io.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/embed.h"
+#include "test_support.h"
+
+using namespace orb;
+
+namespace {
+
+TriMesh mesh_for(const WallpaperGroup& g) {
+  switch (g.topology) {
+    case SurfaceType::Sphere: return make_icosphere(3, 0.15, 7);
+    case SurfaceType::Disk: return make_disk(10, 0.15, 0.3, 7);
+    case SurfaceType::Torus: return make_torus(24, 12, 1.0, 0.4, 0.1, 7);
+    case SurfaceType::Annulus: return make_annulus(32, 8, 0.5, 1.0, 0.1, 7);
+    case SurfaceType::MobiusBand: return make_moebius(40, 6, 0.05, 7);
+    case SurfaceType::KleinBottle: return make_klein_bottle(24, 16, 0.05, 7);
+    case SurfaceType::ProjectivePlane: return make_projective_plane(10, 0.05, 7);
+    default: return {};
+  }
+}
+
+struct Case {
+  std::string group;
+  WeightType w;
+};
+std::string case_name(const testing::TestParamInfo<Case>& i) {
+  std::string n = i.param.group + "_" + to_string(i.param.w);
+  for (auto& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = c == '*' ? 's' : 'x';
+  return n;
+}
+
+class EmbedInvariants : public testing::TestWithParam<Case> {};
+
+TEST_P(EmbedInvariants, GeneratedMeshSatisfiesEveryEquationFamily) {
+  const WallpaperGroup& g = find_group(GetParam().group);
+  const TriMesh m = mesh_for(g);
+  const auto marks = suggest_marks(m, g);
+  EmbedOptions opt;
+  opt.weights = GetParam().w;
+  const EmbedResult r = embed(m, g, marks, opt);
+  test::InvariantTolerances tol;
+  // Positive weights (uniform, mean-value) guarantee a bijection; cotan weights need not.
+  tol.expect_no_flips = GetParam().w != WeightType::Cotan;
+  test::expect_orbifold_invariants(m, g, r, GetParam().w, tol);
+  if (tol.expect_no_flips) EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
+  EXPECT_LT(r.residuals.harmonic, 1e-9);
+  EXPECT_LT(r.residuals.twin, 1e-9);
+}
+
+std::vector<Case> paper_cases() {
+  std::vector<Case> v;
+  for (const char* g : {"442", "333", "632", "2222", "*2222", "*442"})
+    for (WeightType w : all_weight_types()) v.push_back({g, w});
+  return v;
+}
+INSTANTIATE_TEST_SUITE_P(PaperGroups, EmbedInvariants, testing::ValuesIn(paper_cases()), case_name);
+
+}  // namespace
