@@ -155,6 +155,9 @@ inline void expect_orbifold_invariants(const TriMesh& mesh, const WallpaperGroup
   FaceWeights W;
   if (weights == WeightType::MeanValue) {
     W = compute_face_weights(mesh, topo, weights, NegativeWeightPolicy::Clamp);
+    if (r.weights_symmetrized)
+      for (int f = 0; f < mesh.num_faces(); ++f)
+        for (int k = 0; k < 3; ++k) W(f, 2 * k) = W(f, 2 * k + 1) = 0.5 * (W(f, 2 * k) + W(f, 2 * k + 1));
   } else {
     W.resize(mesh.num_faces(), 6);
     for (int f = 0; f < mesh.num_faces(); ++f)

@@ -2,8 +2,9 @@
 //
 // Conventions shared by the grid-like generators: parameter-space noise is a displacement drawn
 // uniformly from a disk whose radius is `noise` times the local grid spacing (measured per axis),
-// so with noise <= 0.25 no parameter-space triangle can flip (the smallest altitude of the grid
-// triangles is 1/sqrt(2) of the spacing, two vertices move at most 0.5 of it towards each other).
+// so with noise <= 0.25 no parameter-space triangle can flip: a vertex and the line through the
+// opposite edge move at most 0.5 spacing towards each other, and the smallest altitude is
+// 1/sqrt(2) spacing for the grids and about 0.72 ring spacing for the disk triangulation.
 // Vertices on a boundary only move along the boundary. Randomness comes from splitmix64, so a
 // seed gives the same mesh on every platform and standard library.
 #include "orbifold/core/generators.h"
@@ -297,8 +298,9 @@ DiskDomain disk_domain(int rings, double noise, std::uint64_t seed) {
     const int na = 6 * (i - 1), nb = 6 * i, sa = DiskDomain::ring_start(i - 1), sb = DiskDomain::ring_start(i);
     int ia = 0, ib = 0;
     while (ia < na || ib < nb) {
-      // Advance on the inner ring when its next vertex comes strictly first in angle.
-      const bool inner = ib == nb || (ia < na && static_cast<long long>(ia + 1) * nb <
+      // Advance on the inner ring when its next vertex comes first in angle, or ties with the
+      // outer one (at the sector corners; this picks the shorter diagonal there).
+      const bool inner = ib == nb || (ia < na && static_cast<long long>(ia + 1) * nb <=
                                                      static_cast<long long>(ib + 1) * na);
       d.faces.push_back(sa + ia % na);
       d.faces.push_back(sb + ib % nb);

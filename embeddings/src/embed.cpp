@@ -60,6 +60,7 @@ struct OrbifoldSolver::Impl {
   FaceWeights W;
   WeightStats wstats;
   bool symmetric = true;
+  bool symmetrized = false;
   StageTimes setup;
   // Frames: per mesh vertex, u_ref = P z + q with z of size k.
   std::vector<int> k, offset;
@@ -84,6 +85,19 @@ struct OrbifoldSolver::Impl {
     t0 = Clock::now();
     W = compute_face_weights(mesh, *topo, opt.weights, opt.negative_weights, &wstats);
     symmetric = is_symmetric(opt.weights) && !wstats.fell_back_to_mvc;
+    if (!symmetric && !oc.tile.pins.empty()) {
+      // Groups whose translations are not all pinned by cones (o, **, xx, *x) have a null space
+      // that pins remove. With non-symmetric weights the pinned vertex's equation is not implied
+      // by the others, and a harmonic map with a non-degenerate lattice does not exist in general
+      // (the left null vector of the Laplacian constrains the periods). Use (w_ij + w_ji) / 2.
+      for (int f = 0; f < m.num_faces(); ++f)
+        for (int s = 0; s < 3; ++s) {
+          const double avg = 0.5 * (W(f, 2 * s) + W(f, 2 * s + 1));
+          W(f, 2 * s) = W(f, 2 * s + 1) = avg;
+        }
+      symmetric = true;
+      symmetrized = true;
+    }
     setup.weights = seconds_since(t0);
     const int nf = mesh.num_faces();
     corner_cut.resize(3 * nf);
@@ -365,6 +379,7 @@ struct OrbifoldSolver::Impl {
     EmbedResult r;
     r.times = setup;
     r.weight_stats = wstats;
+    r.weights_symmetrized = symmetrized;
     r.unknowns = n;
     r.solver = solver->description();
     auto t0 = Clock::now();

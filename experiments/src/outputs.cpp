@@ -43,6 +43,7 @@ nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, con
   j["negative_cotan_edges"] = r.weight_stats.negative_edges;
   j["clamped_edges"] = r.weight_stats.clamped_edges;
   j["fell_back_to_mvc"] = r.weight_stats.fell_back_to_mvc;
+  j["weights_symmetrized"] = r.weights_symmetrized;
   j["solver"] = r.solver;
   j["unknowns"] = r.unknowns;
   j["cut_vertices"] = r.cut.cut.num_vertices();

@@ -26,6 +26,26 @@ Role bpoint(const char* name, int loop) { return {name, RoleKind::BoundaryPoint,
 
 TileVertex V(const char* role, double x, double y) { return {role, Eigen::Vector2d(x, y)}; }
 
+// g^-1 = (A^T, -A^T t) computed in floating point can be one ulp off the exact value (e.g. -sqrt(3)/2
+// from -A^T t). Snap such values to p/q or p*sqrt(3)/q (q | 12), computed the way the group JSON
+// reader evaluates "p/q" and "p*sqrt(3)/q", so that twin maps are as exact as the listed ones.
+double snap_exact(double v) {
+  for (int q : {1, 2, 3, 4, 6, 12}) {
+    const double p = std::round(v * q);
+    if (std::abs(p - v * q) < 1e-12) return p / q;
+    const double r = std::round(v * q / S3);
+    if (r != 0 && std::abs(r - v * q / S3) < 1e-12) return (r * S3) / q;
+  }
+  return v;
+}
+
+Isometry exact_inverse(const Isometry& g) {
+  Isometry h = g.inverse();
+  for (int k = 0; k < 4; ++k) h.A(k / 2, k % 2) = snap_exact(h.A(k / 2, k % 2));
+  for (int k = 0; k < 2; ++k) h.t(k) = snap_exact(h.t(k));
+  return h;
+}
+
 struct PairSpec {
   int side, twin;
   Isometry g;
@@ -44,7 +64,7 @@ Tile make_tile(const char* name, std::vector<TileVertex> verts, const std::vecto
   t.sides.resize(t.vertices.size());
   for (const PairSpec& p : pairs) {
     t.sides[p.side] = {SideKind::Paired, p.twin, p.g};
-    t.sides[p.twin] = {SideKind::Paired, p.side, p.g.inverse()};
+    t.sides[p.twin] = {SideKind::Paired, p.side, exact_inverse(p.g)};
   }
   for (const MirrorSpec& m : mirrors) t.sides[m.side] = {SideKind::Mirror, -1, m.g};
   t.pins = std::move(pins);

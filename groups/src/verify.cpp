@@ -742,6 +742,7 @@ private:
       if (m == 0) break;
       t2 -= m * t1;
     }
+    if (t1.x() < -eps_ || (std::abs(t1.x()) <= eps_ && t1.y() < 0)) t1 = -t1;  // cosmetic sign choice
     if (cross(t1, t2) < 0) t2 = -t2;
     const double cellA = cross(t1, t2);
     auto in_lattice = [&](const Vec& v) {
@@ -787,9 +788,9 @@ private:
     }
     std::vector<std::string> fb;
     for (const Vec& v : fixed_basis) fb.push_back(fmt(v));
-    const std::string sub = std::to_string(dim) + "-dimensional" + (dim ? " (basis " + join(fb, ", ") + ")" : "");
+    const std::string sub = "a " + std::to_string(dim) + "-dimensional subspace" + (dim ? " (basis " + join(fb, ", ") + ")" : "");
     if (static_cast<int>(dirs.size()) != dim) {
-      fail("pins: translations commuting with the group form a " + sub + " subspace, but " + std::to_string(dirs.size()) +
+      fail("pins: translations commuting with the group form " + sub + ", but " + std::to_string(dirs.size()) +
            " pin directions are declared (need a basis of it)");
     } else {
       for (const Vec& d : dirs) {
@@ -799,7 +800,7 @@ private:
         }
         for (const auto& A : pg)
           if ((A * d - d).norm() > 1e-7 * d.norm()) {
-            fail("pins: direction " + fmt(d) + " is not fixed by the point group element " + fmt(A) + " (fixed subspace is " + sub + ")");
+            fail("pins: direction " + fmt(d) + " is not fixed by the point group element " + fmt(A) + " (translations commuting with the group form " + sub + ")");
             break;
           }
       }
@@ -840,7 +841,7 @@ private:
     note(std::to_string(n_) + " vertices, " + std::to_string(pairs_) + " side pairs, " + std::to_string(mirrors_) +
          " mirror sides; " + std::to_string(orbit_.elems.size()) + " group elements near the tile; " + topo_text_ +
          ", Conway '" + conway_text_ + "'; |PG| " + std::to_string(pg.size()) + "; lattice " + fmt(t1) + ", " + fmt(t2) +
-         "; pins " + sub + "; classes " + join(cs, "; "));
+         "; commuting translations: " + sub + "; classes " + join(cs, "; "));
     if (G_.paper_type) {
       std::vector<std::string> angs;
       for (const Class& c : cls_) angs.push_back(fmt(c.angle / kPi) + "*pi");

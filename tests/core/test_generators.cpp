@@ -365,6 +365,9 @@ TEST(Generators, Disk) {
     EXPECT_TRUE(t.oriented) << what;
     EXPECT_EQ(clockwise_faces_xy(m), 0) << what;
     for (int v = 0; v < m.num_vertices(); ++v) ASSERT_EQ(m.V(v, 2), 0.0);
+    // Ring i (1-based) holds 6i vertices at radius i / rings.
+    for (int i = 1, v = 1; i <= rings; ++i)
+      for (int k = 0; k < 6 * i; ++k, ++v) ASSERT_NEAR(m.V.row(v).norm(), double(i) / rings, 1e-12);
   }
   // Maximum noise never flips a triangle; boundary stays on the unit circle.
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {

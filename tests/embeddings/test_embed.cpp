@@ -61,4 +61,12 @@ std::vector<Case> paper_cases() {
 }
 INSTANTIATE_TEST_SUITE_P(PaperGroups, EmbedInvariants, testing::ValuesIn(paper_cases()), case_name);
 
+std::vector<Case> other_cases() {
+  std::vector<Case> v;
+  for (const char* g : {"22*", "2*22", "4*2", "*333", "3*3", "*632", "**"})
+    for (WeightType w : all_weight_types()) v.push_back({g, w});
+  return v;
+}
+INSTANTIATE_TEST_SUITE_P(OtherGroups, EmbedInvariants, testing::ValuesIn(other_cases()), case_name);
+
 }  // namespace

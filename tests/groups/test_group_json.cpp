@@ -87,6 +87,7 @@ TEST(GroupJson, ExportWritesReadableExpressions) {
   EXPECT_EQ(t["vertices"][1]["pos"], json::array({"1/2", "-sqrt(3)/2"}));
   EXPECT_EQ(t["sides"][1]["g"]["t"], json::array({"3/2", "sqrt(3)/2"}));
   EXPECT_EQ(t["sides"][0]["g"]["A"][0][0], "-1/2");
+  EXPECT_EQ(t["sides"][2]["g"]["t"], json::array({"3/2", "-sqrt(3)/2"}));  // the twin's map, g^-1
   EXPECT_EQ(t["vertices"][2]["pos"], json::array({1, 0}));
   EXPECT_EQ(j["topology"], "sphere");
   EXPECT_EQ(j["roles"][0], (json{{"name", "c1"}, {"kind", "cone"}, {"order", 3}, {"mark_index", 0}}));

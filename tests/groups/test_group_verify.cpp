@@ -74,8 +74,8 @@ TEST_P(EveryTile, MirrorImagePassesVerification) {
 
 TEST_P(EveryTile, OtherModulusPassesVerification) {
   // D commuting with the point group: D G D^-1 (vertices D v, maps A x + D t) is the same group type
+  // (for rigid groups the aspect-ratio change D = diag(1.7, 1) commutes with nothing and must be rejected)
   const WallpaperGroup& g = builtin_groups()[GetParam().group];
-  if (g.moduli == 0) GTEST_SKIP() << "rigid";
   Eigen::Matrix2d D;
   if (g.shape_fix == ShapeFix::Affine) D << 1.3, 0.4, 0.2, 0.9;
   else D << 1.7, 0, 0, 1;
@@ -88,7 +88,12 @@ TEST_P(EveryTile, OtherModulusPassesVerification) {
   WallpaperGroup h = with_tile(g, t);
   if (GetParam().tile > 0) h.tiles.insert(h.tiles.begin(), g.tiles[0]);
   const GroupCheck c = verify_group(h);
-  EXPECT_TRUE(c.ok) << joined(c.failures);
+  if (g.moduli > 0) {
+    EXPECT_TRUE(c.ok) << joined(c.failures);
+  } else {
+    EXPECT_FALSE(c.ok);
+    EXPECT_TRUE(has_failure(c, "tile '" + t.name + "'")) << joined(c.failures);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Builtin, EveryTile, testing::ValuesIn(all_tiles()), case_name);

@@ -56,6 +56,9 @@ struct EmbedResult {
   double distortion_max = 0;
   double lscm_before = 0, lscm_after = 0;  ///< normalized LSCM energy before / after the shape fix
   WeightStats weight_stats;
+  /// Non-symmetric (mean-value) weights were replaced by (w_ij + w_ji)/2: groups with pinned
+  /// translations (o, **, xx, *x) have no non-degenerate harmonic map for non-symmetric weights.
+  bool weights_symmetrized = false;
   int unknowns = 0;
   std::string solver;             ///< which linear-solver path ran
   StageTimes times;
