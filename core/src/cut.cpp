@@ -133,7 +133,9 @@ CutMesh cut_along_edges(const TriMesh& m, const EdgeTopology& topo, const std::v
     for (int f = 0; f < nf; ++f)
       if (cm.flipped[f]) std::swap(cm.F(f, 1), cm.F(f, 2));
   }
-  // Boundary loops: a face side is on the cut boundary iff its original edge is boundary or cut.
+  // Boundary loops (only meaningful once faces are oriented): a face side is on the cut boundary
+  // iff its original edge is boundary or cut.
+  if (!orient) return cm;
   const int nv = cm.num_vertices();
   std::vector<int> next(nv, -1);
   for (int f = 0; f < nf; ++f)
@@ -162,6 +164,138 @@ CutMesh cut_along_edges(const TriMesh& m, const EdgeTopology& topo, const std::v
     cm.boundary_loops.push_back(std::move(loop));
   }
   return cm;
+}
+
+}  // namespace orb
+
+namespace orb {
+
+DoubleCover orientation_double_cover(const TriMesh& m, const EdgeTopology& topo) {
+  const int nf = m.num_faces();
+  DSU dsu(6 * nf);  // corner (sheet s, face f, k) -> 3*(s*nf + f) + k
+  auto corner = [&](int s, int f, int v) { return 3 * (s * nf + f) + corner_of(m, f, v) % 3; };
+  for (int e = 0; e < topo.num_edges(); ++e) {
+    if (topo.is_boundary(e)) continue;
+    const int f = topo.edge_face[e][0], g = topo.edge_face[e][1];
+    const int a = topo.edge_v[e][0], b = topo.edge_v[e][1];
+    const int ka = corner_of(m, f, a) % 3;
+    const bool f_ab = m.F(f, (ka + 1) % 3) == b;
+    const int kg = corner_of(m, g, a) % 3;
+    const bool g_ab = m.F(g, (kg + 1) % 3) == b;
+    const bool consistent = f_ab != g_ab;
+    for (int s = 0; s < 2; ++s) {
+      const int t = consistent ? s : 1 - s;
+      for (int v : {a, b}) dsu.unite(corner(s, f, v), corner(t, g, v));
+    }
+  }
+  DoubleCover dc;
+  std::vector<int> id(6 * nf, -1);
+  dc.mesh.F.resize(2 * nf, 3);
+  std::vector<int> base;
+  for (int c = 0; c < 6 * nf; ++c) {
+    const int r = dsu.find(c);
+    if (id[r] < 0) {
+      id[r] = static_cast<int>(base.size());
+      base.push_back(m.F((c / 3) % nf, c % 3));
+    }
+  }
+  for (int s = 0; s < 2; ++s)
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int kk = s == 0 ? k : (k == 0 ? 0 : 3 - k);
+        dc.mesh.F(s * nf + f, kk) = id[dsu.find(3 * (s * nf + f) + k)];
+      }
+  dc.mesh.V.resize(static_cast<int>(base.size()), 3);
+  for (size_t i = 0; i < base.size(); ++i) dc.mesh.V.row(i) = m.V.row(base[i]);
+  dc.base_vertex = std::move(base);
+  return dc;
+}
+
+std::vector<std::vector<int>> homology_cycles(const TriMesh& m, const EdgeTopology& topo, int root) {
+  const int nv = m.num_vertices(), nf = m.num_faces(), ne = topo.num_edges();
+  // Shortest-path tree.
+  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(nv, -1), parent_edge(nv, -1);
+  std::vector<char> in_tree(ne, 0), in_cotree(ne, 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+  dist[root] = 0;
+  pq.push({0, root});
+  while (!pq.empty()) {
+    auto [d, v] = pq.top();
+    pq.pop();
+    if (d > dist[v]) continue;
+    for (int i = topo.vert_edge_start[v]; i < topo.vert_edge_start[v + 1]; ++i) {
+      const int e = topo.vert_edge[i];
+      const int w = topo.edge_v[e][0] == v ? topo.edge_v[e][1] : topo.edge_v[e][0];
+      const double nd = d + (m.V.row(v) - m.V.row(w)).norm();
+      if (nd < dist[w]) { dist[w] = nd; parent[w] = v; parent_edge[w] = e; pq.push({nd, w}); }
+    }
+  }
+  for (int v = 0; v < nv; ++v) if (parent_edge[v] >= 0) in_tree[parent_edge[v]] = 1;
+  // Dual spanning tree over faces through edges not in the tree.
+  std::vector<char> seen(nf, 0);
+  std::vector<int> stack;
+  for (int f0 = 0; f0 < nf; ++f0) {
+    if (seen[f0]) continue;
+    seen[f0] = 1;
+    stack.push_back(f0);
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const int e = topo.face_edge[3 * f + k];
+        if (in_tree[e] || topo.is_boundary(e)) continue;
+        const int g = topo.edge_face[e][0] == f ? topo.edge_face[e][1] : topo.edge_face[e][0];
+        if (seen[g]) continue;
+        seen[g] = 1;
+        in_cotree[e] = 1;
+        stack.push_back(g);
+      }
+    }
+  }
+  std::vector<std::vector<int>> cycles;
+  for (int e = 0; e < ne; ++e) {
+    if (in_tree[e] || in_cotree[e] || topo.is_boundary(e)) continue;
+    std::vector<int> pu, pv;
+    for (int x = topo.edge_v[e][0]; x >= 0; x = parent[x]) pu.push_back(x);
+    for (int x = topo.edge_v[e][1]; x >= 0; x = parent[x]) pv.push_back(x);
+    if (pu.empty() || pv.empty() || pu.back() != root || pv.back() != root) continue;  // other component
+    // Trim the common part towards the root, keeping the lowest common ancestor once.
+    while (pu.size() > 1 && pv.size() > 1 && pu[pu.size() - 2] == pv[pv.size() - 2]) { pu.pop_back(); pv.pop_back(); }
+    std::vector<int> cyc(pu.rbegin(), pu.rend());  // lca ... u
+    for (size_t i = 0; i + 1 < pv.size(); ++i) cyc.push_back(pv[i]);  // v ... (child of lca)
+    cycles.push_back(std::move(cyc));
+  }
+  return cycles;
+}
+
+std::vector<std::vector<int>> boundary_vertex_sets(const TriMesh& m, const EdgeTopology& topo) {
+  const int n = m.num_vertices();
+  DSU dsu(n);
+  std::vector<char> onb(n, 0);
+  for (int e = 0; e < topo.num_edges(); ++e)
+    if (topo.is_boundary(e)) {
+      dsu.unite(topo.edge_v[e][0], topo.edge_v[e][1]);
+      onb[topo.edge_v[e][0]] = onb[topo.edge_v[e][1]] = 1;
+    }
+  std::vector<int> slot(n, -1);
+  std::vector<std::vector<int>> sets;
+  for (int v = 0; v < n; ++v) {
+    if (!onb[v]) continue;
+    const int r = dsu.find(v);
+    if (slot[r] < 0) { slot[r] = static_cast<int>(sets.size()); sets.emplace_back(); }
+    sets[slot[r]].push_back(v);
+  }
+  return sets;
+}
+
+TriMesh to_trimesh(const CutMesh& c, const TriMesh& original) {
+  TriMesh t;
+  t.V.resize(c.num_vertices(), 3);
+  for (int i = 0; i < c.num_vertices(); ++i) t.V.row(i) = original.V.row(c.orig[i]);
+  t.F = c.F;
+  return t;
 }
 
 }  // namespace orb

@@ -97,6 +97,57 @@ void check_text(std::string_view bytes, const std::string& name) {
   throw IOError(name + ":" + std::to_string(line) + ": expected text, found a NUL byte (binary file?)");
 }
 
+/// For a decimal number text that from_chars found out of range: > 0 if its magnitude is >= 1
+/// (overflow), <= 0 if below 1 (underflow). Integer-part digits (without leading zeros), or minus
+/// the zeros after the point before the first significant digit, plus the exponent.
+long long decimal_magnitude(const char* p, const char* end) {
+  if (p < end && (*p == '-' || *p == '+')) ++p;
+  long long digits = 0;
+  bool seen_nonzero = false, after_point = false;
+  for (; p < end && *p != 'e' && *p != 'E'; ++p) {
+    if (*p == '.') {
+      after_point = true;
+    } else if (*p >= '0' && *p <= '9') {
+      if (*p != '0') seen_nonzero = true;
+      if (!after_point && seen_nonzero) ++digits;
+      if (after_point && !seen_nonzero) --digits;
+    }
+  }
+  long long exp = 0;
+  if (p < end) {  // exponent
+    ++p;
+    bool neg = false;
+    if (p < end && (*p == '-' || *p == '+')) neg = *p++ == '-';
+    for (; p < end && *p >= '0' && *p <= '9'; ++p) exp = std::min<long long>(exp * 10 + (*p - '0'), 1000000000LL);
+    if (neg) exp = -exp;
+  }
+  return digits + exp;
+}
+
+/// Reads a decimal number at p (optional sign, "nan"/"inf" accepted here and rejected by the
+/// callers); returns the end of what was read, or nullptr. Underflow reads as signed zero,
+/// overflow as signed infinity (from_chars reports both as out of range).
+const char* scan_real(const char* p, const char* end, double& v) {
+  const char* q = p;
+  if (q < end && *q == '+' && q + 1 < end && q[1] != '-' && q[1] != '+') ++q;
+  const auto r = std::from_chars(q, end, v, std::chars_format::general);
+  if (r.ec == std::errc::result_out_of_range) {
+    const bool neg = *q == '-';
+    v = decimal_magnitude(q, r.ptr) > 0 ? (neg ? -HUGE_VAL : HUGE_VAL) : (neg ? -0.0 : 0.0);
+    return r.ptr;
+  }
+  return r.ec == std::errc() ? r.ptr : nullptr;
+}
+
+/// Reads an integer at p (optional sign) within +-kMaxCount; returns its end, or nullptr.
+const char* scan_integer(const char* p, const char* end, long long& v) {
+  const char* q = p;
+  if (q < end && *q == '+' && q + 1 < end && q[1] != '-' && q[1] != '+') ++q;
+  const auto r = std::from_chars(q, end, v);
+  if (r.ec != std::errc() || v > kMaxCount || v < -kMaxCount) return nullptr;
+  return r.ptr;
+}
+
 /// Cursor over one line [p, end) of a text file, with its line number for messages.
 struct LineCursor {
   const char* p;
@@ -121,24 +172,11 @@ struct LineCursor {
   double number(const char* what) {
     skip_ws();
     if (p >= end) fail(what);
-    const char* q = p;
-    if (*q == '+' && q + 1 < end && *(q + 1) != '-' && *(q + 1) != '+') ++q;
     double v = 0;
-    auto r = std::from_chars(q, end, v, std::chars_format::general);
-    if (r.ec == std::errc::result_out_of_range) {
-      // Overflow (1e999) is not finite; underflow to a denormal/zero is harmless, but from_chars
-      // reports both the same way, so decide by the exponent sign through strtod on a copy.
-      const char* t = r.ptr;
-      if (!token_ends(t)) fail(what);
-      std::string tok(q, t);
-      double s = std::strtod(tok.c_str(), nullptr);
-      if (!std::isfinite(s)) fail(std::string("finite ") + what);
-      v = s;
-    } else if (r.ec != std::errc() || !token_ends(r.ptr)) {
-      fail(what);
-    }
+    const char* after = scan_real(p, end, v);
+    if (!after || !token_ends(after)) fail(what);
     if (!std::isfinite(v)) fail(std::string("finite ") + what);
-    p = r.ptr;
+    p = after;
     return v;
   }
 
@@ -146,13 +184,10 @@ struct LineCursor {
   long long integer(const char* what, bool allow_slash = false) {
     skip_ws();
     if (p >= end) fail(what);
-    const char* q = p;
-    if (*q == '+' && q + 1 < end && *(q + 1) != '-' && *(q + 1) != '+') ++q;
     long long v = 0;
-    auto r = std::from_chars(q, end, v);
-    if (r.ec != std::errc() || (!token_ends(r.ptr) && !(allow_slash && *r.ptr == '/'))) fail(what);
-    if (v > kMaxCount || v < -kMaxCount) fail(what);
-    p = r.ptr;
+    const char* after = scan_integer(p, end, v);
+    if (!after || (!token_ends(after) && !(allow_slash && *after == '/'))) fail(what);
+    p = after;
     return v;
   }
 };
@@ -354,8 +389,8 @@ PolyMesh read_off_buffer(std::string_view bytes, const std::string& name) {
   const long long remaining = static_cast<long long>(end - sc.p) + 1;
   if (nv > remaining / 6 || nf > remaining / 8 || 6 * nv + 8 * nf > remaining) {
     throw IOError(name + ":" + std::to_string(c.line) + ": expected counts that fit in the " +
-                  std::to_string(remaining - 1) + " remaining bytes, found " + std::to_string(nv) +
-                  " vertices and " + std::to_string(nf) + " faces");
+                  std::to_string(remaining - 1) + " remaining bytes (truncated file?), found " +
+                  std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces");
   }
   std::vector<double> xyz;
   detail::reserve_huge(xyz, static_cast<size_t>(3 * nv));
@@ -446,6 +481,17 @@ bool host_little_endian() {
   return b == 1;
 }
 
+/// What is being read, for messages; formatted only when an error is thrown.
+struct What {
+  const char* text;         // e.g. "x coordinate of vertex "
+  unsigned long long item;  // appended to text
+  const std::string* prop = nullptr;  // or a property name: text + "'" + name + "'"
+  std::string str() const {
+    if (prop) return std::string(text) + "'" + *prop + "'";
+    return std::string(text) + std::to_string(item);
+  }
+};
+
 /// Bounds-checked reader of binary PLY data; positions in messages are absolute byte offsets.
 struct BinaryPly {
   const unsigned char* data;
@@ -457,8 +503,8 @@ struct BinaryPly {
     throw IOError(*name + ": byte offset " + std::to_string(at) + ": expected " + expected + ", found " + found);
   }
   size_t remaining() const { return size - pos; }
-  void need(size_t n, const std::string& what) const {
-    if (n > size - pos) fail_at(pos, what, "end of file");
+  void need(size_t n, const What& w) const {
+    if (n > size - pos) fail_at(pos, w.str(), "end of file");
   }
   template <class T>
   T raw() {
@@ -470,8 +516,8 @@ struct BinaryPly {
     pos += sizeof(T);
     return v;
   }
-  double real(PlyType t, const std::string& what) {
-    need(ply_size(t), what);
+  double real(PlyType t, const What& w) {
+    need(ply_size(t), w);
     switch (t) {
       case PlyType::I8: return raw<std::int8_t>();
       case PlyType::U8: return raw<std::uint8_t>();
@@ -484,8 +530,8 @@ struct BinaryPly {
     }
     return 0;
   }
-  long long integer(PlyType t, const std::string& what) {
-    need(ply_size(t), what);
+  long long integer(PlyType t, const What& w) {
+    need(ply_size(t), w);
     switch (t) {
       case PlyType::I8: return raw<std::int8_t>();
       case PlyType::U8: return raw<std::uint8_t>();
@@ -493,25 +539,25 @@ struct BinaryPly {
       case PlyType::U16: return raw<std::uint16_t>();
       case PlyType::I32: return raw<std::int32_t>();
       case PlyType::U32: return raw<std::uint32_t>();
-      default: fail_at(pos, what, "a floating-point type");  // rejected at header time already
+      default: fail_at(pos, w.str(), "a floating-point type");  // rejected at header time already
     }
     return 0;
   }
   void skip(const PlyProperty& p) {
     if (!p.is_list) {
-      need(ply_size(p.type), "property '" + p.name + "'");
+      need(ply_size(p.type), What{"property ", 0, &p.name});
       pos += ply_size(p.type);
       return;
     }
     const size_t at = pos;
-    long long n = integer(p.count_type, "list length of '" + p.name + "'");
+    const long long n = integer(p.count_type, What{"list length of ", 0, &p.name});
     if (n < 0) fail_at(at, "a non-negative list length for '" + p.name + "'", std::to_string(n));
     const size_t s = ply_size(p.type);
     if (static_cast<unsigned long long>(n) > remaining() / s) fail_at(pos, "list '" + p.name + "' data", "end of file");
     pos += static_cast<size_t>(n) * s;
   }
-  std::string where() const { return "byte offset " + std::to_string(pos); }
   void settle() {}
+  std::string where() const { return "byte offset " + std::to_string(pos); }
 };
 
 /// Whitespace-token reader of ascii PLY data; positions in messages are line numbers.
@@ -532,38 +578,47 @@ struct AsciiPly {
   }
   size_t remaining() const { return static_cast<size_t>(end - p); }
   void settle() { skip_ws(); }  // so that a copy taken before a read points at the value
-  double real(PlyType, const std::string& what) {
+  /// The whitespace-delimited token at p.
+  const char* token_end(const What& w) {
     skip_ws();
-    LineCursor c{p, end, name, line};
-    double v = c.number(what.c_str());
-    p = c.p;
+    if (p >= end) fail(w.str());
+    const char* q = p;
+    while (q < end && !is_ws_or_nl(*q)) ++q;
+    return q;
+  }
+  /// Any number (non-finite values are returned, for the caller to report).
+  double real(PlyType, const What& w) {
+    const char* q = token_end(w);
+    double v = 0;
+    if (scan_real(p, q, v) != q) fail(w.str());
+    p = q;
     return v;
   }
-  long long integer(PlyType, const std::string& what) {
-    skip_ws();
-    LineCursor c{p, end, name, line};
-    long long v = c.integer(what.c_str());
-    p = c.p;
+  long long integer(PlyType, const What& w) {
+    const char* q = token_end(w);
+    long long v = 0;
+    if (scan_integer(p, q, v) != q) fail(w.str());
+    p = q;
     return v;
   }
-  void skip_token(const std::string& what) {
+  void skip_token(const PlyProperty& pr) {
     skip_ws();
-    if (p >= end) fail(what);
+    if (p >= end) fail("property '" + pr.name + "'");
     while (p < end && !is_ws_or_nl(*p)) ++p;
   }
   void skip(const PlyProperty& pr) {
     if (!pr.is_list) {
-      skip_token("property '" + pr.name + "'");
+      skip_token(pr);
       return;
     }
     skip_ws();
     const char* at = p;
-    long long n = integer(pr.count_type, "list length of '" + pr.name + "'");
+    const long long n = integer(pr.count_type, What{"list length of ", 0, &pr.name});
     if (n < 0 || static_cast<unsigned long long>(n) > remaining()) {
       p = at;
       fail("a list length for '" + pr.name + "' that fits in the file");
     }
-    for (long long k = 0; k < n; ++k) skip_token("list entry of '" + pr.name + "'");
+    for (long long k = 0; k < n; ++k) skip_token(pr);
   }
   std::string where() const { return std::to_string(line); }
 };
@@ -590,7 +645,7 @@ PolyMesh read_ply_body(Reader& r, const std::vector<PlyElement>& elems, const Pl
   std::vector<double> xyz;
   std::vector<int> fstart{0}, fidx;
   long long max_index = -1;
-  std::string max_index_where;
+  Reader max_at = r;  // where the largest vertex index was read
   for (int ei = 0; ei < static_cast<int>(elems.size()); ++ei) {
     const PlyElement& e = elems[static_cast<size_t>(ei)];
     if (e.count == 0) continue;
@@ -603,50 +658,51 @@ PolyMesh read_ply_body(Reader& r, const std::vector<PlyElement>& elems, const Pl
     const unsigned long long room = binary ? r.remaining() : r.remaining() + 1;
     if (e.count > room / min_item)
       throw IOError(name + ":" + std::to_string(e.line) + ": expected an element count that fits in the " +
-                    std::to_string(r.remaining()) + " bytes of data, found " + std::to_string(e.count) + " '" +
-                    e.name + "' elements");
+                    std::to_string(r.remaining()) + " bytes of data left (truncated file?), found " +
+                    std::to_string(e.count) + " '" + e.name + "' elements");
     const bool is_vertex = ei == L.vertex_elem, is_face = ei == L.face_elem;
     if (is_vertex) detail::reserve_huge(xyz, static_cast<size_t>(3 * e.count));
     if (is_face) {
       detail::reserve_huge(fstart, static_cast<size_t>(e.count + 1));
       detail::reserve_huge(fidx, static_cast<size_t>(std::min<unsigned long long>(3 * e.count, r.remaining())));
     }
+    static const char* const kAxis[3] = {"x coordinate of vertex ", "y coordinate of vertex ",
+                                         "z coordinate of vertex "};
     for (unsigned long long item = 0; item < e.count; ++item) {
       double c[3] = {0, 0, 0};
       for (int pi = 0; pi < static_cast<int>(e.props.size()); ++pi) {
         const PlyProperty& p = e.props[static_cast<size_t>(pi)];
         if (is_vertex && (pi == L.px || pi == L.py || pi == L.pz)) {
           const int k = pi == L.px ? 0 : pi == L.py ? 1 : 2;
-          const char* axis = k == 0 ? "x" : k == 1 ? "y" : "z";
-          const std::string what = std::string(axis) + " coordinate of vertex " + std::to_string(item);
           r.settle();
-          auto before = r;
-          double v = r.real(p.type, what);
+          const Reader before = r;
+          const double v = r.real(p.type, What{kAxis[k], item});
           if (!std::isfinite(v)) {
             char buf[32];
             std::snprintf(buf, sizeof buf, "%g", v);
-            fail_value(before, "a finite " + what, buf);
+            fail_value(before, "a finite " + What{kAxis[k], item}.str(), buf);
           }
           c[k] = v;
         } else if (is_face && pi == L.pface) {
           r.settle();
-          auto before = r;
-          long long n = r.integer(p.count_type, "vertex count of face " + std::to_string(item));
-          if (n < 3) fail_value(before, "a face with at least 3 vertices (face " + std::to_string(item) + ")",
-                                std::to_string(n));
+          const Reader before = r;
+          const long long n = r.integer(p.count_type, What{"vertex count of face ", item});
+          if (n < 3)
+            fail_value(before, "a face with at least 3 vertices (face " + std::to_string(item) + ")", std::to_string(n));
           if (static_cast<unsigned long long>(n) > r.remaining() ||
               fidx.size() + static_cast<size_t>(n) >= static_cast<size_t>(kMaxCount))
-            fail_value(before, "face " + std::to_string(item) + " to fit in the file",
-                       std::to_string(n) + " vertices");
+            fail_value(before, "face " + std::to_string(item) + " to fit in the file", std::to_string(n) + " vertices");
           for (long long k = 0; k < n; ++k) {
             r.settle();
-            auto at = r;
-            long long idx = r.integer(p.type, "vertex index of face " + std::to_string(item));
+            const Reader at = r;
+            const long long idx = r.integer(p.type, What{"vertex index of face ", item});
             if (idx < 0 || idx > kMaxCount)
-              fail_value(at, "a vertex index >= 0 (face " + std::to_string(item) + ")", std::to_string(idx));
+              fail_value(at, std::string(idx < 0 ? "a vertex index >= 0" : "a vertex index below 2^31") + " (face " +
+                                 std::to_string(item) + ")",
+                         std::to_string(idx));
             if (idx > max_index) {
               max_index = idx;
-              max_index_where = at.where();
+              max_at = at;
             }
             fidx.push_back(static_cast<int>(idx));
           }
@@ -660,7 +716,7 @@ PolyMesh read_ply_body(Reader& r, const std::vector<PlyElement>& elems, const Pl
   }
   const long long nv = static_cast<long long>(xyz.size() / 3);
   if (max_index >= nv) {
-    throw IOError(name + (binary ? ": " : ":") + max_index_where + ": expected a vertex index in 0.." +
+    throw IOError(name + (binary ? ": " : ":") + max_at.where() + ": expected a vertex index in 0.." +
                   std::to_string(nv - 1) + ", found " + std::to_string(max_index));
   }
   return finish_mesh(xyz, fstart, fidx, name);

@@ -1,6 +1,7 @@
 #include "orbifold/embeddings/orbifold_cut.h"
 #include <algorithm>
 #include <deque>
+#include <limits>
 #include <set>
 #include <sstream>
 #include "orbifold/core/errors.h"
@@ -16,35 +17,6 @@ std::vector<char> boundary_vertices(const TriMesh& m, const EdgeTopology& topo) 
   for (int e = 0; e < topo.num_edges(); ++e)
     if (topo.is_boundary(e)) b[topo.edge_v[e][0]] = b[topo.edge_v[e][1]] = 1;
   return b;
-}
-
-/// Vertex sets of the boundary loops (components of the boundary-edge graph), largest first.
-std::vector<std::vector<int>> boundary_loop_sets(const TriMesh& m, const EdgeTopology& topo) {
-  const int n = m.num_vertices();
-  std::vector<int> comp(n, -1);
-  std::vector<std::vector<int>> adj(n);
-  for (int e = 0; e < topo.num_edges(); ++e)
-    if (topo.is_boundary(e)) {
-      adj[topo.edge_v[e][0]].push_back(topo.edge_v[e][1]);
-      adj[topo.edge_v[e][1]].push_back(topo.edge_v[e][0]);
-    }
-  std::vector<std::vector<int>> loops;
-  for (int v = 0; v < n; ++v) {
-    if (adj[v].empty() || comp[v] >= 0) continue;
-    std::vector<int> loop;
-    std::vector<int> st = {v};
-    comp[v] = static_cast<int>(loops.size());
-    while (!st.empty()) {
-      int x = st.back();
-      st.pop_back();
-      loop.push_back(x);
-      for (int y : adj[x])
-        if (comp[y] < 0) { comp[y] = comp[v]; st.push_back(y); }
-    }
-    std::sort(loop.begin(), loop.end());
-    loops.push_back(std::move(loop));
-  }
-  return loops;
 }
 
 bool is_mark(RoleKind k) { return k == RoleKind::Cone || k == RoleKind::Corner; }
@@ -107,7 +79,7 @@ struct Cutter {
   std::map<std::string, int> roles;
 
   Cutter(const TriMesh& mm, const EdgeTopology& t, const WallpaperGroup& g)
-      : m(mm), topo(t), group(g), on_boundary(boundary_vertices(mm, t)), loops(boundary_loop_sets(mm, t)),
+      : m(mm), topo(t), group(g), on_boundary(boundary_vertices(mm, t)), loops(boundary_vertex_sets(mm, t)),
         is_cut(t.num_edges(), 0), on_cut(mm.num_vertices(), 0), role_vertex(mm.num_vertices(), 0) {}
 
   void add_path(const std::vector<int>& path) {
@@ -144,6 +116,98 @@ struct Cutter {
     return p;
   }
 
+  /// Shortest interior path in the orientation double cover of the current cut surface from a
+  /// lift of `base` copies on one cover boundary loop to one on another loop of the same cover
+  /// component, projected back. Empty `base` = any boundary vertex.
+  std::vector<int> essential_arc(const std::vector<int>& base, const std::string& what) {
+    const CutMesh cm = cut_along_edges(m, topo, is_cut, /*orient=*/false);
+    const TriMesh cmm = to_trimesh(cm, m);
+    const EdgeTopology ct(cmm);
+    const DoubleCover dc = orientation_double_cover(cmm, ct);
+    const EdgeTopology dt(dc.mesh);
+    const auto dloops = boundary_vertex_sets(dc.mesh, dt);
+    std::vector<int> loop_of(dc.mesh.num_vertices(), -1);
+    for (size_t l = 0; l < dloops.size(); ++l)
+      for (int v : dloops[l]) loop_of[v] = static_cast<int>(l);
+    std::vector<char> is_base(m.num_vertices(), base.empty() ? 1 : 0);
+    for (int b : base) is_base[b] = 1;
+    auto orig_of = [&](int dv) { return cm.orig[dc.base_vertex[dv]]; };
+    std::vector<char> blocked(dc.mesh.num_vertices(), 0);
+    for (int v = 0; v < dc.mesh.num_vertices(); ++v) blocked[v] = loop_of[v] >= 0 || role_vertex[orig_of(v)];
+    std::vector<int> best;
+    double best_len = std::numeric_limits<double>::infinity();
+    for (size_t l = 0; l < dloops.size(); ++l) {
+      std::vector<int> src;
+      for (int v : dloops[l]) if (is_base[orig_of(v)]) src.push_back(v);
+      if (src.empty()) continue;
+      std::vector<char> target(dc.mesh.num_vertices(), 0);
+      for (size_t l2 = 0; l2 < dloops.size(); ++l2)
+        if (l2 != l)
+          for (int v : dloops[l2]) if (is_base[orig_of(v)]) target[v] = 1;
+      auto p = shortest_path(dc.mesh, dt, src, target, blocked);
+      if (p.empty()) continue;
+      double len = 0;
+      for (size_t i = 0; i + 1 < p.size(); ++i) len += (dc.mesh.V.row(p[i]) - dc.mesh.V.row(p[i + 1])).norm();
+      if (len < best_len) { best_len = len; best = p; }
+    }
+    if (best.empty()) throw MeshError("cannot cut to a disk: no essential path for " + what);
+    std::vector<int> out;
+    for (int v : best) out.push_back(orig_of(v));
+    // Simple, apart from a loop closing at its base.
+    std::set<int> seen(out.begin() + 1, out.end() - 1);
+    if (seen.size() != out.size() - 2 || seen.count(out.front()) || seen.count(out.back()))
+      throw MeshError("cannot cut to a disk: the shortest essential path for " + what + " is not simple");
+    return out;
+  }
+
+  void run_loops() {
+    if (group.cut.loops == 0) return;
+    int base;
+    int remaining = group.cut.loops;
+    if (!group.cut.path.empty()) {
+      base = roles.at(group.cut.path.back());
+    } else {
+      // A shortest non-separating cycle from a tree-cotree decomposition; its apex is the base.
+      auto cycles = homology_cycles(m, topo, 0);
+      if (cycles.empty()) throw MeshError("group " + group.conway + ": the mesh has no non-separating cycle");
+      auto length = [&](const std::vector<int>& c) {
+        double l = 0;
+        for (size_t i = 0; i < c.size(); ++i) l += (m.V.row(c[i]) - m.V.row(c[(i + 1) % c.size()])).norm();
+        return l;
+      };
+      std::sort(cycles.begin(), cycles.end(), [&](const auto& a, const auto& b) { return length(a) < length(b); });
+      auto cyc = cycles.front();
+      cyc.push_back(cyc.front());
+      add_path(cyc);
+      cyc.pop_back();
+      --remaining;
+      // The base may be any vertex of the first cycle: take the first one (from the apex) where a
+      // second, essential path leaves the cycle into the interior on both sides.
+      std::string last_error;
+      base = -1;
+      for (int cand : cyc) {
+        try {
+          auto p = essential_arc({cand}, "a loop through vertex " + std::to_string(cand));
+          base = cand;
+          add_path(p);
+          --remaining;
+          break;
+        } catch (const MeshError& e) {
+          last_error = e.what();
+        }
+      }
+      if (base < 0) throw MeshError(last_error);
+      for (const Role& r : group.roles)
+        if (r.kind == RoleKind::Base) { roles[r.name] = base; role_vertex[base] = 1; }
+    }
+    for (; remaining > 0; --remaining) {
+      role_vertex[base] = 0;
+      auto p = essential_arc({base}, "a loop through vertex " + std::to_string(base));
+      role_vertex[base] = 1;
+      add_path(p);
+    }
+  }
+
   void run_path() {
     const auto& path = group.cut.path;
     // Resolve boundary points first.
@@ -170,11 +234,18 @@ struct Cutter {
         ORB_ASSERT(i + 1 < path.size(), "boundary point without neighbour");
         const Role& r2 = group.role(path[i + 1]);
         ORB_ASSERT(r2.kind == RoleKind::BoundaryPoint, "expected two boundary points");
-        if (r.boundary_loop < 0 || r2.boundary_loop < 0 || r.boundary_loop == r2.boundary_loop)
-          throw InputError("group " + group.conway + ": this cut (an arc between points of one boundary loop) is not supported yet");
-        const auto src = loops.at(r.boundary_loop);
-        p = shortest_path(m, topo, src, loop_mask(r2.boundary_loop), blocked);
-        if (p.empty()) throw MeshError("no interior path between the two boundary loops");
+        if (r.boundary_loop >= 0 && r2.boundary_loop >= 0 && r.boundary_loop != r2.boundary_loop) {
+          // Closest pair between two boundary loops (annulus).
+          if (static_cast<int>(loops.size()) <= std::max(r.boundary_loop, r2.boundary_loop))
+            throw MeshError("group " + group.conway + " needs two boundary loops");
+          const auto src = loops.at(r.boundary_loop);
+          p = shortest_path(m, topo, src, loop_mask(r2.boundary_loop), blocked);
+          if (p.empty()) throw MeshError("no interior path between the two boundary loops");
+        } else {
+          // An essential arc of a one-sided surface: in the orientation double cover it joins
+          // the two lifts of the boundary.
+          p = essential_arc({}, "boundary points " + path[i] + ", " + path[i + 1]);
+        }
         verts[i] = p.front();
         verts[i + 1] = p.back();
         roles[path[i + 1]] = p.back();
@@ -293,9 +364,8 @@ OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const 
     cutter.roles[want[i].name] = marks[i];
     cutter.role_vertex[marks[i]] = 1;
   }
-  if (group.cut.loops > 0)
-    throw InputError("group " + group.conway + ": cutting along loops (torus, Klein bottle, projective plane) is not implemented yet");
   cutter.run_path();
+  cutter.run_loops();
 
   OrbifoldCut oc;
   oc.is_cut_edge = cutter.is_cut;

@@ -384,7 +384,9 @@ struct Bad {
 
 TEST_F(IoTest, MalformedFilesGiveIOErrorWithFileAndLine) {
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
-  const std::string off_head = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
+  // Long enough coordinates that the up-front size check passes and the line checks are reached.
+  const std::string off_head = "OFF\n3 1 0\n0.000000 0.000000 0.000000\n1.000000 0.000000 0.000000\n"
+                               "0.000000 1.000000 0.000000\n";
   const std::string ply_head =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
@@ -412,8 +414,11 @@ TEST_F(IoTest, MalformedFilesGiveIOErrorWithFileAndLine) {
       {"counts.off", "OFF\nthree 1 0\n", ":2:", "vertex count"},
       {"absurd.off", "OFF\n1000000000 2000000000 0\n0 0 0\n", ":2:", "counts that fit"},
       {"negcount.off", "OFF\n-3 1 0\n", ":2:", "non-negative counts"},
-      {"truncv.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n", ":5:", "vertex 4 of 4, found end of file"},
-      {"truncf.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", ":6:", "face 2 of 2, found end of file"},
+      {"truncv.off", "OFF\n4 0 0\n0.000000 0.000000 0.000000\n1.000000 0.000000 0.000000\n"
+                     "0.000000 1.000000 0.000000\n", ":5:", "vertex 4 of 4, found end of file"},
+      {"truncf.off", off_head.substr(0, 4) + "3 2 0\n" + off_head.substr(10) + "3 0 1 2\n", ":6:",
+       "face 2 of 2, found end of file"},
+      {"cut.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n", ":2:", "counts that fit in the 12 remaining bytes"},
       {"size.off", off_head + "2 0 1\n", ":6:", "polygon size >= 3, found '2'"},
       {"bigsize.off", off_head + "300 0 1 2\n", ":6:", "polygon size matching"},
       {"idx.off", off_head + "3 0 1 3\n", ":6:", "vertex index in 0..2, found '3'"},
@@ -482,10 +487,11 @@ TEST_F(IoTest, MalformedBinaryPlyGivesByteOffsets) {
     std::string where, expected;
   };
   std::vector<Case> cases;
-  // Truncated inside the vertex records.
-  cases.push_back({"trunc_v.ply", good.substr(0, data + 30), "byte offset", "found end of file"});
-  // Truncated inside the face records.
-  cases.push_back({"trunc_f.ply", good.substr(0, data + 4 * vsize + 10), "byte offset", "end of file"});
+  // Truncated inside the vertex records: fewer bytes than the vertices need, caught before reading.
+  cases.push_back({"trunc_v.ply", good.substr(0, data + 30), ":4:", "fits in the 30 bytes of data left"});
+  // Truncated inside the index list of face 1 (the up-front check counts only fixed-size fields).
+  cases.push_back({"trunc_f.ply", good.substr(0, data + 4 * vsize + 40), "byte offset " + std::to_string(data + 4 * vsize + 40),
+                   "vertex index of face 1, found end of file"});
   // NaN coordinate: x of vertex 2 (offset of its x field).
   {
     std::string s = good;
@@ -557,7 +563,9 @@ TEST_F(IoTest, HeaderCountsAreNeverTrusted) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
   EXPECT_EQ(m.num_faces(), 1);
   // OBJ and OFF with claimed sizes far beyond the file fail at once.
-  EXPECT_CONTAINS(io_error([&] { orb::read_off(write("a.off", "OFF\n99999999999 1 0\n")); }), "counts that fit");
+  EXPECT_CONTAINS(io_error([&] { orb::read_off(write("a.off", "OFF\n999999999 1 0\n")); }), "counts that fit");
+  EXPECT_CONTAINS(io_error([&] { orb::read_off(write("b.off", "OFF\n99999999999 1 0\n")); }),
+                  "b.off:2: expected a vertex count, found '99999999999'");
 }
 
 // A cheap in-process fuzz: random byte edits of valid files in every format only ever give
@@ -621,4 +629,18 @@ TEST(IoBuffer, BufferReadersMatchFileReaders) {
   const orb::PolyMesh o = orb::read_off_buffer(std::string_view(off.data(), off.size()), "mem.off");
   EXPECT_EQ(o.face_index.back(), 2);
   EXPECT_THROW(orb::read_off_buffer(std::string_view(off.data(), off.size() - 2), "mem.off"), orb::IOError);
+  // Underflow below the smallest denormal reads as (signed) zero; denormals are kept; overflow fails.
+  const orb::PolyMesh u =
+      orb::read_obj_buffer("v 1e-400 -0.0001e-320 5e-324\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "u.obj");
+  EXPECT_EQ(u.V(0, 0), 0.0);
+  EXPECT_TRUE(std::signbit(u.V(0, 1)));
+  EXPECT_EQ(u.V(0, 2), 5e-324);
+  EXPECT_THROW(orb::read_obj_buffer("v 0.5e309 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "o.obj"), orb::IOError);
+  EXPECT_THROW(orb::read_obj_buffer("v 1000000000000000000000000000000000000000000000000000000000000000000000000000"
+                                    "000000000000000000000000000000000000000000000000000000000000000000000000000000"
+                                    "000000000000000000000000000000000000000000000000000000000000000000000000000000"
+                                    "000000000000000000000000000000000000000000000000000000000000000000000000000000"
+                                    "0000000000000e-1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+                                    "o.obj"),
+               orb::IOError);
 }

@@ -63,7 +63,7 @@ INSTANTIATE_TEST_SUITE_P(PaperGroups, EmbedInvariants, testing::ValuesIn(paper_c
 
 std::vector<Case> other_cases() {
   std::vector<Case> v;
-  for (const char* g : {"22*", "2*22", "4*2", "*333", "3*3", "*632", "**"})
+  for (const char* g : {"22*", "2*22", "4*2", "*333", "3*3", "*632", "**", "o", "xx", "*x", "22x"})
     for (WeightType w : all_weight_types()) v.push_back({g, w});
   return v;
 }

@@ -20,7 +20,7 @@ struct CutMesh {
   RowMat3i F;                 ///< #F by 3 cut-vertex ids (rows possibly reversed, see flipped)
   std::vector<int> orig;      ///< #Vc: original vertex of each cut vertex
   std::vector<char> flipped;  ///< #F: 1 if face f's orientation was reversed
-  /// Boundary loops as cut-vertex lists, interior on the left (CCW for a disk).
+  /// Boundary loops as cut-vertex lists, interior on the left (CCW for a disk); only if oriented.
   std::vector<std::vector<int>> boundary_loops;
   int num_vertices() const { return static_cast<int>(orig.size()); }
   int euler_characteristic() const;
@@ -29,5 +29,25 @@ struct CutMesh {
 /// Cuts along edges with is_cut[e] != 0 (boundary edges are boundary anyway).
 /// Throws MeshError if orient is requested and the cut surface is not orientable.
 CutMesh cut_along_edges(const TriMesh& m, const EdgeTopology& topo, const std::vector<char>& is_cut, bool orient);
+
+/// The orientation double cover: two sheets of faces, glued across every interior edge so that
+/// the result is oriented (sheet 1 faces reversed). For an orientable input it is two disjoint
+/// copies. base_vertex maps cover vertices to input vertices.
+struct DoubleCover {
+  TriMesh mesh;
+  std::vector<int> base_vertex;
+};
+DoubleCover orientation_double_cover(const TriMesh& m, const EdgeTopology& topo);
+
+/// Non-separating cycles from a tree-cotree decomposition rooted at `root` (shortest-path tree by
+/// edge length): one simple closed vertex loop per edge outside both trees that is not a boundary
+/// edge (2g of them on a closed orientable genus-g surface, k on a closed surface with k crosscaps).
+std::vector<std::vector<int>> homology_cycles(const TriMesh& m, const EdgeTopology& topo, int root);
+
+/// Vertex sets of the boundary loops (components of the boundary-edge graph), each sorted.
+std::vector<std::vector<int>> boundary_vertex_sets(const TriMesh& m, const EdgeTopology& topo);
+
+/// The cut mesh as a plain triangle mesh (vertex c at the position of orig[c]).
+TriMesh to_trimesh(const CutMesh& c, const TriMesh& original);
 
 }  // namespace orb
