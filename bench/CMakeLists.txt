@@ -1,3 +1,21 @@
+# Benchmarks: orbifold_bench (always) and the optional CGAL peer (only if CGAL is found).
 add_executable(orbifold_bench bench_main.cpp)
 target_link_libraries(orbifold_bench PRIVATE orb_experiments)
 set_target_properties(orbifold_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# CGAL peer: CGAL::Surface_mesh_parameterization::Orbifold_Tutte_parameterizer_3 on the same mesh.
+# CGAL 5.x is header-only (Debian: libcgal-dev); nothing is required when it is absent.
+option(ORB_BUILD_CGAL_PEER "Build orbifold_cgal_peer if CGAL is found" ON)
+if(ORB_BUILD_CGAL_PEER)
+  find_package(CGAL QUIET)
+  if(CGAL_FOUND)
+    add_executable(orbifold_cgal_peer cgal_peer.cpp)
+    target_link_libraries(orbifold_cgal_peer PRIVATE orb_core CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json)
+    # Orbifold_Tutte_parameterizer_3's default solver (Eigen SparseLU) needs CGAL_EIGEN3_ENABLED.
+    target_compile_definitions(orbifold_cgal_peer PRIVATE CGAL_EIGEN3_ENABLED)
+    set_target_properties(orbifold_cgal_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+    message(STATUS "orbifold: CGAL ${CGAL_VERSION} found, building orbifold_cgal_peer")
+  else()
+    message(STATUS "orbifold: CGAL not found, orbifold_cgal_peer not built (optional)")
+  endif()
+endif()

@@ -1,2 +1,1001 @@
+// orbifold_bench: stage-by-stage timing of the orbifold-Tutte pipeline on generated icospheres and
+// given meshes, against a "floor" measured in the same process on the same mesh: one plain
+// cotan Laplacian (one vertex pinned, i.e. its row and column removed: SPD) factored and solved
+// for two right-hand sides by CHOLMOD supernodal through orb::SparseSolve.
+//
+// Every case runs in a child process (this executable re-executed with a hidden flag) so that the
+// peak resident set (VmHWM) is per case. See bench/README.md for the columns.
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <Eigen/CholmodSupport>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
 #include <cstdio>
-int main() { std::fprintf(stderr, "bench under construction\n"); return 1; }
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "orbifold/core/errors.h"
+#include "orbifold/core/generators.h"
+#include "orbifold/core/io.h"
+#include "orbifold/core/sparse_solve.h"
+#include "orbifold/core/weights.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/embed.h"
+#include "orbifold/experiments/version.h"
+
+using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// ---------------------------------------------------------------------------------------------
+// Options
+
+struct MeshCase {
+  std::string file;       ///< empty: generated icosphere
+  int target = 0;         ///< icosphere target vertex count
+  std::vector<int> cones; ///< 0-based; empty = suggest_marks
+  std::string label() const {
+    if (!file.empty()) {
+      const auto p = file.find_last_of('/');
+      return p == std::string::npos ? file : file.substr(p + 1);
+    }
+    return "icosphere~" + std::to_string(target);
+  }
+};
+
+struct Options {
+  std::vector<MeshCase> cases;
+  std::string group = "442";
+  orb::WeightType weights = orb::WeightType::Cotan;
+  orb::LinearSolver solver = orb::LinearSolver::Auto;
+  int repeat = 1;
+  std::string json_out;
+  double noise = 0.2;
+  std::uint64_t seed = 1;
+  bool study = false;
+  std::string cgal = "auto";        ///< "auto" (beside this executable), "off", or a path
+  int cgal_max_vertices = 200000;   ///< skip the CGAL peer above this (its SparseLU is slow)
+  int study_max_vertices = 1000000; ///< skip the study above this (it factors ten variants)
+  bool markdown = true;
+  // hidden (child mode)
+  int child_case = -1;
+  std::string child_part = "embed";  ///< embed | floor
+  std::string child_out;
+};
+
+[[noreturn]] void usage(const std::string& err) {
+  if (!err.empty()) std::fprintf(stderr, "orbifold_bench: %s\n\n", err.c_str());
+  std::fprintf(stderr,
+               "usage: orbifold_bench [--sizes 10000,40000,160000,650000] [--group 442] [--weights cotan]\n"
+               "                      [--solver auto] [--mesh FILE [--cones a,b,c]]... [--repeat N]\n"
+               "                      [--noise 0.2] [--seed 1] [--study] [--cgal auto|off|PATH]\n"
+               "                      [--cgal-max-vertices 200000] [--study-max-vertices 1000000] [--json OUT]\n"
+               "  --sizes     icosphere target vertex counts (make_icosphere_near; default when no --mesh)\n"
+               "  --mesh      a mesh file; the following --cones (0-based vertex ids) belong to it\n"
+               "              (no --cones: orb::suggest_marks)\n"
+               "  --repeat    run the pipeline and the floor N times per case, report the fastest\n"
+               "  --study     solver study: re-assemble the system in alternative ways (direct CSR,\n"
+               "              pruned zeros, complex Hermitian form) and factor with several orderings\n"
+               "  --cgal      run orbifold_cgal_peer (CGAL Orbifold_Tutte_parameterizer_3) on each case\n");
+  std::exit(err.empty() ? 0 : 2);
+}
+
+std::vector<int> parse_int_list(const std::string& s, const char* what) {
+  std::vector<int> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (*end != 0 || v < 0 || v > std::numeric_limits<int>::max())
+      usage(std::string("bad ") + what + " entry '" + item + "'");
+    out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
+Options parse_args(int argc, char** argv) {
+  Options o;
+  bool sizes_given = false;
+  std::vector<int> sizes;
+  std::vector<MeshCase> meshes;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) usage("missing value after " + a);
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") usage("");
+    else if (a == "--sizes") { sizes = parse_int_list(next(), "--sizes"); sizes_given = true; }
+    else if (a == "--group") o.group = next();
+    else if (a == "--weights") o.weights = orb::weight_type_from_string(next());
+    else if (a == "--solver") o.solver = orb::linear_solver_from_string(next());
+    else if (a == "--mesh") { MeshCase c; c.file = next(); meshes.push_back(c); }
+    else if (a == "--cones") {
+      if (meshes.empty()) usage("--cones must follow a --mesh");
+      meshes.back().cones = parse_int_list(next(), "--cones");
+    }
+    else if (a == "--repeat") { o.repeat = std::atoi(next().c_str()); if (o.repeat < 1) usage("--repeat must be >= 1"); }
+    else if (a == "--json") o.json_out = next();
+    else if (a == "--noise") o.noise = std::atof(next().c_str());
+    else if (a == "--seed") o.seed = std::strtoull(next().c_str(), nullptr, 10);
+    else if (a == "--study") o.study = true;
+    else if (a == "--cgal") o.cgal = next();
+    else if (a == "--cgal-max-vertices") o.cgal_max_vertices = std::atoi(next().c_str());
+    else if (a == "--study-max-vertices") o.study_max_vertices = std::atoi(next().c_str());
+    else if (a == "--no-markdown") o.markdown = false;
+    else if (a == "--child-case") o.child_case = std::atoi(next().c_str());
+    else if (a == "--child-out") o.child_out = next();
+    else if (a == "--child-part") o.child_part = next();
+    else usage("unknown argument '" + a + "'");
+  }
+  if (!sizes_given && meshes.empty()) sizes = {10000, 40000, 160000, 650000};
+  for (int n : sizes) {
+    if (n < 1) usage("sizes must be positive");
+    MeshCase c;
+    c.target = n;
+    o.cases.push_back(c);
+  }
+  for (auto& m : meshes) o.cases.push_back(m);
+  return o;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Process memory
+
+/// A "VmXXX:" field of /proc/self/status in kB, or -1.
+long proc_status_kb(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const size_t n = std::strlen(field);
+  while (std::getline(in, line))
+    if (line.compare(0, n, field) == 0 && line.size() > n && line[n] == ':') return std::atol(line.c_str() + n + 1);
+  return -1;
+}
+// ---------------------------------------------------------------------------------------------
+// CHOLMOD with a chosen ordering, for the floor study (Eigen's wrapper exposes cholmod_common).
+
+const char* ordering_name(int o) {
+  switch (o) {
+    case CHOLMOD_NATURAL: return "natural";
+    case CHOLMOD_GIVEN: return "given";
+    case CHOLMOD_AMD: return "amd";
+    case CHOLMOD_METIS: return "metis";
+    case CHOLMOD_NESDIS: return "nesdis";
+    case CHOLMOD_COLAMD: return "colamd";
+    case CHOLMOD_POSTORDERED: return "postordered";
+    default: return "?";
+  }
+}
+
+struct FactorTimes {
+  double analyze = 0, factorize = 0, solve = 0;
+  double lnz = 0, flops = 0;
+  std::string ordering;
+  double rel_residual = 0;
+  double total() const { return analyze + factorize + solve; }
+  json to_json() const {
+    return {{"analyze", analyze}, {"factorize", factorize}, {"solve", solve}, {"total", total()},
+            {"lnz", lnz}, {"flops", flops}, {"ordering", ordering}, {"rel_residual", rel_residual}};
+  }
+};
+
+/// ordering: -1 = CHOLMOD default (AMD, METIS tried when AMD fill is high), else CHOLMOD_AMD / METIS / NESDIS.
+template <class Scalar>
+FactorTimes cholmod_run(const Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>& A,
+                        const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& B, int ordering,
+                        Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>* X_out = nullptr) {
+  using SM = Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>;
+  FactorTimes ft;
+  Eigen::CholmodSupernodalLLT<SM, Eigen::Lower> llt;
+  cholmod_common& cm = llt.cholmod();
+  if (ordering >= 0) {
+    cm.nmethods = 1;
+    cm.method[0].ordering = ordering;
+    cm.postorder = 1;
+  }
+  auto t0 = Clock::now();
+  llt.analyzePattern(A);
+  ft.analyze = since(t0);
+  const int sel = cm.selected >= 0 && cm.selected <= CHOLMOD_MAXMETHODS ? cm.selected : 0;
+  ft.ordering = ordering_name(cm.method[sel].ordering);
+  ft.lnz = cm.lnz;
+  ft.flops = cm.fl;
+  t0 = Clock::now();
+  llt.factorize(A);
+  ft.factorize = since(t0);
+  if (llt.info() != Eigen::Success) throw orb::SolverError("study: CHOLMOD factorization failed");
+  t0 = Clock::now();
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> X = llt.solve(B);
+  ft.solve = since(t0);
+  ft.rel_residual = (A.template selfadjointView<Eigen::Lower>() * X - B).norm() / std::max(1e-300, B.norm());
+  if (X_out) *X_out = std::move(X);
+  return ft;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Floor: plain Laplacian with the last vertex pinned (its row/column removed).
+
+orb::SpMat floor_laplacian(const orb::TriMesh& m, const orb::FaceWeights& W) {
+  const int n = m.num_vertices() - 1;  // vertex n is pinned
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(static_cast<size_t>(m.num_faces()) * 12);
+  for (int f = 0; f < m.num_faces(); ++f)
+    for (int s = 0; s < 3; ++s) {
+      const int a = m.F(f, s), b = m.F(f, (s + 1) % 3);
+      const double wab = W(f, 2 * s), wba = W(f, 2 * s + 1);
+      if (a < n) { trip.emplace_back(a, a, wab); if (b < n) trip.emplace_back(a, b, -wab); }
+      if (b < n) { trip.emplace_back(b, b, wba); if (a < n) trip.emplace_back(b, a, -wba); }
+    }
+  orb::SpMat L(n, n);
+  L.setFromTriplets(trip.begin(), trip.end());
+  L.makeCompressed();
+  return L;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Solver study: the glued system rebuilt from the public OrbifoldCut, for groups whose vertices
+// are all free or fixed (no mirrors, no pins): the sphere groups 2222, 333, 442, 632.
+// Row block of free vertex u: sum over its corners' contributions w (u_b - u_a) in the frame of
+// the reference copy: K_uu = sum w I, K_uv = -w A_a^T A_b (one rotation per original edge).
+
+struct Study {
+  bool applicable = false;
+  std::string why_not;
+  json out = json::object();
+};
+
+using CMat = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
+
+Study run_study(const orb::TriMesh& mesh, const orb::OrbifoldSolver& solver, const orb::EmbedResult& res,
+                const orb::EmbedOptions& eo, const orb::SpMat& floorL, const Eigen::MatrixXd& floorB) {
+  Study st;
+  const orb::OrbifoldCut& oc = solver.cut();
+  const int nv = mesh.num_vertices(), nf = mesh.num_faces();
+  if (!oc.mirrors.empty() || !oc.tile.pins.empty()) {
+    st.why_not = "group has mirrors or pinned translations (frames not replicated by the study)";
+    return st;
+  }
+  for (int v = 0; v < nv; ++v)
+    if (oc.kind[v] == orb::VertexKind::Sliding) { st.why_not = "sliding vertices"; return st; }
+  if (!orb::is_symmetric(eo.weights)) { st.why_not = "non-symmetric weights"; return st; }
+  st.applicable = true;
+  json& J = st.out;
+
+  orb::EdgeTopology topo(mesh);
+  orb::WeightStats ws;
+  const orb::FaceWeights W = orb::compute_face_weights(mesh, topo, eo.weights, eo.negative_weights, &ws);
+  if (ws.fell_back_to_mvc) { st.applicable = false; st.why_not = "weights fell back to mvc"; return st; }
+  std::vector<int> corner_cut(3 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int cc = oc.cut.flipped[f] ? (c == 0 ? 0 : 3 - c) : c;
+      corner_cut[3 * f + c] = oc.cut.F(f, cc);
+    }
+  std::vector<int> fi(nv, -1);  // free index
+  int m = 0;
+  for (int v = 0; v < nv; ++v)
+    if (oc.reference_copy[v] >= 0 && oc.kind[v] != orb::VertexKind::Fixed) fi[v] = m++;
+  const int n = 2 * m;
+  const int nvc = oc.cut.num_vertices();
+  J["unknowns"] = n;
+
+  // (1) the library's way: 2x2 blocks as triplets, explicit zeros kept, setFromTriplets.
+  auto t0 = Clock::now();
+  orb::SpMat Kz(n, n);
+  {
+    std::vector<Eigen::Triplet<double>> trip;
+    trip.reserve(static_cast<size_t>(nf) * 6 * 8);
+    for (int f = 0; f < nf; ++f)
+      for (int s = 0; s < 3; ++s) {
+        const int ca = corner_cut[3 * f + s], cb = corner_cut[3 * f + (s + 1) % 3];
+        for (int dir = 0; dir < 2; ++dir) {
+          const int a = dir == 0 ? ca : cb, b = dir == 0 ? cb : ca;
+          const double w = W(f, 2 * s + dir);
+          const int ia = fi[oc.cut.orig[a]], ib = fi[oc.cut.orig[b]];
+          if (ia < 0) continue;
+          for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) trip.emplace_back(2 * ia + i, 2 * ia + j, i == j ? w : 0.0);
+          if (ib < 0) continue;
+          const Eigen::Matrix2d R = oc.copy_map[a].A.transpose() * oc.copy_map[b].A;
+          for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) trip.emplace_back(2 * ia + i, 2 * ib + j, -w * R(i, j));
+        }
+      }
+    Kz.setFromTriplets(trip.begin(), trip.end());
+    Kz.makeCompressed();
+  }
+  J["assemble_triplets"] = since(t0);
+  J["nnz_with_zeros"] = static_cast<double>(Kz.nonZeros());
+
+  // (2) direct CSC assembly from the edge list: one weight and one rotation per original edge,
+  // columns filled in order, exact zeros (|r| < 1e-15) dropped. Also the complex Hermitian form
+  // (rotation by phi = multiplication by e^{i phi}) when every copy map preserves orientation.
+  bool rotations_only = true;
+  for (int c = 0; c < nvc; ++c)
+    if (oc.copy_map[c].A.determinant() < 0) rotations_only = false;
+  t0 = Clock::now();
+  const int ne = topo.num_edges();
+  std::vector<double> ew(ne, 0.0);            // weight in the row of edge_v[e][0]
+  std::vector<Eigen::Matrix2d> eR(ne);        // block (edge_v[e][0], edge_v[e][1]) = -ew * eR
+  std::vector<double> diag(m, 0.0);
+  std::vector<char> eset(ne, 0);
+  for (int f = 0; f < nf; ++f)
+    for (int s = 0; s < 3; ++s) {
+      const int e = topo.face_edge[3 * f + s];
+      const int ca = corner_cut[3 * f + s], cb = corner_cut[3 * f + (s + 1) % 3];
+      const int va = oc.cut.orig[ca], vb = oc.cut.orig[cb];
+      if (fi[va] >= 0) diag[fi[va]] += W(f, 2 * s);
+      if (fi[vb] >= 0) diag[fi[vb]] += W(f, 2 * s + 1);
+      const bool fwd = topo.edge_v[e][0] == va;
+      ew[e] += W(f, 2 * s);  // symmetric weights: same value in both rows
+      if (!eset[e]) {
+        const Eigen::Matrix2d R = oc.copy_map[ca].A.transpose() * oc.copy_map[cb].A;
+        eR[e] = fwd ? R : Eigen::Matrix2d(R.transpose());
+        eset[e] = 1;
+      }
+    }
+  auto build_real = [&](orb::SpMat& K) {
+    K.resize(n, n);
+    std::vector<int> colptr(n + 1, 0);
+    std::vector<std::pair<int, int>> nb;  // (free index, edge)
+    std::vector<int> rows;
+    std::vector<double> vals;
+    rows.reserve(static_cast<size_t>(n) * 10);
+    vals.reserve(static_cast<size_t>(n) * 10);
+    for (int v = 0; v < nv; ++v) {
+      const int iv = fi[v];
+      if (iv < 0) continue;
+      nb.clear();
+      nb.emplace_back(iv, -1);
+      for (int k = topo.vert_edge_start[v]; k < topo.vert_edge_start[v + 1]; ++k) {
+        const int e = topo.vert_edge[k];
+        const int u = topo.edge_v[e][0] == v ? topo.edge_v[e][1] : topo.edge_v[e][0];
+        if (fi[u] >= 0) nb.emplace_back(fi[u], e);
+      }
+      std::sort(nb.begin(), nb.end());
+      for (int j = 0; j < 2; ++j) {  // column 2 iv + j
+        for (const auto& [iu, e] : nb) {
+          Eigen::Matrix2d blk;  // block (row iu, column iv)
+          if (e < 0) blk = diag[iv] * Eigen::Matrix2d::Identity();
+          else {
+            const bool v_first = topo.edge_v[e][0] == v;
+            // stored: block(edge_v0, edge_v1) = -ew R; block(row u, col v) = -ew R^T if v first
+            blk = -ew[e] * (v_first ? Eigen::Matrix2d(eR[e].transpose()) : eR[e]);
+          }
+          for (int i = 0; i < 2; ++i)
+            if (std::abs(blk(i, j)) > 1e-15 * std::abs(e < 0 ? diag[iv] : ew[e]) || (e < 0 && i == j)) {
+              rows.push_back(2 * iu + i);
+              vals.push_back(blk(i, j));
+            }
+        }
+        colptr[2 * iv + j + 1] = static_cast<int>(rows.size());
+      }
+    }
+    K.resizeNonZeros(static_cast<Eigen::Index>(rows.size()));
+    std::copy(colptr.begin(), colptr.end(), K.outerIndexPtr());
+    std::copy(rows.begin(), rows.end(), K.innerIndexPtr());
+    std::copy(vals.begin(), vals.end(), K.valuePtr());
+  };
+  orb::SpMat Kp;
+  build_real(Kp);
+  J["assemble_direct_pruned"] = since(t0);
+  J["nnz_pruned"] = static_cast<double>(Kp.nonZeros());
+  J["assembly_matches"] = (Kz - Kp).norm() <= 1e-12 * Kz.norm();
+
+  CMat H;
+  if (rotations_only) {
+    t0 = Clock::now();
+    std::vector<Eigen::Triplet<std::complex<double>>> trip;  // small: one per edge direction
+    trip.reserve(static_cast<size_t>(ne) * 2 + m);
+    for (int i = 0; i < m; ++i) trip.emplace_back(i, i, diag[i]);
+    for (int e = 0; e < ne; ++e) {
+      const int u = fi[topo.edge_v[e][0]], v = fi[topo.edge_v[e][1]];
+      if (u < 0 || v < 0) continue;
+      const std::complex<double> c(eR[e](0, 0), eR[e](1, 0));  // rotation -> e^{i phi}
+      trip.emplace_back(u, v, -ew[e] * c);
+      trip.emplace_back(v, u, -ew[e] * std::conj(c));
+    }
+    H.resize(m, m);
+    H.setFromTriplets(trip.begin(), trip.end());
+    H.makeCompressed();
+    J["assemble_complex"] = since(t0);
+  }
+
+  // Right-hand side of the library (tile with D = identity) and its solution for validation.
+  std::vector<Eigen::Vector2d> bb(nvc);
+  for (int c = 0; c < nvc; ++c) {
+    const int v = oc.cut.orig[c];
+    bb[c] = oc.kind[v] == orb::VertexKind::Fixed ? oc.tile.vertices[oc.tile_vertex[c]].pos : oc.copy_map[c].t;
+  }
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 1);
+  for (int f = 0; f < nf; ++f)
+    for (int s = 0; s < 3; ++s) {
+      const int ca = corner_cut[3 * f + s], cb = corner_cut[3 * f + (s + 1) % 3];
+      for (int dir = 0; dir < 2; ++dir) {
+        const int a = dir == 0 ? ca : cb, b = dir == 0 ? cb : ca;
+        const int ia = fi[oc.cut.orig[a]];
+        if (ia < 0) continue;
+        const Eigen::Vector2d r = W(f, 2 * s + dir) * (oc.copy_map[a].A.transpose() * (bb[b] - bb[a]));
+        rhs(2 * ia) += r.x();
+        rhs(2 * ia + 1) += r.y();
+      }
+    }
+  auto uv_error = [&](const Eigen::VectorXd& z) {
+    // library uv before its shape map: uv_raw = uv * shape_map^{-T}
+    const Eigen::Matrix2d Si = res.shape_map.transpose().inverse();
+    double err = 0, scale = 0;
+    for (int c = 0; c < nvc; ++c) {
+      const int v = oc.cut.orig[c];
+      Eigen::Vector2d u = bb[c];
+      if (fi[v] >= 0) u = oc.copy_map[c].A * Eigen::Vector2d(z(2 * fi[v]), z(2 * fi[v] + 1)) + oc.copy_map[c].t;
+      const Eigen::Vector2d lib = (Eigen::RowVector2d(res.uv.row(c)) * Si).transpose();
+      err = std::max(err, (u - lib).norm());
+      scale = std::max(scale, lib.norm());
+    }
+    return err / std::max(scale, 1e-300);
+  };
+
+  json fac = json::object();
+  Eigen::MatrixXd X;
+  fac["with_zeros/default"] = cholmod_run<double>(Kz, rhs, -1, &X).to_json();
+  J["uv_error_vs_library"] = uv_error(X.col(0));
+  fac["pruned/default"] = cholmod_run<double>(Kp, rhs, -1, &X).to_json();
+  J["uv_error_pruned"] = uv_error(X.col(0));
+  fac["pruned/amd"] = cholmod_run<double>(Kp, rhs, CHOLMOD_AMD).to_json();
+  fac["pruned/metis"] = cholmod_run<double>(Kp, rhs, CHOLMOD_METIS).to_json();
+  fac["with_zeros/metis"] = cholmod_run<double>(Kz, rhs, CHOLMOD_METIS).to_json();
+  if (rotations_only) {
+    Eigen::MatrixXcd bc(m, 1), Xc;
+    for (int i = 0; i < m; ++i) bc(i) = std::complex<double>(rhs(2 * i), rhs(2 * i + 1));
+    fac["complex/default"] = cholmod_run<std::complex<double>>(H, bc, -1, &Xc).to_json();
+    Eigen::VectorXd z(n);
+    for (int i = 0; i < m; ++i) { z(2 * i) = Xc(i).real(); z(2 * i + 1) = Xc(i).imag(); }
+    J["uv_error_complex"] = uv_error(z);
+    fac["complex/metis"] = cholmod_run<std::complex<double>>(H, bc, CHOLMOD_METIS).to_json();
+  }
+  fac["floor/default"] = cholmod_run<double>(floorL, floorB, -1).to_json();
+  fac["floor/amd"] = cholmod_run<double>(floorL, floorB, CHOLMOD_AMD).to_json();
+  fac["floor/metis"] = cholmod_run<double>(floorL, floorB, CHOLMOD_METIS).to_json();
+  J["factor"] = fac;
+  J["rotations_only"] = rotations_only;
+  return st;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Child: one case.
+
+json stage_json(const orb::StageTimes& t) {
+  return {{"validate", t.validate}, {"cut", t.cut},       {"weights", t.weights},
+          {"assemble", t.assemble}, {"analyze", t.analyze}, {"factorize", t.factorize},
+          {"solve", t.solve},       {"shape_fix", t.shape_fix}, {"measure", t.measure},
+          {"total", t.total}};
+}
+
+/// A shape map that commutes with the group's point group, to exercise solve_with_shape.
+Eigen::Matrix2d resolve_shape(const orb::WallpaperGroup& g) {
+  Eigen::Matrix2d D;
+  if (g.shape_fix == orb::ShapeFix::Affine) D << 1.5, 0.3, 0.2, 0.8;       // o, 2222: any invertible map
+  else if (g.shape_fix == orb::ShapeFix::Diagonal) D << 1.5, 0, 0, 0.75;  // rectangular groups
+  else D = 2.0 * Eigen::Matrix2d::Identity();                              // everything commutes with 2I
+  return D;
+}
+
+json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) {
+  json out;
+  out["label"] = mc.label();
+  out["rss_start_kb"] = proc_status_kb("VmRSS");
+  const orb::WallpaperGroup& group = orb::find_group(o.group);
+
+  auto t0 = Clock::now();
+  orb::TriMesh mesh = mc.file.empty() ? orb::make_icosphere_near(mc.target, o.noise, o.seed) : orb::read_mesh(mc.file);
+  const double t_load = since(t0);
+  out["vertices"] = mesh.num_vertices();
+  out["faces"] = mesh.num_faces();
+  out["source"] = mc.file.empty() ? "generated" : mc.file;
+
+  std::vector<int> marks = mc.cones;
+  double t_marks = 0;
+  if (marks.empty()) {
+    t0 = Clock::now();
+    marks = orb::suggest_marks(mesh, group);
+    t_marks = since(t0);
+    out["marks_source"] = "suggest_marks";
+  } else {
+    out["marks_source"] = "given";
+  }
+  out["marks"] = marks;
+  // Cones in the order the group's cut path visits them (for the CGAL peer).
+  std::vector<int> path_marks;
+  for (const auto& role : group.cut.path) {
+    const orb::Role& r = group.role(role);
+    if (r.mark_index >= 0) path_marks.push_back(marks[r.mark_index]);
+  }
+  out["path_marks"] = path_marks;
+
+  orb::EmbedOptions eo;
+  eo.weights = o.weights;
+  eo.solver = o.solver;
+
+  json best;
+  double best_total = std::numeric_limits<double>::infinity();
+  json resolve_best;
+  const std::string obj_path = tmpdir + "/embedding.obj";
+  for (int rep = 0; rep < o.repeat; ++rep) {
+    t0 = Clock::now();
+    auto solver = std::make_unique<orb::OrbifoldSolver>(mesh, group, marks, eo);
+    const double wall_setup = since(t0);
+    t0 = Clock::now();
+    orb::EmbedResult r = solver->solve();
+    const double wall_solve = since(t0);
+    t0 = Clock::now();
+    {
+      orb::TriMesh cut;
+      cut.V.resize(r.cut.cut.num_vertices(), 3);
+      for (int c = 0; c < r.cut.cut.num_vertices(); ++c) cut.V.row(c) = mesh.V.row(r.cut.cut.orig[c]);
+      cut.F = r.cut.cut.F;
+      orb::write_obj(obj_path, cut, &r.uv, &r.cut.cut.F);
+    }
+    const double t_write = since(t0);
+    struct stat sb {};
+    const double obj_bytes = stat(obj_path.c_str(), &sb) == 0 ? static_cast<double>(sb.st_size) : -1;
+    std::remove(obj_path.c_str());
+    if (rep == 0) {
+      // Peak of the whole pipeline: generate/load, marks, setup, solve, result, write.
+      out["peak_rss_kb"] = proc_status_kb("VmHWM");
+      out["obj_bytes"] = obj_bytes;
+    }
+    // Re-solve with a commuting shape map: reuses the factorization.
+    const Eigen::Matrix2d D = resolve_shape(group);
+    t0 = Clock::now();
+    orb::EmbedResult r2 = solver->solve_with_shape(D);
+    const double wall_resolve = since(t0);
+
+    const double total = r.times.total;
+    if (total < best_total) {
+      best_total = total;
+      best = stage_json(r.times);
+      best["load"] = t_load;
+      best["marks"] = t_marks;
+      best["write"] = t_write;
+      best["wall_setup"] = wall_setup;
+      best["wall_solve"] = wall_solve;
+      // time inside the calls that no StageTimes field covers (copies of the cut, tile mapping)
+      best["untimed"] = wall_setup + wall_solve - total;
+      best["end_to_end"] = t_load + t_marks + wall_setup + wall_solve + t_write;
+      resolve_best = {{"wall", wall_resolve},
+                      {"solve", r2.times.solve},
+                      {"measure", r2.times.measure},
+                      {"fraction", wall_resolve / total},
+                      {"solve_fraction", r2.times.solve / total},
+                      {"status", orb::to_string(r2.status)},
+                      {"D", {D(0, 0), D(0, 1), D(1, 0), D(1, 1)}}};
+      out["status"] = orb::to_string(r.status);
+      out["message"] = r.message;
+      out["solver"] = r.solver;
+      out["unknowns"] = r.unknowns;
+      out["cut_vertices"] = r.cut.cut.num_vertices();
+      out["flipped_faces"] = r.flipped_faces;
+      out["residual_harmonic"] = r.residuals.harmonic;
+      out["residual_twin"] = r.residuals.twin;
+      out["distortion_mean"] = r.distortion_mean;
+    }
+    if (rep + 1 == o.repeat && o.study && mesh.num_vertices() > o.study_max_vertices) {
+      out["study"] = json{{"skipped", "more than --study-max-vertices"}};
+    } else if (rep + 1 == o.repeat && o.study) {
+      // The study needs the solver's cut and result; the floor matrix is rebuilt below as well.
+      orb::EdgeTopology topo(mesh);
+      const orb::FaceWeights Wf = orb::compute_face_weights(
+          mesh, topo, orb::is_symmetric(o.weights) ? o.weights : orb::WeightType::Cotan, eo.negative_weights);
+      const orb::SpMat L = floor_laplacian(mesh, Wf);
+      Eigen::MatrixXd B(L.rows(), 2);
+      for (int i = 0; i < L.rows(); ++i) { B(i, 0) = mesh.V(i, 0); B(i, 1) = mesh.V(i, 1); }
+      B = (L * B).eval();
+      try {
+        Study st = run_study(mesh, *solver, r, eo, L, B);
+        out["study"] = st.applicable ? st.out : json{{"skipped", st.why_not}};
+      } catch (const std::exception& e) {
+        out["study"] = json{{"error", e.what()}};
+      }
+    }
+  }
+  out["stages"] = best;
+  out["resolve"] = resolve_best;
+  return out;
+}
+
+/// The floor, in its own process on the same mesh (so that its peak memory is its own).
+json run_floor_child(const Options& o, const MeshCase& mc) {
+  json out;
+  out["rss_start_kb"] = proc_status_kb("VmRSS");
+  orb::TriMesh mesh = mc.file.empty() ? orb::make_icosphere_near(mc.target, o.noise, o.seed) : orb::read_mesh(mc.file);
+  out["rss_mesh_kb"] = proc_status_kb("VmRSS");
+  const orb::WeightType fw = orb::is_symmetric(o.weights) ? o.weights : orb::WeightType::Cotan;
+  json floor_best;
+  double floor_best_total = std::numeric_limits<double>::infinity();
+  for (int rep = 0; rep < o.repeat; ++rep) {
+    auto t0 = Clock::now();
+    orb::EdgeTopology topo(mesh);
+    const orb::FaceWeights W = orb::compute_face_weights(mesh, topo, fw, orb::NegativeWeightPolicy::Clamp);
+    const double t_w = since(t0);
+    t0 = Clock::now();
+    const orb::SpMat L = floor_laplacian(mesh, W);
+    const double t_asm = since(t0);
+    // Two right-hand sides: L applied to the x and y coordinates (known solution).
+    Eigen::MatrixXd Xtrue(L.rows(), 2);
+    for (int i = 0; i < L.rows(); ++i) { Xtrue(i, 0) = mesh.V(i, 0); Xtrue(i, 1) = mesh.V(i, 1); }
+    const Eigen::MatrixXd B = L * Xtrue;
+    orb::SparseSolve ss(orb::LinearSolver::Cholmod, true);
+    t0 = Clock::now();
+    ss.analyze(L);
+    const double t_an = since(t0);
+    t0 = Clock::now();
+    ss.factorize(L);
+    const double t_fa = since(t0);
+    t0 = Clock::now();
+    const Eigen::MatrixXd X = ss.solve(B);
+    const double t_so = since(t0);
+    const double tot = t_an + t_fa + t_so;
+    if (tot < floor_best_total) {
+      floor_best_total = tot;
+      floor_best = {{"weights", t_w},  {"assemble", t_asm}, {"analyze", t_an}, {"factorize", t_fa},
+                    {"solve", t_so},   {"total", tot},      {"n", L.rows()},   {"nnz", static_cast<double>(L.nonZeros())},
+                    {"rel_error", (X - Xtrue).norm() / Xtrue.norm()}, {"solver", ss.description()},
+                    {"weight_type", orb::to_string(fw)}};
+    }
+  }
+  floor_best["peak_rss_kb"] = proc_status_kb("VmHWM");
+  floor_best["rss_start_kb"] = out["rss_start_kb"];
+  floor_best["rss_mesh_kb"] = out["rss_mesh_kb"];
+  return floor_best;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parent: spawn children, collect, print.
+
+std::string self_exe() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) return "";
+  buf[n] = 0;
+  return buf;
+}
+
+/// Runs argv as a child process; returns its exit status, fills max RSS (kB) and wall time.
+int spawn(const std::vector<std::string>& args, long* maxrss_kb, double* wall) {
+  std::vector<char*> cargv;
+  for (const auto& a : args) cargv.push_back(const_cast<char*>(a.c_str()));
+  cargv.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const auto t0 = Clock::now();
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    execv(cargv[0], cargv.data());
+    std::fprintf(stderr, "orbifold_bench: cannot exec %s: %s\n", cargv[0], std::strerror(errno));
+    _exit(127);
+  }
+  int status = 0;
+  struct rusage ru {};
+  if (wait4(pid, &status, 0, &ru) < 0) return -1;
+  if (wall) *wall = since(t0);
+  if (maxrss_kb) *maxrss_kb = ru.ru_maxrss;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    json j;
+    in >> j;
+    return j;
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+std::string fmt(double v, int prec = 3) {
+  if (!std::isfinite(v)) return "-";
+  char b[64];
+  if (v != 0 && std::abs(v) < 0.001) std::snprintf(b, sizeof b, "%.1e", v);
+  else std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+const json& sub(const json& j, const char* k) {
+  static const json null_json;
+  return j.is_object() && j.contains(k) ? j.at(k) : null_json;
+}
+double num(const json& j, const char* k, double dflt = std::numeric_limits<double>::quiet_NaN()) {
+  if (!j.is_object() || !j.contains(k) || !j[k].is_number()) return dflt;
+  return j[k].get<double>();
+}
+
+void print_row(const std::vector<std::string>& cells) {
+  std::string s = "|";
+  for (const auto& c : cells) s += " " + c + " |";
+  std::printf("%s\n", s.c_str());
+}
+void print_header(const std::vector<std::string>& cells) {
+  print_row(cells);
+  std::string s = "|";
+  for (size_t i = 0; i < cells.size(); ++i) s += i == 0 ? "---|" : "---:|";
+  std::printf("%s\n", s.c_str());
+}
+
+void print_tables(const json& cases) {
+  std::printf("\n### Stages (seconds; fastest of --repeat runs)\n\n");
+  print_header({"case", "V", "unknowns", "load", "marks", "validate", "cut", "weights", "assemble", "analyze",
+                "factorize", "solve", "shape_fix", "measure", "untimed", "write", "total", "end-to-end"});
+  for (const auto& c : cases) {
+    if (!c.contains("stages")) { print_row({c.value("label", "?"), "failed: " + c.value("error", std::string("?"))}); continue; }
+    const json& s = sub(c, "stages");
+    print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), std::to_string(c.value("unknowns", 0)),
+               fmt(num(s, "load")), fmt(num(s, "marks")), fmt(num(s, "validate")), fmt(num(s, "cut")),
+               fmt(num(s, "weights")), fmt(num(s, "assemble")), fmt(num(s, "analyze")), fmt(num(s, "factorize")),
+               fmt(num(s, "solve")), fmt(num(s, "shape_fix")), fmt(num(s, "measure")), fmt(num(s, "untimed")),
+               fmt(num(s, "write")), fmt(num(s, "total")), fmt(num(s, "end_to_end"))});
+  }
+  std::printf("\n### Floor, ratios, memory, re-solve\n\n");
+  std::printf("floor = CHOLMOD supernodal analyze+factorize+solve (2 RHS) of the plain cotan Laplacian "
+              "(n-1 unknowns); total = embedding stages validate..measure (no load/marks/write)\n\n");
+  print_header({"case", "V", "floor", "floor a/f/s", "total/floor", "(a+f+s)/floor", "solver", "status",
+                "peak MB", "B/vertex", "floor peak MB", "re-solve frac", "CGAL s", "ours/CGAL"});
+  for (const auto& c : cases) {
+    if (!c.contains("stages")) continue;
+    const json& s = sub(c, "stages");
+    const json& f = sub(c, "floor");
+    const double V = c.value("vertices", 0);
+    const double floor_t = num(f, "total");
+    const double afs = num(s, "analyze") + num(s, "factorize") + num(s, "solve");
+    const double peak_kb = num(c, "peak_rss_kb"), start_kb = num(c, "rss_start_kb", 0);
+    std::string cg = "-", ratio = "-";
+    if (c.contains("cgal") && c["cgal"].is_object() && c["cgal"].contains("total")) {
+      cg = fmt(num(c["cgal"], "total"));
+      ratio = fmt(num(s, "total") / num(c["cgal"], "total"));
+    } else if (c.contains("cgal") && c["cgal"].is_object() && c["cgal"].contains("skipped")) {
+      cg = "skip";
+    }
+    print_row({c.value("label", "?"), fmt(V, 0), fmt(floor_t),
+               fmt(num(f, "analyze")) + "/" + fmt(num(f, "factorize")) + "/" + fmt(num(f, "solve")),
+               fmt(num(s, "total") / floor_t, 2), fmt(afs / floor_t, 2), c.value("solver", "?"),
+               c.value("status", "?"), fmt(peak_kb / 1024, 1), fmt((peak_kb - start_kb) * 1024 / V, 0),
+               fmt(num(f, "peak_rss_kb") / 1024, 1), fmt(num(sub(c, "resolve"), "fraction"), 3), cg, ratio});
+  }
+  bool any_study = false;
+  for (const auto& c : cases) any_study |= c.contains("study") && c["study"].contains("factor");
+  if (any_study) {
+    std::printf("\n### Solver study (CHOLMOD supernodal via Eigen; seconds analyze / factorize / solve, "
+                "factor nnz in millions)\n\n");
+    std::printf("with_zeros = the library's matrix (2x2 blocks with explicit zeros); pruned = same matrix, "
+                "exact zeros dropped; complex = the n x n Hermitian form (rotation groups); floor = plain Laplacian\n\n");
+    print_header({"case", "variant", "ordering", "analyze", "factorize", "solve", "a+f+s", "nnz(L) M", "GFlop",
+                  "vs floor"});
+    for (const auto& c : cases) {
+      if (!c.contains("study") || !c["study"].contains("factor")) continue;
+      const json& fa = c["study"]["factor"];
+      const double fl = num(fa["floor/default"], "total");
+      for (auto it = fa.begin(); it != fa.end(); ++it) {
+        const json& v = it.value();
+        print_row({c.value("label", "?"), it.key(), v.value("ordering", "?"), fmt(num(v, "analyze")),
+                   fmt(num(v, "factorize")), fmt(num(v, "solve")), fmt(num(v, "total")), fmt(num(v, "lnz") / 1e6, 2),
+                   fmt(num(v, "flops") / 1e9, 2), fmt(num(v, "total") / fl, 2)});
+      }
+      const json& st = c["study"];
+      std::printf("\n%s: assembly triplets (library-style) %s s, direct CSC pruned %s s%s; nnz %s -> %s; "
+                  "uv error vs library %s (pruned %s%s)\n\n",
+                  c.value("label", "?").c_str(), fmt(num(st, "assemble_triplets")).c_str(),
+                  fmt(num(st, "assemble_direct_pruned")).c_str(),
+                  st.contains("assemble_complex") ? (", complex " + fmt(num(st, "assemble_complex")) + " s").c_str() : "",
+                  fmt(num(st, "nnz_with_zeros"), 0).c_str(), fmt(num(st, "nnz_pruned"), 0).c_str(),
+                  fmt(num(st, "uv_error_vs_library")).c_str(), fmt(num(st, "uv_error_pruned")).c_str(),
+                  st.contains("uv_error_complex") ? (", complex " + fmt(num(st, "uv_error_complex"))).c_str() : "");
+    }
+  }
+  bool any_cgal = false;
+  for (const auto& c : cases) any_cgal |= c.contains("cgal") && c["cgal"].is_object() && c["cgal"].contains("total");
+  if (any_cgal) {
+    std::printf("\n### CGAL peer (Orbifold_Tutte_parameterizer_3, Eigen SparseLU; seconds)\n\n");
+    print_header({"case", "type", "convert", "seams", "seam mesh+cones", "assemble", "solve (finalize+LU)", "uv out",
+                  "total", "peak MB", "ours total", "ours/CGAL"});
+    for (const auto& c : cases) {
+      if (!c.contains("cgal") || !c["cgal"].contains("total")) continue;
+      const json& g = c["cgal"];
+      print_row({c.value("label", "?"), g.value("type", "?"), fmt(num(g, "convert")), fmt(num(g, "seams")),
+                 fmt(num(g, "seam_mesh")), fmt(num(g, "assemble")), fmt(num(g, "solve")), fmt(num(g, "uv_out")),
+                 fmt(num(g, "total")), fmt(num(g, "peak_rss_kb") / 1024, 1), fmt(num(sub(c, "stages"), "total")),
+                 fmt(num(sub(c, "stages"), "total") / num(g, "total"))});
+    }
+  }
+  std::fflush(stdout);
+}
+
+std::string cgal_type_for(const std::string& conway) {
+  if (conway == "442") return "square";
+  if (conway == "333") return "diamond";
+  if (conway == "632") return "triangle";
+  if (conway == "2222") return "parallelogram";
+  return "";
+}
+
+std::string make_tmpdir() {
+  const char* base = std::getenv("TMPDIR");
+  std::string tmpl = std::string(base && *base ? base : "/tmp") + "/orbifold_bench.XXXXXX";
+  std::vector<char> b(tmpl.begin(), tmpl.end());
+  b.push_back(0);
+  if (!mkdtemp(b.data())) throw orb::IOError("cannot create a temporary folder from " + tmpl);
+  return b.data();
+}
+
+std::string iso_time() {
+  std::time_t t = std::time(nullptr);
+  char b[64];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%S%z", std::localtime(&t));
+  return b;
+}
+
+int parent_main(const Options& o, int argc, char** argv) {
+  const std::string exe = self_exe();
+  if (exe.empty()) { std::fprintf(stderr, "orbifold_bench: cannot find /proc/self/exe\n"); return 1; }
+  const orb::WallpaperGroup& group = orb::find_group(o.group);
+  std::string cgal_exe;
+  if (o.cgal != "off") {
+    cgal_exe = o.cgal == "auto" ? exe.substr(0, exe.find_last_of('/') + 1) + "orbifold_cgal_peer" : o.cgal;
+    if (access(cgal_exe.c_str(), X_OK) != 0) {
+      if (o.cgal != "auto") std::fprintf(stderr, "orbifold_bench: CGAL peer '%s' not executable\n", cgal_exe.c_str());
+      cgal_exe.clear();
+    }
+    if (!cgal_exe.empty() && cgal_type_for(group.conway).empty()) cgal_exe.clear();
+  }
+  const std::string tmpdir = make_tmpdir();
+  json meta = {{"date", iso_time()},
+               {"git", orb::git_revision()},
+               {"version", orb::version_string()},
+               {"group", group.conway},
+               {"weights", orb::to_string(o.weights)},
+               {"solver_option", orb::to_string(o.solver)},
+               {"repeat", o.repeat},
+               {"noise", o.noise},
+               {"seed", o.seed},
+               {"hardware_threads", static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN))}};
+  {
+    std::ifstream la("/proc/loadavg");
+    std::string l;
+    std::getline(la, l);
+    meta["loadavg_start"] = l;
+    const char* ob = std::getenv("OPENBLAS_NUM_THREADS");
+    meta["OPENBLAS_NUM_THREADS"] = ob ? ob : "";
+  }
+  json cases = json::array();
+  for (size_t k = 0; k < o.cases.size(); ++k) {
+    const MeshCase& mc = o.cases[k];
+    std::fprintf(stderr, "orbifold_bench: [%zu/%zu] %s ...\n", k + 1, o.cases.size(), mc.label().c_str());
+    const std::string out_path = tmpdir + "/case" + std::to_string(k) + ".json";
+    std::vector<std::string> args = {exe};
+    for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+    args.insert(args.end(), {"--child-case", std::to_string(k), "--child-out", out_path});
+    long maxrss = 0;
+    double wall = 0;
+    const int rc = spawn(args, &maxrss, &wall);
+    json c = read_json_file(out_path);
+    std::remove(out_path.c_str());
+    if (rc != 0 || !c.is_object()) {
+      json f = {{"label", mc.label()}, {"error", "child exited with status " + std::to_string(rc)}};
+      if (c.is_object() && c.contains("error")) f["error"] = c["error"];
+      cases.push_back(f);
+      std::fprintf(stderr, "orbifold_bench: %s failed (%s)\n", mc.label().c_str(), f["error"].get<std::string>().c_str());
+      continue;
+    }
+    c["child_maxrss_kb"] = maxrss;
+    c["child_wall"] = wall;
+    {
+      std::vector<std::string> fa = {exe};
+      for (int i = 1; i < argc; ++i) fa.push_back(argv[i]);
+      fa.insert(fa.end(), {"--child-case", std::to_string(k), "--child-out", out_path, "--child-part", "floor"});
+      long frss = 0;
+      const int frc = spawn(fa, &frss, nullptr);
+      json f = read_json_file(out_path);
+      std::remove(out_path.c_str());
+      if (frc != 0 || !f.is_object() || f.contains("error"))
+        c["floor"] = {{"error", f.is_object() && f.contains("error") ? f["error"] : json("floor child failed")}};
+      else c["floor"] = f;
+      c["floor"]["child_maxrss_kb"] = frss;
+    }
+    if (!cgal_exe.empty()) {
+      const int V = c.value("vertices", 0);
+      if (V > o.cgal_max_vertices) {
+        c["cgal"] = {{"skipped", "more than --cgal-max-vertices " + std::to_string(o.cgal_max_vertices)}};
+      } else {
+        const std::string cg_out = tmpdir + "/cgal" + std::to_string(k) + ".json";
+        std::string cones;
+        for (int v : c["path_marks"]) cones += (cones.empty() ? "" : ",") + std::to_string(v);
+        std::vector<std::string> a = {cgal_exe, "--type", cgal_type_for(group.conway), "--cones", cones,
+                                      "--out", cg_out};
+        if (mc.file.empty()) {
+          char nb[32];
+          std::snprintf(nb, sizeof nb, "%.17g", o.noise);
+          a.insert(a.end(), {"--size", std::to_string(mc.target), "--noise", nb, "--seed", std::to_string(o.seed)});
+        } else {
+          a.insert(a.end(), {"--mesh", mc.file});
+        }
+        std::fprintf(stderr, "orbifold_bench: [%zu/%zu] %s: CGAL peer ...\n", k + 1, o.cases.size(), mc.label().c_str());
+        const int crc = spawn(a, nullptr, nullptr);
+        json g = read_json_file(cg_out);
+        std::remove(cg_out.c_str());
+        c["cgal"] = crc == 0 && g.is_object() ? g : json{{"error", "peer exited with status " + std::to_string(crc)}};
+      }
+    }
+    cases.push_back(c);
+  }
+  rmdir(tmpdir.c_str());
+  json all = {{"meta", meta}, {"cases", cases}};
+  if (o.markdown) {
+    std::printf("## orbifold_bench: group %s, %s weights, %s (git %s, %s)\n", group.conway.c_str(),
+                orb::to_string(o.weights), orb::to_string(o.solver), orb::git_revision().c_str(),
+                meta["date"].get<std::string>().c_str());
+    print_tables(cases);
+  }
+  if (!o.json_out.empty()) {
+    orb::write_text_file_atomic(o.json_out, all.dump(2) + "\n");
+    std::fprintf(stderr, "orbifold_bench: wrote %s\n", o.json_out.c_str());
+  }
+  bool ok = true;
+  for (const auto& c : cases) ok &= !c.contains("error");
+  return ok ? 0 : 1;
+}
+
+int child_main(const Options& o) {
+  json out;
+  int rc = 0;
+  const std::string tmpdir = o.child_out.substr(0, o.child_out.find_last_of('/'));
+  try {
+    if (o.child_case < 0 || o.child_case >= static_cast<int>(o.cases.size())) throw orb::InputError("bad case index");
+    const MeshCase& mc = o.cases[o.child_case];
+    if (o.child_part == "floor") out = run_floor_child(o, mc);
+    else out = run_child(o, mc, tmpdir.empty() ? "." : tmpdir);
+  } catch (const std::exception& e) {
+    out = {{"error", e.what()}};
+    rc = 3;
+  }
+  try {
+    orb::write_text_file_atomic(o.child_out, out.dump() + "\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orbifold_bench child: %s\n", e.what());
+    return 4;
+  }
+  return rc;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options o = parse_args(argc, argv);
+    if (o.child_case >= 0) return child_main(o);
+    return parent_main(o, argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orbifold_bench: %s\n", e.what());
+    return 2;
+  }
+}

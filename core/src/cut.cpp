@@ -10,7 +10,7 @@ namespace orb {
 
 std::vector<int> shortest_path(const TriMesh& m, const EdgeTopology& topo, const std::vector<int>& sources,
                                const std::vector<char>& is_target, const std::vector<char>& blocked,
-                               const std::vector<char>* blocked_edges) {
+                               const std::vector<char>* blocked_edges, const std::vector<double>* edge_length) {
   const int n = m.num_vertices();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<int> parent(n, -1);
@@ -37,7 +37,7 @@ std::vector<int> shortest_path(const TriMesh& m, const EdgeTopology& topo, const
       if (blocked_edges && (*blocked_edges)[e]) continue;
       const int w = topo.edge_v[e][0] == v ? topo.edge_v[e][1] : topo.edge_v[e][0];
       if (blocked[w] && !is_target[w]) continue;
-      const double nd = d + (m.V.row(v) - m.V.row(w)).norm();
+      const double nd = d + (edge_length ? (*edge_length)[e] : (m.V.row(v) - m.V.row(w)).norm());
       if (nd < dist[w]) {
         dist[w] = nd;
         parent[w] = v;

@@ -1017,6 +1017,7 @@ void write_obj(const std::string& path, const TriMesh& m, const RowMat2d* uv, co
   std::string s;
   s.reserve(static_cast<size_t>(m.V.rows()) * 40 + static_cast<size_t>(m.F.rows()) * 24 +
             (uv ? static_cast<size_t>(uv->rows()) * 30 + static_cast<size_t>(m.F.rows()) * 24 : 0));
+  detail::advise_huge_pages(s.data(), s.capacity());
   s += "# orbifold\n";
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
     s += "v ";
@@ -1054,6 +1055,7 @@ void write_off(const std::string& path, const TriMesh& m) {
   check_faces(m, path);
   std::string s;
   s.reserve(static_cast<size_t>(m.V.rows()) * 40 + static_cast<size_t>(m.F.rows()) * 24 + 32);
+  detail::advise_huge_pages(s.data(), s.capacity());
   s += "OFF\n";
   append_int(s, m.V.rows());
   s += ' ';
@@ -1090,6 +1092,7 @@ void write_ply(const std::string& path, const TriMesh& m, bool binary) {
   s += "\nproperty list uchar int vertex_indices\nend_header\n";
   if (binary) {
     s.reserve(s.size() + static_cast<size_t>(m.V.rows()) * 24 + static_cast<size_t>(m.F.rows()) * 13);
+    detail::advise_huge_pages(s.data(), s.capacity());
     for (Eigen::Index i = 0; i < m.V.rows(); ++i)
       for (int k = 0; k < 3; ++k) put_le<double>(s, m.V(i, k));
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
@@ -1098,6 +1101,7 @@ void write_ply(const std::string& path, const TriMesh& m, bool binary) {
     }
   } else {
     s.reserve(s.size() + static_cast<size_t>(m.V.rows()) * 40 + static_cast<size_t>(m.F.rows()) * 24);
+    detail::advise_huge_pages(s.data(), s.capacity());
     for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
       append_double(s, m.V(i, 0));
       s += ' ';

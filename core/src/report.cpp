@@ -503,8 +503,9 @@ std::string MeshReport::text() const {
   s << "mesh" << (source.empty() ? "" : " " + source) << ": " << vertices << " vertices, " << faces << " faces, "
     << edges << " edges\n";
   s << "  topology: " << topology_string() << "\n";
-  s << "  components " << components << ", boundary: " << boundary_edges << " edges in " << boundary_loops
-    << " loops, genus " << (genus >= 0 ? std::to_string(genus) : std::string("n/a")) << "\n";
+  s << "  " << plural(components, "component", "components") << ", boundary: "
+    << plural(boundary_edges, "edge", "edges") << " in " << plural(boundary_loops, "loop", "loops") << ", "
+    << (orientable ? "genus " : "crosscaps ") << (genus >= 0 ? std::to_string(genus) : std::string("n/a")) << "\n";
   s << "  edge-manifold " << yes(edge_manifold) << ", vertex-manifold " << yes(vertex_manifold) << ", oriented "
     << yes(oriented) << ", orientable " << yes(orientable) << "\n";
   s << "  non-triangle faces " << non_triangle_faces << ", degenerate faces " << degenerate_faces

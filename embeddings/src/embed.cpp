@@ -1,10 +1,13 @@
 #include "orbifold/embeddings/embed.h"
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include "orbifold/core/distortion.h"
 #include "orbifold/core/errors.h"
+#include "orbifold/core/refine.h"
 #include "orbifold/core/report.h"
 
 namespace orb {
@@ -61,6 +64,7 @@ struct OrbifoldSolver::Impl {
   WeightStats wstats;
   bool symmetric = true;
   bool symmetrized = false;
+  int added_vertices = 0;
   StageTimes setup;
   // Frames: per mesh vertex, u_ref = P z + q with z of size k.
   std::vector<int> k, offset;
@@ -77,10 +81,11 @@ struct OrbifoldSolver::Impl {
     if (!opt.valid(&why)) throw InputError("invalid embed options: " + why);
     auto t0 = Clock::now();
     check_topology(mesh, group);
+    if (opt.split_boundary_chords) added_vertices = split_boundary_chords(mesh);
     topo = std::make_unique<EdgeTopology>(mesh);
     setup.validate = seconds_since(t0);
     t0 = Clock::now();
-    oc = make_orbifold_cut(mesh, *topo, group, marks);
+    oc = make_orbifold_cut(mesh, *topo, group, marks, opt.cut_seed);
     setup.cut = seconds_since(t0);
     t0 = Clock::now();
     W = compute_face_weights(mesh, *topo, opt.weights, opt.negative_weights, &wstats);
@@ -113,10 +118,10 @@ struct OrbifoldSolver::Impl {
     setup.assemble = seconds_since(t0);
     t0 = Clock::now();
     solver = std::make_unique<SparseSolve>(opt.solver, symmetric, opt.cg_tolerance);
-    solver->analyze(K);
+    if (n > 0) solver->analyze(K);
     setup.analyze = seconds_since(t0);
     t0 = Clock::now();
-    solver->factorize(K);
+    if (n > 0) solver->factorize(K);
     setup.factorize = seconds_since(t0);
   }
 
@@ -318,7 +323,13 @@ struct OrbifoldSolver::Impl {
       const Eigen::Vector2d a = uv.row(F(f, 0)), b = uv.row(F(f, 1)), c = uv.row(F(f, 2));
       const double ar = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
       total += ar;
-      if (std::abs(ar) <= 1e-15 * tile_area) ++r.degenerate_faces;
+      // Degenerate: the sign of the area is below what double rounding can resolve, either
+      // because the triangle is flat or because it collapsed to a point at the precision of the
+      // coordinates (harmonic maps shrink protrusions far from the cones exponentially).
+      const double eps = std::numeric_limits<double>::epsilon();
+      const double tol = 8 * eps * (b - a).norm() * (c - a).norm();
+      const double longest = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
+      if (std::abs(ar) <= tol || longest <= 1e3 * eps * diam) ++r.degenerate_faces;
       else if (ar < 0) ++r.flipped_faces;
     }
     res.area = std::abs(total - tile_area) / tile_area;
@@ -380,6 +391,8 @@ struct OrbifoldSolver::Impl {
     r.times = setup;
     r.weight_stats = wstats;
     r.weights_symmetrized = symmetrized;
+    r.added_vertices = added_vertices;
+    if (added_vertices > 0) r.refined_mesh = mesh;
     r.unknowns = n;
     r.solver = solver->description();
     auto t0 = Clock::now();
@@ -410,7 +423,8 @@ struct OrbifoldSolver::Impl {
           << "): the result is not usable";
     } else if (r.flipped_faces + r.degenerate_faces > 0) {
       r.status = EmbedStatus::FlippedFaces;
-      msg << r.flipped_faces << " flipped and " << r.degenerate_faces << " degenerate faces: not a bijective map"
+      msg << r.flipped_faces << " flipped and " << r.degenerate_faces
+          << " degenerate faces (flat, or collapsed below double precision far from the cones): not a bijective map"
           << (r.weight_stats.negative_edges > 0 && opt.negative_weights == NegativeWeightPolicy::Keep
                   ? " (negative cotan weights were kept)" : "");
     }

@@ -1,5 +1,6 @@
 #include "orbifold/embeddings/orbifold_cut.h"
 #include <algorithm>
+#include <cstdint>
 #include <deque>
 #include <limits>
 #include <set>
@@ -77,6 +78,7 @@ struct Cutter {
   std::vector<char> on_cut;       // vertices on the cut graph
   std::vector<char> role_vertex;  // vertices that are roles
   std::map<std::string, int> roles;
+  std::vector<double> edge_length;  // empty = Euclidean
 
   Cutter(const TriMesh& mm, const EdgeTopology& t, const WallpaperGroup& g)
       : m(mm), topo(t), group(g), on_boundary(boundary_vertices(mm, t)), loops(boundary_vertex_sets(mm, t)),
@@ -106,7 +108,7 @@ struct Cutter {
     std::vector<char> target(m.num_vertices(), 0), blocked(m.num_vertices(), 0);
     target[b] = 1;
     for (int v = 0; v < m.num_vertices(); ++v) blocked[v] = on_boundary[v] || on_cut[v] || role_vertex[v];
-    auto p = shortest_path(m, topo, {a}, target, blocked);
+    auto p = shortest_path(m, topo, {a}, target, blocked, nullptr, edge_length.empty() ? nullptr : &edge_length);
     if (p.empty()) {
       std::ostringstream s;
       s << "cannot cut from " << what << ": no path from vertex " << a << " to vertex " << b
@@ -356,9 +358,18 @@ Eigen::Vector2d line_dir(const Tile& t, int side) {
 }  // namespace
 
 OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const WallpaperGroup& group,
-                              const std::vector<int>& marks) {
+                              const std::vector<int>& marks, unsigned cut_seed) {
   validate_marks(m, topo, group, marks);
   Cutter cutter(m, topo, group);
+  if (cut_seed != 0) {
+    cutter.edge_length.resize(topo.num_edges());
+    for (int e = 0; e < topo.num_edges(); ++e) {
+      std::uint64_t h = (static_cast<std::uint64_t>(e) + 1) * 0x9E3779B97F4A7C15ull ^ (cut_seed * 0xBF58476D1CE4E5B9ull);
+      h ^= h >> 31; h *= 0x94D049BB133111EBull; h ^= h >> 29;
+      const double u = static_cast<double>(h >> 11) / 9007199254740992.0;
+      cutter.edge_length[e] = (m.V.row(topo.edge_v[e][0]) - m.V.row(topo.edge_v[e][1])).norm() * (1.0 + u);
+    }
+  }
   const auto want = group.marks();
   for (size_t i = 0; i < marks.size(); ++i) {
     cutter.roles[want[i].name] = marks[i];

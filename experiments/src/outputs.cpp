@@ -46,6 +46,7 @@ nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, con
   j["weights_symmetrized"] = r.weights_symmetrized;
   j["solver"] = r.solver;
   j["unknowns"] = r.unknowns;
+  j["added_vertices"] = r.added_vertices;
   j["cut_vertices"] = r.cut.cut.num_vertices();
   j["faces"] = r.cut.cut.F.rows();
   int seam_pairs = 0;
@@ -70,9 +71,10 @@ nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, con
   return j;
 }
 
-void write_embedding_outputs(const std::string& dir, const TriMesh& mesh, const WallpaperGroup& g,
+void write_embedding_outputs(const std::string& dir, const TriMesh& input, const WallpaperGroup& g,
                              const EmbedResult& r, const EmbedOptions& eo, const OutputOptions& oo,
                              const nlohmann::json& extra) {
+  const TriMesh& mesh = r.mesh(input);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw IOError(dir + ": cannot create folder (" + ec.message() + ")");
@@ -102,10 +104,12 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& mesh, const 
     double diam = 0;
     for (const auto& a : r.tile.vertices)
       for (const auto& b : r.tile.vertices) diam = std::max(diam, (a.pos - b.pos).norm());
-    pic.elements = group_elements_near(r.tile, 2.0 * diam);
+    pic.elements = group_elements_near(r.tile, 1.25 * diam);
     pic.marks.clear();
-    po.title = g.conway + " tiling";
-    write_picture(pic, po, oo.png ? dir + "/tiling.png" : "", oo.svg ? dir + "/tiling.svg" : "");
+    po.title = g.conway + " tiling (" + std::to_string(pic.elements.size()) + " images of the embedding)";
+    // A vector file of every copy of every face grows large fast; keep SVG to modest sizes.
+    const bool svg = oo.svg && static_cast<double>(pic.elements.size()) * r.cut.cut.F.rows() <= 1.0e6;
+    write_picture(pic, po, oo.png ? dir + "/tiling.png" : "", svg ? dir + "/tiling.svg" : "");
   }
   if (oo.summary) {
     nlohmann::json j = result_to_json(r, g, eo);

@@ -216,15 +216,25 @@ TEST(Report, EverySurfaceTypeIsRecognised) {
     EXPECT_EQ(r.surface, c.type) << to_string(r.surface);
     EXPECT_EQ(r.degenerate_faces, 0);
     // Non-orientable surfaces cannot be oriented, and that is not a problem of the mesh.
-    if (!c.orientable) EXPECT_FALSE(r.oriented);
+    if (!c.orientable) {
+      EXPECT_FALSE(r.oriented);
+    }
     EXPECT_TRUE(r.clean()) << r.text();
     EXPECT_CONTAINS(r.topology_string(), to_string(c.type));
   }
   const orb::TriMesh rp2 = projective_plane();
   EXPECT_EQ(rp2.num_vertices(), 6);
   EXPECT_EQ(rp2.num_faces(), 10);
-  // A closed orientable genus-2-like case outside the table: two tori glued is hard to build,
-  // so check "other" on a sphere with 3 holes instead: chi = -1, 3 loops.
+  // Outside the table: a torus with one face removed (chi = -1, 1 loop) is "other", genus 1.
+  orb::TriMesh punctured = grid(Glue::Torus, 6, 5);
+  punctured.F.conservativeResize(punctured.num_faces() - 1, 3);
+  const orb::MeshReport r = orb::make_report(punctured);
+  EXPECT_EQ(r.surface, orb::SurfaceType::Other);
+  EXPECT_EQ(r.euler_characteristic, -1);
+  EXPECT_EQ(r.boundary_loops, 1);
+  EXPECT_EQ(r.genus, 1);
+  EXPECT_TRUE(r.clean());
+  EXPECT_EQ(r.topology_string(), "other (chi=-1, 1 boundary loop, genus 1)");
 }
 
 TEST(Report, MoebiusStripOfTriangles) {
@@ -470,7 +480,9 @@ TEST(EdgeTopology, TetrahedronAndDisk) {
   ASSERT_EQ(t.num_edges(), 6);
   for (int e = 0; e < t.num_edges(); ++e) {
     EXPECT_LT(t.edge_v[e][0], t.edge_v[e][1]);
-    if (e > 0) EXPECT_LT(t.edge_v[e - 1], t.edge_v[e]);  // ids by sorted endpoint pair
+    if (e > 0) {
+      EXPECT_LT(t.edge_v[e - 1], t.edge_v[e]);  // ids by sorted endpoint pair
+    }
     EXPECT_FALSE(t.is_boundary(e));
     EXPECT_EQ(t.find_edge(t.edge_v[e][0], t.edge_v[e][1]), e);
     EXPECT_EQ(t.find_edge(t.edge_v[e][1], t.edge_v[e][0]), e);
@@ -489,7 +501,9 @@ TEST(EdgeTopology, TetrahedronAndDisk) {
     for (int i = t.vert_edge_start[v]; i < t.vert_edge_start[v + 1]; ++i) {
       const int e = t.vert_edge[i];
       EXPECT_TRUE(t.edge_v[e][0] == v || t.edge_v[e][1] == v);
-      if (i > t.vert_edge_start[v]) EXPECT_LT(t.vert_edge[i - 1], e);
+      if (i > t.vert_edge_start[v]) {
+        EXPECT_LT(t.vert_edge[i - 1], e);
+      }
     }
   }
   EXPECT_EQ(t.find_edge(0, 0), -1);
@@ -623,11 +637,21 @@ TEST(SharedMeshes, ReportMatchesManifest) {
       EXPECT_EQ(r.genus, std::stoi(g));
     }
     const std::string topo = row["topology"];
-    if (topo == "sphere") EXPECT_EQ(r.surface, orb::SurfaceType::Sphere);
-    if (topo == "disk") EXPECT_EQ(r.surface, orb::SurfaceType::Disk);
-    if (topo == "torus") EXPECT_EQ(r.surface, orb::SurfaceType::Torus);
-    if (topo == "annulus") EXPECT_EQ(r.surface, orb::SurfaceType::Annulus);
-    if (topo == "Moebius strip") EXPECT_EQ(r.surface, orb::SurfaceType::MobiusBand);
+    if (topo == "sphere") {
+      EXPECT_EQ(r.surface, orb::SurfaceType::Sphere);
+    }
+    if (topo == "disk") {
+      EXPECT_EQ(r.surface, orb::SurfaceType::Disk);
+    }
+    if (topo == "torus") {
+      EXPECT_EQ(r.surface, orb::SurfaceType::Torus);
+    }
+    if (topo == "annulus") {
+      EXPECT_EQ(r.surface, orb::SurfaceType::Annulus);
+    }
+    if (topo == "Moebius strip") {
+      EXPECT_EQ(r.surface, orb::SurfaceType::MobiusBand);
+    }
     if (r.clean()) {
       // Clean meshes go through to_trimesh and EdgeTopology without complaint.
       const orb::TriMesh t = orb::to_trimesh(m);

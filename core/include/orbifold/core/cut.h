@@ -8,10 +8,12 @@ namespace orb {
 
 /// Dijkstra on edge lengths from `sources`, never entering a vertex with blocked[v] != 0 (sources
 /// and targets excepted). Returns the vertex path (source ... target) to the nearest target,
-/// or an empty vector if none is reachable. blocked_edges (optional, by edge id) are never used.
+/// or an empty vector if none is reachable. blocked_edges (optional, by edge id) are never used;
+/// edge_length (optional, by edge id) replaces the Euclidean edge lengths.
 std::vector<int> shortest_path(const TriMesh& m, const EdgeTopology& topo, const std::vector<int>& sources,
                                const std::vector<char>& is_target, const std::vector<char>& blocked,
-                               const std::vector<char>* blocked_edges = nullptr);
+                               const std::vector<char>* blocked_edges = nullptr,
+                               const std::vector<double>* edge_length = nullptr);
 
 /// A mesh cut open along edges. Every vertex splits into one copy per fan ("wedge") of faces
 /// connected across uncut interior edges. If `orient` is set, faces are re-oriented consistently

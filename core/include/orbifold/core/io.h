@@ -9,7 +9,12 @@
 namespace orb {
 
 /// Reads a polygon mesh; the format is chosen by extension (.obj .off .ply, case-insensitive).
-/// Throws IOError on unreadable/malformed files, out-of-range indices, non-finite coordinates.
+/// Throws IOError on unreadable/malformed files, out-of-range indices, non-finite coordinates,
+/// faces with fewer than 3 vertices, or no faces at all.
+/// OBJ: v and f lines (v, v/vt, v//vn, v/vt/vn, negative = relative); other statements ignored.
+/// OFF: optional comments, [C|N|ST...]OFF header (optional), counts, extra values per line ignored.
+/// PLY: ascii / binary_little_endian / binary_big_endian; vertex x, y, z of any scalar type among
+/// other properties; face list vertex_indices or vertex_index of integer type; other elements skipped.
 PolyMesh read_poly_mesh(const std::string& path);
 PolyMesh read_obj(const std::string& path);
 PolyMesh read_off(const std::string& path);

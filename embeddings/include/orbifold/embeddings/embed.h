@@ -21,6 +21,10 @@ struct EmbedOptions {
   bool shape_fix = true;        ///< affine (o, 2222) / diagonal (1-modulus groups) LSCM fix
   double max_residual = 1e-8;   ///< relative harmonic residual above which the result is not usable
   double cg_tolerance = 1e-12;  ///< relative residual target of the iterative path
+  /// Split interior edges joining two boundary vertices first (they would lie on a mirror line
+  /// and flatten their faces). Adds vertices at the end; mark ids stay valid.
+  bool split_boundary_chords = true;
+  unsigned cut_seed = 0;        ///< != 0: a different (perturbed shortest-path) cut through the same marks
   bool valid(std::string* why) const;
 };
 
@@ -60,6 +64,10 @@ struct EmbedResult {
   /// translations (o, **, xx, *x) have no non-degenerate harmonic map for non-symmetric weights.
   bool weights_symmetrized = false;
   int unknowns = 0;
+  int added_vertices = 0;         ///< vertices added by split_boundary_chords
+  TriMesh refined_mesh;           ///< the mesh actually embedded, if vertices were added (else empty)
+  /// The mesh the result refers to: the refined mesh if any vertices were added, else `input`.
+  const TriMesh& mesh(const TriMesh& input) const { return added_vertices > 0 ? refined_mesh : input; }
   std::string solver;             ///< which linear-solver path ran
   StageTimes times;
   bool usable() const { return status == EmbedStatus::Ok; }

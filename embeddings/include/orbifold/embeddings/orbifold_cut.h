@@ -53,8 +53,10 @@ struct OrbifoldCut {
 /// order), then matches the cut disk to one of the group's tiles (either orientation).
 /// Throws InputError (bad mark list: count, range, repeats, a cone on the boundary, a corner in
 /// the interior, adjacent marks blocking a path) and MeshError (topology not the group's).
+/// cut_seed != 0 perturbs the edge lengths of the mark-to-mark path search (each by a factor in
+/// [1, 2)) to get a different cut through the same marks (cut-independence studies).
 OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const WallpaperGroup& group,
-                              const std::vector<int>& marks);
+                              const std::vector<int>& marks, unsigned cut_seed = 0);
 
 /// Checks the mark list against the group and the mesh; throws InputError naming the problem.
 void validate_marks(const TriMesh& m, const EdgeTopology& topo, const WallpaperGroup& group,
