@@ -563,6 +563,16 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
       // Peak of the whole pipeline: generate/load, marks, setup, solve, result, write.
       out["peak_rss_kb"] = proc_status_kb("VmHWM");
       out["obj_bytes"] = obj_bytes;
+      if (o.cgal != "off") {
+        // The cut edges, for the CGAL peer's fallback when its own shortest paths overlap.
+        const orb::EdgeTopology topo(mesh);
+        std::ostringstream ss;
+        for (int e = 0; e < topo.num_edges(); ++e)
+          if (r.cut.is_cut_edge[e]) ss << topo.edge_v[e][0] << ' ' << topo.edge_v[e][1] << '\n';
+        const std::string seams_path = tmpdir + "/seams.txt";
+        orb::write_text_file_atomic(seams_path, ss.str());
+        out["seams_file"] = seams_path;
+      }
     }
     // Re-solve with a commuting shape map: reuses the factorization.
     const Eigen::Matrix2d D = resolve_shape(group);
@@ -776,6 +786,8 @@ void print_tables(const json& cases) {
       ratio = fmt(num(s, "total") / num(c["cgal"], "total"));
     } else if (c.contains("cgal") && c["cgal"].is_object() && c["cgal"].contains("skipped")) {
       cg = "skip";
+    } else if (c.contains("cgal") && c["cgal"].is_object() && c["cgal"].contains("error")) {
+      cg = "failed";
     }
     print_row({c.value("label", "?"), fmt(V, 0), fmt(floor_t),
                fmt(num(f, "analyze")) + "/" + fmt(num(f, "factorize")) + "/" + fmt(num(f, "solve")),
@@ -818,15 +830,18 @@ void print_tables(const json& cases) {
   if (any_cgal) {
     std::printf("\n### CGAL peer (Orbifold_Tutte_parameterizer_3, Eigen SparseLU; seconds)\n\n");
     print_header({"case", "type", "convert", "seams", "seam mesh+cones", "assemble", "solve (finalize+LU)", "uv out",
-                  "total", "peak MB", "ours total", "ours/CGAL"});
+                  "total", "peak MB", "ours total", "ours/CGAL", "seam source"});
     for (const auto& c : cases) {
       if (!c.contains("cgal") || !c["cgal"].contains("total")) continue;
       const json& g = c["cgal"];
       print_row({c.value("label", "?"), g.value("type", "?"), fmt(num(g, "convert")), fmt(num(g, "seams")),
                  fmt(num(g, "seam_mesh")), fmt(num(g, "assemble")), fmt(num(g, "solve")), fmt(num(g, "uv_out")),
                  fmt(num(g, "total")), fmt(num(g, "peak_rss_kb") / 1024, 1), fmt(num(sub(c, "stages"), "total")),
-                 fmt(num(sub(c, "stages"), "total") / num(g, "total"))});
+                 fmt(num(sub(c, "stages"), "total") / num(g, "total")), g.value("seam_source", "?")});
     }
+    for (const auto& c : cases)
+      if (c.contains("cgal") && c["cgal"].contains("error"))
+        std::printf("\n%s: CGAL peer failed: %s\n", c.value("label", "?").c_str(), c["cgal"]["error"].get<std::string>().c_str());
   }
   std::fflush(stdout);
 }
@@ -932,6 +947,7 @@ int parent_main(const Options& o, int argc, char** argv) {
         for (int v : c["path_marks"]) cones += (cones.empty() ? "" : ",") + std::to_string(v);
         std::vector<std::string> a = {cgal_exe, "--type", cgal_type_for(group.conway), "--cones", cones,
                                       "--out", cg_out};
+        if (c.contains("seams_file")) a.insert(a.end(), {"--seams", c["seams_file"].get<std::string>()});
         if (mc.file.empty()) {
           char nb[32];
           std::snprintf(nb, sizeof nb, "%.17g", o.noise);
@@ -943,8 +959,14 @@ int parent_main(const Options& o, int argc, char** argv) {
         const int crc = spawn(a, nullptr, nullptr);
         json g = read_json_file(cg_out);
         std::remove(cg_out.c_str());
-        c["cgal"] = crc == 0 && g.is_object() ? g : json{{"error", "peer exited with status " + std::to_string(crc)}};
+        if (crc == 0 && g.is_object()) c["cgal"] = g;
+        else c["cgal"] = {{"error", g.is_object() && g.contains("error") ? g["error"].get<std::string>()
+                                                                          : "peer exited with status " + std::to_string(crc)}};
       }
+    }
+    if (c.contains("seams_file")) {
+      std::remove(c["seams_file"].get<std::string>().c_str());
+      c.erase("seams_file");
     }
     cases.push_back(c);
   }

@@ -25,6 +25,7 @@
 #include <fstream>
 #include <iostream>
 #include <list>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -103,8 +104,9 @@ long proc_status_kb(const char* field) {
   std::fprintf(stderr,
                "usage: orbifold_cgal_peer (--size N [--noise 0.2] [--seed 1] | --mesh FILE) --cones a,b,c[,d]\n"
                "                          [--type square|diamond|triangle|parallelogram] [--weights cotan|mvc]\n"
-               "                          [--out FILE]\n"
-               "  cones: 0-based vertex ids in the order the seam visits them (square: order-4, order-2, order-4)\n");
+               "                          [--seams FILE] [--out FILE]\n"
+               "  cones: 0-based vertex ids in the order the seam visits them (square: order-4, order-2, order-4)\n"
+               "  seams: 'u v' vertex pairs of a cut through the cones, used if CGAL's own paths overlap\n");
   std::exit(2);
 }
 
@@ -114,7 +116,7 @@ int main(int argc, char** argv) {
   int size = 0;
   double noise = 0.2;
   std::uint64_t seed = 1;
-  std::string mesh_file, out_file, type = "square", weights = "cotan";
+  std::string mesh_file, out_file, seams_file, type = "square", weights = "cotan";
   std::vector<int> cones;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -127,6 +129,7 @@ int main(int argc, char** argv) {
     else if (a == "--seed") seed = std::strtoull(next().c_str(), nullptr, 10);
     else if (a == "--mesh") mesh_file = next();
     else if (a == "--out") out_file = next();
+    else if (a == "--seams") seams_file = next();
     else if (a == "--type") type = next();
     else if (a == "--weights") weights = next();
     else if (a == "--cones") {
@@ -171,43 +174,75 @@ int main(int argc, char** argv) {
     }
     out["convert"] = since(t0);
 
-    // Seams: shortest paths between consecutive cones, marked on a Seam_mesh.
+    // Seams: shortest paths between consecutive cones (CGAL's own cut), marked on a Seam_mesh.
+    // CGAL does not keep the second path from touching the first; if they overlap the cones cannot
+    // be located on the seam, and with --seams FILE we fall back to orbifold's cut of the same cones.
     t0 = Clock::now();
     std::vector<SM_vertex_descriptor> cone_sm_vds;
     for (int c : cones) cone_sm_vds.push_back(SM_vertex_descriptor(c));
-    Seam_edge_pmap seam_edge_pm = sm.add_property_map<SM_edge_descriptor, bool>("e:on_seam", false).first;
-    Seam_vertex_pmap seam_vertex_pm = sm.add_property_map<SM_vertex_descriptor, bool>("v:on_seam", false).first;
-    Mesh mesh(sm, seam_edge_pm, seam_vertex_pm);
-    std::list<SM_edge_descriptor> seam_edges;
+    std::vector<std::pair<SM_vertex_descriptor, SM_vertex_descriptor>> seam_pairs;
     {
+      std::list<SM_edge_descriptor> seam_edges;
       // compute_shortest_paths_between_cones reports its early Dijkstra exit on std::cerr; mute it.
       std::streambuf* old = std::cerr.rdbuf(nullptr);
       SMP::compute_shortest_paths_between_cones(sm, cone_sm_vds.begin(), cone_sm_vds.end(), seam_edges);
       std::cerr.rdbuf(old);
+      for (SM_edge_descriptor e : seam_edges) seam_pairs.emplace_back(source(e, sm), target(e, sm));
     }
-    for (SM_edge_descriptor e : seam_edges) mesh.add_seam(source(e, sm), target(e, sm));
     out["seams"] = since(t0);
-    out["seam_edges"] = static_cast<long>(mesh.number_of_seam_edges());
+    out["seam_source"] = "cgal shortest paths";
 
-    // Vertex indices on the seam mesh and cone location (as in CGAL's orbifold example).
-    t0 = Clock::now();
     typedef std::unordered_map<vertex_descriptor, int> Indices;
+    std::unique_ptr<Mesh> mesh;
     Indices indices;
-    boost::associative_property_map<Indices> vimap(indices);
-    int counter = 0;
-    for (vertex_descriptor vd : vertices(mesh)) put(vimap, vd, counter++);
     std::unordered_map<vertex_descriptor, SMP::Cone_type> cmap;
-    if (!SMP::locate_cones(mesh, cone_sm_vds.begin(), cone_sm_vds.end(), cmap))
-      throw std::runtime_error("CGAL locate_cones: invalid cone placement");
-    UV_pmap uvmap = sm.add_property_map<SM_halfedge_descriptor, Point_2>("h:uv").first;
+    int counter = 0;
+    auto build_seam_mesh = [&](const std::string& tag) {
+      // Vertex indices on the seam mesh and cone location (as in CGAL's orbifold example).
+      Seam_edge_pmap sep = sm.add_property_map<SM_edge_descriptor, bool>("e:on_seam" + tag, false).first;
+      Seam_vertex_pmap svp = sm.add_property_map<SM_vertex_descriptor, bool>("v:on_seam" + tag, false).first;
+      mesh = std::make_unique<Mesh>(sm, sep, svp);
+      for (const auto& p : seam_pairs) mesh->add_seam(p.first, p.second);
+      indices.clear();
+      cmap.clear();
+      boost::associative_property_map<Indices> vimap(indices);
+      counter = 0;
+      for (vertex_descriptor vd : vertices(*mesh)) put(vimap, vd, counter++);
+      std::streambuf* old = std::cerr.rdbuf(nullptr);
+      const bool ok = SMP::locate_cones(*mesh, cone_sm_vds.begin(), cone_sm_vds.end(), cmap);
+      std::cerr.rdbuf(old);
+      return ok;
+    };
+    t0 = Clock::now();
+    bool located = build_seam_mesh("");
     out["seam_mesh"] = since(t0);
+    if (!located) {
+      if (seams_file.empty()) throw std::runtime_error("CGAL locate_cones: invalid cone placement (overlapping seam paths)");
+      std::ifstream in(seams_file);
+      if (!in) throw std::runtime_error("cannot read " + seams_file);
+      seam_pairs.clear();
+      long u, v;
+      while (in >> u >> v) {
+        if (u < 0 || v < 0 || u >= tm.num_vertices() || v >= tm.num_vertices()) throw std::runtime_error("bad seam edge");
+        seam_pairs.emplace_back(SM_vertex_descriptor(static_cast<SM_vertex_descriptor::size_type>(u)),
+                                SM_vertex_descriptor(static_cast<SM_vertex_descriptor::size_type>(v)));
+      }
+      out["seam_source"] = "orbifold cut (CGAL's shortest paths overlap)";
+      t0 = Clock::now();
+      located = build_seam_mesh("_orb");
+      out["seam_mesh"] = since(t0);
+      if (!located) throw std::runtime_error("CGAL locate_cones: invalid cone placement, also on orbifold's cut");
+    }
+    boost::associative_property_map<Indices> vimap(indices);
+    UV_pmap uvmap = sm.add_property_map<SM_halfedge_descriptor, Point_2>("h:uv").first;
+    out["seam_edges"] = static_cast<long>(mesh->number_of_seam_edges());
     out["seam_mesh_vertices"] = counter;
 
     // Parameterize: assembly (triplets) + linear solve.
     t0 = Clock::now();
     typedef SMP::Orbifold_Tutte_parameterizer_3<Mesh, Timed_solver_traits> Parameterizer;
     Parameterizer parameterizer(otype, weights == "cotan" ? SMP::Cotangent : SMP::Mean_value);
-    const SMP::Error_code err = parameterizer.parameterize(mesh, halfedge_descriptor(), cmap, uvmap, vimap);
+    const SMP::Error_code err = parameterizer.parameterize(*mesh, halfedge_descriptor(), cmap, uvmap, vimap);
     const double t_param = since(t0);
     if (err != SMP::OK) throw std::runtime_error(std::string("CGAL parameterize failed: ") + SMP::get_error_message(err));
     const double t_linear = g_solve.finalize + g_solve.analyze + g_solve.factorize + g_solve.solve;
@@ -225,10 +260,11 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     long flipped = 0, nonfinite = 0;
     double area = 0;
-    for (face_descriptor fd : faces(mesh)) {
-      const halfedge_descriptor h = halfedge(fd, mesh);
-      const Point_2 a = get(uvmap, target(h, mesh)), b = get(uvmap, target(next(h, mesh), mesh)),
-                    c = get(uvmap, target(next(next(h, mesh), mesh), mesh));
+    const Mesh& sm_seam = *mesh;
+    for (face_descriptor fd : faces(sm_seam)) {
+      const halfedge_descriptor h = halfedge(fd, sm_seam);
+      const Point_2 a = get(uvmap, target(h, sm_seam)), b = get(uvmap, target(next(h, sm_seam), sm_seam)),
+                    c = get(uvmap, target(next(next(h, sm_seam), sm_seam), sm_seam));
       const double ar = 0.5 * ((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()));
       if (!std::isfinite(ar)) ++nonfinite;
       area += ar;
@@ -236,7 +272,7 @@ int main(int argc, char** argv) {
     }
     out["uv_out"] = since(t0);
     // Orientation of the whole map is a convention; count the minority sign as flipped.
-    const long nfaces = static_cast<long>(num_faces(mesh));
+    const long nfaces = static_cast<long>(num_faces(*mesh));
     out["flipped_faces"] = area >= 0 ? flipped : nfaces - flipped;
     out["nonfinite_faces"] = nonfinite;
     out["total"] = out["convert"].get<double>() + out["seams"].get<double>() + out["seam_mesh"].get<double>() +

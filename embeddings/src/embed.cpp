@@ -36,6 +36,8 @@ bool EmbedOptions::valid(std::string* why) const {
   auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
   if (!(max_residual > 0) || !std::isfinite(max_residual)) return fail("max_residual must be a positive number");
   if (!(cg_tolerance > 0) || cg_tolerance >= 1) return fail("cg_tolerance must be in (0, 1)");
+  if (!tile_shape.allFinite() || !(tile_shape.determinant() > 1e-12))
+    return fail("tile_shape must be a finite 2x2 map with positive determinant");
   if (weights == WeightType::MeanValue &&
       (solver == LinearSolver::Cholmod || solver == LinearSolver::EigenLDLT || solver == LinearSolver::ConjugateGradient))
     return fail(std::string("mean-value weights give a non-symmetric system; solver '") + to_string(solver) +
@@ -396,6 +398,19 @@ struct OrbifoldSolver::Impl {
     r.unknowns = n;
     r.solver = solver->description();
     auto t0 = Clock::now();
+    {
+      // Frames (line offsets, pins) follow the shape; the matrix depends only on the frame
+      // directions, which a shape map commuting with the point group keeps.
+      const std::vector<Eigen::Matrix2d> P_before = P;
+      const std::vector<int> k_before = k;
+      build_frames(D);
+      bool same = k == k_before;
+      for (size_t v = 0; same && v < P.size(); ++v) same = (P[v] - P_before[v]).norm() < 1e-12;
+      if (!same) {
+        assemble_matrix();
+        if (n > 0) solver->compute(K);
+      }
+    }
     const Eigen::VectorXd rhs = assemble_rhs(D);
     const Eigen::VectorXd z = n > 0 ? Eigen::VectorXd(solver->solve(rhs)) : Eigen::VectorXd();
     r.uv = reconstruct(z, D);
@@ -438,13 +453,22 @@ OrbifoldSolver::OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group,
     : impl_(new Impl(mesh, group, marks, options)) {}
 OrbifoldSolver::~OrbifoldSolver() = default;
 OrbifoldSolver::OrbifoldSolver(OrbifoldSolver&&) noexcept = default;
-EmbedResult OrbifoldSolver::solve() { return impl_->run(Eigen::Matrix2d::Identity(), true); }
-EmbedResult OrbifoldSolver::solve_with_shape(const Eigen::Matrix2d& D) {
-  if (!(std::abs(D.determinant()) > 1e-12)) throw InputError("shape map must be invertible");
-  for (const auto& s : impl_->oc.tile.sides) {
+namespace {
+void check_shape(const Eigen::Matrix2d& D, const Tile& t, const WallpaperGroup& g) {
+  if (!(D.determinant() > 1e-12)) throw InputError("tile shape map must have a positive determinant");
+  for (const auto& s : t.sides)
     if ((D * s.g.A - s.g.A * D).norm() > 1e-9 * D.norm())
-      throw InputError("shape map does not commute with the group's point group (tile side maps)");
-  }
+      throw InputError("tile shape map does not commute with the point group of " + g.conway +
+                       " (" + std::to_string(g.moduli) + " moduli; rectangular groups take diag(s1,s2))");
+}
+}  // namespace
+
+EmbedResult OrbifoldSolver::solve() {
+  check_shape(impl_->opt.tile_shape, impl_->oc.tile, impl_->group);
+  return impl_->run(impl_->opt.tile_shape, true);
+}
+EmbedResult OrbifoldSolver::solve_with_shape(const Eigen::Matrix2d& D) {
+  check_shape(D, impl_->oc.tile, impl_->group);
   return impl_->run(D, false);
 }
 const OrbifoldCut& OrbifoldSolver::cut() const { return impl_->oc; }

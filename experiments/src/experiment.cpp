@@ -104,14 +104,28 @@ void parse_run(Obj& o, RunConfig& r) {
   }
   if (o.has("solver")) { o.get("solver", s); r.embed.solver = wrap(o.key("solver"), [&] { return linear_solver_from_string(s); }); }
   o.get("shape_fix", r.embed.shape_fix);
+  if (o.has("tile_shape")) {
+    const json& t = o.raw("tile_shape");
+    const bool ok = t.is_array() && t.size() == 2 && t[0].is_array() && t[1].is_array() && t[0].size() == 2 &&
+                    t[1].size() == 2 && t[0][0].is_number() && t[0][1].is_number() && t[1][0].is_number() &&
+                    t[1][1].is_number();
+    if (!ok) throw ConfigError(o.key("tile_shape") + ": expected a 2x2 array of numbers [[a, b], [c, d]], found " + t.dump());
+    r.embed.tile_shape << t[0][0].get<double>(), t[0][1].get<double>(), t[1][0].get<double>(), t[1][1].get<double>();
+  }
+  if (o.has("cut_seed")) {
+    int seed = 0;
+    o.get("cut_seed", seed);
+    if (seed < 0) throw ConfigError(o.key("cut_seed") + ": expected a non-negative integer");
+    r.embed.cut_seed = static_cast<unsigned>(seed);
+  }
   o.get("max_residual", r.embed.max_residual);
   std::string why;
-  if (!r.embed.valid(&why)) throw ConfigError(o.key("") + " " + why);
+  if (!r.embed.valid(&why)) throw ConfigError((o.key("").empty() || o.key("") == "." ? std::string("options") : o.key("")) + ": " + why);
   if (r.group_file.empty()) wrap(o.key("group"), [&] { find_group(r.group); return 0; });
 }
 
 const std::vector<std::string> kRunKeys = {"name", "group", "group_file", "marks", "weights", "negative_weights",
-                                           "solver", "shape_fix", "max_residual"};
+                                           "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed"};
 
 }  // namespace
 
@@ -133,7 +147,7 @@ ExperimentConfig parse_experiment(const json& j, const std::string& source, cons
   Obj o(j, "");
   try {
     o.allow({"name", "description", "mesh", "outputs", "runs", "group", "group_file", "marks", "weights",
-             "negative_weights", "solver", "shape_fix", "max_residual"});
+             "negative_weights", "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed"});
     o.get("name", c.name);
     o.get("description", c.description);
     if (o.has("mesh")) {
@@ -245,7 +259,9 @@ json resolved_json(const ExperimentConfig& c) {
                {"negative_weights", to_string(r.embed.negative_weights)},
                {"solver", to_string(r.embed.solver)},
                {"shape_fix", r.embed.shape_fix},
-               {"max_residual", r.embed.max_residual}};
+               {"max_residual", r.embed.max_residual},
+               {"tile_shape", {{r.embed.tile_shape(0, 0), r.embed.tile_shape(0, 1)}, {r.embed.tile_shape(1, 0), r.embed.tile_shape(1, 1)}}},
+               {"cut_seed", r.embed.cut_seed}};
     if (r.group_file.empty()) rj["group"] = r.group; else rj["group_file"] = r.group_file;
     if (r.marks.empty()) rj["marks"] = "auto"; else rj["marks"] = r.marks;
     runs.push_back(rj);

@@ -25,6 +25,10 @@ struct EmbedOptions {
   /// and flatten their faces). Adds vertices at the end; mark ids stay valid.
   bool split_boundary_chords = true;
   unsigned cut_seed = 0;        ///< != 0: a different (perturbed shortest-path) cut through the same marks
+  /// Tile shape for groups with moduli: the reference tile is mapped by this linear map (det > 0;
+  /// it must commute with the group's point group: any map for o and 2222, diag(s1, s2) for the
+  /// rectangular groups, a similarity otherwise). The shape fix, if on, is applied after it.
+  Eigen::Matrix2d tile_shape = Eigen::Matrix2d::Identity();
   bool valid(std::string* why) const;
 };
 
