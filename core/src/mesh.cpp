@@ -43,13 +43,21 @@ EdgeTopology::EdgeTopology(const TriMesh& m) {
         (static_cast<std::uint64_t>(std::max(u, w)) << 32) | static_cast<std::uint32_t>(c);
   }
   detail::assign_huge(face_edge, static_cast<size_t>(nc), -1);
-  detail::reserve_huge(edge_v, static_cast<size_t>(nc) / 2 + 16);
-  detail::reserve_huge(edge_face, static_cast<size_t>(nc) / 2 + 16);
+  {
+    // Sort each bucket and count the edges first, so that the edge arrays are allocated once.
+    size_t count = 0;
+    for (int v = 0; v < nv; ++v) {
+      auto b = key.begin() + start[static_cast<size_t>(v)], e = key.begin() + start[static_cast<size_t>(v) + 1];
+      std::sort(b, e);
+      for (auto i = b; i != e; ++i) count += i == b || (*i >> 32) != (*(i - 1) >> 32);
+    }
+    detail::reserve_huge(edge_v, count);
+    detail::reserve_huge(edge_face, count);
+  }
   int bad = 0;
   std::string first_bad;
   for (int v = 0; v < nv; ++v) {
     auto b = key.begin() + start[static_cast<size_t>(v)], e = key.begin() + start[static_cast<size_t>(v) + 1];
-    std::sort(b, e);
     for (auto i = b; i != e;) {
       const std::uint32_t w = static_cast<std::uint32_t>(*i >> 32);
       auto j = i;

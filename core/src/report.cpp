@@ -157,11 +157,19 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
   }
   std::vector<int> edge_first;  // edge e owns key[edge_first[e] .. edge_first[e+1])
   std::vector<int> edge_lo;     // smaller endpoint of edge e
-  detail::reserve_huge(edge_first, static_cast<size_t>(nhe) / 2 + 2);
-  detail::reserve_huge(edge_lo, static_cast<size_t>(nhe) / 2 + 2);
+  {
+    // Sort each bucket and count the edges first, so that the edge arrays are allocated once.
+    size_t count = 0;
+    for (int v = 0; v < nv; ++v) {
+      const int b = bstart[static_cast<size_t>(v)], e = bstart[static_cast<size_t>(v) + 1];
+      std::sort(key.begin() + b, key.begin() + e);
+      for (int i = b; i < e; ++i) count += i == b || (key[static_cast<size_t>(i)] >> 32) != (key[static_cast<size_t>(i) - 1] >> 32);
+    }
+    detail::reserve_huge(edge_first, count + 1);
+    detail::reserve_huge(edge_lo, count);
+  }
   for (int v = 0; v < nv; ++v) {
     const int b = bstart[static_cast<size_t>(v)], e = bstart[static_cast<size_t>(v) + 1];
-    std::sort(key.begin() + b, key.begin() + e);
     for (int i = b; i < e;) {
       const std::uint64_t w = key[static_cast<size_t>(i)] >> 32;
       int j = i;

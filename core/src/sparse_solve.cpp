@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <Eigen/UmfPackSupport>
+#include <cmath>
 #include <sstream>
 #include "orbifold/core/errors.h"
 
@@ -33,16 +34,32 @@ const std::vector<LinearSolver>& all_linear_solvers() {
   return v;
 }
 
+namespace {
+// The Eigen wrappers keep the library objects holding the symbolic analysis in protected
+// members; these subclasses only read them, for predicted_factor_bytes().
+struct CholmodLLT : Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> {
+  const cholmod_factor* factor() const { return m_cholmodFactor; }
+};
+struct EigenLDLT : Eigen::SimplicialLDLT<SpMat, Eigen::Lower> {
+  Eigen::Index stored_nonzeros() const { return m_matrix.nonZeros(); }
+};
+struct UmfpackLU : Eigen::UmfPackLU<SpMat> {
+  double umfpack_info(int i) const { return m_umfpackInfo(i); }
+};
+}  // namespace
+
 struct SparseSolve::Impl {
   LinearSolver kind;
   bool symmetric;
   double cg_tol;
   bool factored = false;
-  std::unique_ptr<Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower>> cholmod;
-  std::unique_ptr<Eigen::SimplicialLDLT<SpMat, Eigen::Lower>> ldlt;
-  std::unique_ptr<Eigen::UmfPackLU<SpMat>> umf;
+  double predicted_bytes = 0;
+  std::unique_ptr<CholmodLLT> cholmod;
+  std::unique_ptr<EigenLDLT> ldlt;
+  std::unique_ptr<UmfpackLU> umf;
   std::unique_ptr<Eigen::SparseLU<SpMat>> lu;
   std::unique_ptr<Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>> cg;
+  double predict_bytes(const SpMat& A) const;
 };
 
 SparseSolve::SparseSolve(LinearSolver kind, bool symmetric, double cg_tol) : impl_(new Impl) {
@@ -72,20 +89,73 @@ std::string SparseSolve::description() const {
   }
 }
 
+double SparseSolve::predicted_factor_bytes() const { return impl_->predicted_bytes; }
+
+double SparseSolve::Impl::predict_bytes(const SpMat& A) const {
+  const double n = static_cast<double>(A.rows()), nnz = static_cast<double>(A.nonZeros());
+  const double d = sizeof(double), i = sizeof(int);
+  switch (kind) {
+    case LinearSolver::Cholmod: {
+      const cholmod_factor* L = cholmod ? cholmod->factor() : nullptr;
+      if (!L) return 0;
+      // Perm + ColCount always; supernodal: values (xsize), row indices (ssize), four arrays of
+      // nsuper+1 (super, pi, px, and the head of s); simplicial: p, i, nz, next, prev + lnz values.
+      double b = 2 * n * i;
+      if (L->is_super) {
+        b += static_cast<double>(L->xsize) * d + static_cast<double>(L->ssize) * i +
+             4 * (static_cast<double>(L->nsuper) + 1) * i;
+      } else {
+        const double lnz = cholmod->cholmod().lnz > 0 ? cholmod->cholmod().lnz : nnz;
+        b += lnz * (d + i) + 5 * (n + 2) * i;
+      }
+      return b;
+    }
+    case LinearSolver::EigenLDLT:
+      // L (values, inner indices, outer starts), D, the permutation and its inverse.
+      return ldlt ? static_cast<double>(ldlt->stored_nonzeros()) * (d + i) + (n + 1) * i + n * d + 2 * n * i : 0;
+    case LinearSolver::UmfpackLU: {
+      if (!umf) return 0;
+      const double units = umf->umfpack_info(UMFPACK_NUMERIC_SIZE_ESTIMATE), unit = umf->umfpack_info(UMFPACK_SIZE_OF_UNIT);
+      if (std::isfinite(units) && units > 0 && std::isfinite(unit) && unit > 0) return units * unit;
+      return nnz * (8 + 2 * std::log2(std::max(2.0, n))) * (d + i);
+    }
+    case LinearSolver::EigenLU:
+      // No symbolic estimate before factorize(); fill of mesh-like matrices under COLAMD grows
+      // like log n per nonzero: 8 + 2 log2(n) stored entries (L and U) per nonzero of A.
+      return nnz * (8 + 2 * std::log2(std::max(2.0, n))) * (d + i) + 4 * n * i;
+    case LinearSolver::ConjugateGradient:
+      // Incomplete Cholesky (lower half of A plus the default fill of 10 per column, scaling,
+      // permutations) and the solver's work vectors.
+      return (0.5 * (nnz + n) + 10 * n) * (d + i) + 3 * n * i + 6 * n * d;
+    default: return 0;
+  }
+}
+
 void SparseSolve::analyze(const SpMat& A) {
   Impl& s = *impl_;
   s.factored = false;
+  s.predicted_bytes = 0;
   switch (s.kind) {
     case LinearSolver::Cholmod:
-      s.cholmod = std::make_unique<Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower>>();
+      s.cholmod = std::make_unique<CholmodLLT>();
       s.cholmod->analyzePattern(A);
+      // Eigen does not check the symbolic factor; factorize() would dereference a null one.
+      if (!s.cholmod->factor()) {
+        const int st = s.cholmod->cholmod().status;
+        throw SolverError(std::string("CHOLMOD symbolic analysis of the ") + std::to_string(A.rows()) + "x" +
+                          std::to_string(A.cols()) + " system failed (" +
+                          (st == CHOLMOD_OUT_OF_MEMORY ? "out of memory"
+                           : st == CHOLMOD_TOO_LARGE   ? "problem too large"
+                                                       : "status " + std::to_string(st)) +
+                          ")");
+      }
       break;
     case LinearSolver::EigenLDLT:
-      s.ldlt = std::make_unique<Eigen::SimplicialLDLT<SpMat, Eigen::Lower>>();
+      s.ldlt = std::make_unique<EigenLDLT>();
       s.ldlt->analyzePattern(A);
       break;
     case LinearSolver::UmfpackLU:
-      s.umf = std::make_unique<Eigen::UmfPackLU<SpMat>>();
+      s.umf = std::make_unique<UmfpackLU>();
       s.umf->analyzePattern(A);
       break;
     case LinearSolver::EigenLU:
@@ -99,6 +169,7 @@ void SparseSolve::analyze(const SpMat& A) {
       break;
     default: ORB_ASSERT(false, "unresolved solver kind");
   }
+  s.predicted_bytes = s.predict_bytes(A);
 }
 
 void SparseSolve::factorize(const SpMat& A) {

@@ -9,6 +9,7 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
+#include "orbifold/core/repair.h"
 #include "orbifold/core/report.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
@@ -41,8 +42,34 @@ std::vector<int> parse_marks(const std::string& s) {
   return out;
 }
 
-int cmd_info(const std::string& path, bool as_json) {
-  const PolyMesh p = read_poly_mesh(path);
+/// --repair: the default repairs (plus the largest component if asked), each action on stderr.
+PolyMesh repaired(const PolyMesh& p, bool keep_largest, std::vector<std::string>* actions) {
+  RepairOptions ro;
+  ro.largest_component = keep_largest;
+  RepairLog log;
+  PolyMesh out = repair(p, ro, &log);
+  if (log.actions.empty()) std::fprintf(stderr, "orbifold: repair: nothing to repair\n");
+  for (const auto& line : log.actions) std::fprintf(stderr, "orbifold: repair: %s\n", line.c_str());
+  if (actions) *actions = log.actions;
+  return out;
+}
+
+/// One line naming every problem of the report, with a hint when --repair may help.
+std::string problems_line(const std::string& path, const MeshReport& r, bool repaired_already) {
+  std::string msg = path + ": ";
+  const auto p = r.problems();
+  for (size_t i = 0; i < p.size(); ++i) msg += (i ? "; " : "") + p[i];
+  const bool fixable = r.non_triangle_faces > 0 || r.unreferenced_vertices > 0 || (r.orientable && !r.oriented) ||
+                       r.duplicate_vertices > 0 || r.components > 1;
+  if (!repaired_already && fixable)
+    msg += std::string(" (try --repair") + (r.components > 1 ? " --keep-largest-component" : "") + ")";
+  return msg;
+}
+
+int cmd_info(const std::string& path, bool as_json, bool do_repair, bool keep_largest) {
+  PolyMesh p = read_poly_mesh(path);
+  std::vector<std::string> repairs;
+  if (do_repair) p = repaired(p, keep_largest, &repairs);
   const MeshReport r = make_report(p);
   if (as_json) {
     nlohmann::json j = {{"file", path}, {"vertices", r.vertices}, {"faces", r.faces}, {"edges", r.edges},
@@ -53,11 +80,15 @@ int cmd_info(const std::string& path, bool as_json) {
                         {"degenerate_faces", r.degenerate_faces}, {"non_triangle_faces", r.non_triangle_faces},
                         {"unreferenced_vertices", r.unreferenced_vertices}, {"clean", r.clean()},
                         {"problems", r.problems()}};
+    if (do_repair) j["repairs"] = repairs;
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << path << "\n" << r.text();
   }
-  return r.clean() ? 0 : 2;
+  std::cout.flush();
+  if (r.clean()) return 0;
+  std::fprintf(stderr, "orbifold: %s\n", problems_line(path, r, do_repair).c_str());
+  return 2;
 }
 
 int cmd_groups(bool as_json, bool verify) {
@@ -89,7 +120,7 @@ int cmd_groups(bool as_json, bool verify) {
 struct EmbedArgs {
   std::string mesh, group = "442", group_file, cones = "auto", weights = "cotan", negative = "clamp",
                     solver = "auto", out;
-  bool no_shape_fix = false, tiling = false, repair = false;
+  bool no_shape_fix = false, tiling = false, repair = false, keep_largest = false;
   int width = 1200;
 };
 
@@ -107,7 +138,12 @@ int cmd_embed(const EmbedArgs& a) {
   if (!oo.valid(&why)) throw InputError(why);
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
   PolyMesh p = read_poly_mesh(a.mesh);
-  if (a.repair) p = triangulate_polygons(p);
+  if (a.repair) p = repaired(p, a.keep_largest, nullptr);
+  {
+    // Every group needs a clean mesh (check_topology); naming the file and all problems here.
+    const MeshReport rep = make_report(p);
+    if (!rep.clean()) throw MeshError(problems_line(a.mesh, rep, a.repair));
+  }
   const TriMesh m = to_trimesh(p);
   std::vector<int> marks = parse_marks(a.cones);
   if (marks.empty() && !g.marks().empty()) {
@@ -151,6 +187,12 @@ int main(int argc, char** argv) {
   auto* info = app.add_subcommand("info", "Print the mesh report (topology, manifoldness, problems)");
   info->add_option("mesh", info_mesh, "mesh file (OBJ, OFF, PLY)")->required();
   info->add_flag("--json", info_json, "print JSON");
+  bool info_repair = false, info_largest = false;
+  auto* info_rep = info->add_flag("--repair", info_repair,
+                                  "report on the mesh after the safe repairs (weld duplicates, drop unreferenced "
+                                  "vertices, triangulate, orient); each repair is printed on stderr");
+  info->add_flag("--keep-largest-component", info_largest, "with --repair: also keep only the largest component")
+      ->needs(info_rep);
 
   bool groups_json = false, groups_verify = false;
   auto* groups = app.add_subcommand("groups", "List the 17 wallpaper groups and what each needs");
@@ -168,7 +210,11 @@ int main(int argc, char** argv) {
   emb->add_option("--solver", ea.solver, "auto | cholmod | ldlt | umfpack | eigen-lu | cg");
   emb->add_flag("--no-shape-fix", ea.no_shape_fix, "skip the affine/diagonal LSCM tile-shape fix");
   emb->add_flag("--tiling", ea.tiling, "also draw the tiling picture");
-  emb->add_flag("--repair", ea.repair, "triangulate polygons before embedding");
+  auto* emb_rep = emb->add_flag("--repair", ea.repair,
+                                "repair first (weld duplicates, drop unreferenced vertices, triangulate, orient); "
+                                "each repair is printed on stderr");
+  emb->add_flag("--keep-largest-component", ea.keep_largest, "with --repair: also keep only the largest component")
+      ->needs(emb_rep);
   emb->add_option("--width", ea.width, "picture width in pixels");
   emb->add_option("--out,-o", ea.out, "output folder")->required();
 
@@ -190,7 +236,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 1;
   }
   try {
-    if (*info) return cmd_info(info_mesh, info_json);
+    if (*info) return cmd_info(info_mesh, info_json, info_repair, info_largest);
     if (*groups) return cmd_groups(groups_json, groups_verify);
     if (*emb) return cmd_embed(ea);
     if (*run) return cmd_run(run_file, run_out);

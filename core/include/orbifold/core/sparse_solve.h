@@ -31,6 +31,12 @@ public:
   /// B: n by k. Throws SolverError if not factorized or the solve fails.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
   LinearSolver kind() const;  ///< the resolved kind (never Auto after analyze)
+  /// Bytes the numeric factor is expected to take, known after analyze() (0 before): CHOLMOD
+  /// from its symbolic factor (supernode values, row indices, permutation), Eigen LDLT from its
+  /// symbolic column counts, UMFPACK from its symbolic analysis (an upper bound on the Numeric
+  /// object); Eigen SparseLU and CG have no symbolic estimate and get a conservative one from
+  /// nnz(A) (for SparseLU a fill of 8 + 2 log2(n) entries per nonzero of A).
+  double predicted_factor_bytes() const;
   std::string description() const;
 private:
   struct Impl;
