@@ -44,6 +44,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+/// CPU seconds of the whole process (all threads): less sensitive than wall time to other load on
+/// the machine when BLAS runs single-threaded (OPENBLAS_NUM_THREADS=1).
+double process_cpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Options
@@ -541,12 +548,14 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
   json resolve_best;
   const std::string obj_path = tmpdir + "/embedding.obj";
   for (int rep = 0; rep < o.repeat; ++rep) {
+    const double cpu0 = process_cpu();
     t0 = Clock::now();
     auto solver = std::make_unique<orb::OrbifoldSolver>(mesh, group, marks, eo);
     const double wall_setup = since(t0);
     t0 = Clock::now();
     orb::EmbedResult r = solver->solve();
     const double wall_solve = since(t0);
+    const double cpu_embed = process_cpu() - cpu0;
     t0 = Clock::now();
     {
       orb::TriMesh cut;
@@ -589,6 +598,7 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
       best["write"] = t_write;
       best["wall_setup"] = wall_setup;
       best["wall_solve"] = wall_solve;
+      best["cpu"] = cpu_embed;
       // time inside the calls that no StageTimes field covers (copies of the cut, tile mapping)
       best["untimed"] = wall_setup + wall_solve - total;
       best["end_to_end"] = t_load + t_marks + wall_setup + wall_solve + t_write;
@@ -655,6 +665,7 @@ json run_floor_child(const Options& o, const MeshCase& mc) {
     for (int i = 0; i < L.rows(); ++i) { Xtrue(i, 0) = mesh.V(i, 0); Xtrue(i, 1) = mesh.V(i, 1); }
     const Eigen::MatrixXd B = L * Xtrue;
     orb::SparseSolve ss(orb::LinearSolver::Cholmod, true);
+    const double cpu0 = process_cpu();
     t0 = Clock::now();
     ss.analyze(L);
     const double t_an = since(t0);
@@ -664,13 +675,14 @@ json run_floor_child(const Options& o, const MeshCase& mc) {
     t0 = Clock::now();
     const Eigen::MatrixXd X = ss.solve(B);
     const double t_so = since(t0);
+    const double cpu = process_cpu() - cpu0;
     const double tot = t_an + t_fa + t_so;
     if (tot < floor_best_total) {
       floor_best_total = tot;
       floor_best = {{"weights", t_w},  {"assemble", t_asm}, {"analyze", t_an}, {"factorize", t_fa},
                     {"solve", t_so},   {"total", tot},      {"n", L.rows()},   {"nnz", static_cast<double>(L.nonZeros())},
                     {"rel_error", (X - Xtrue).norm() / Xtrue.norm()}, {"solver", ss.description()},
-                    {"weight_type", orb::to_string(fw)}};
+                    {"weight_type", orb::to_string(fw)}, {"cpu", cpu}};
     }
   }
   floor_best["peak_rss_kb"] = proc_status_kb("VmHWM");
@@ -769,9 +781,11 @@ void print_tables(const json& cases) {
   }
   std::printf("\n### Floor, ratios, memory, re-solve\n\n");
   std::printf("floor = CHOLMOD supernodal analyze+factorize+solve (2 RHS) of the plain cotan Laplacian "
-              "(n-1 unknowns); total = embedding stages validate..measure (no load/marks/write)\n\n");
-  print_header({"case", "V", "floor", "floor a/f/s", "total/floor", "(a+f+s)/floor", "solver", "status",
-                "peak MB", "B/vertex", "floor peak MB", "re-solve frac", "CGAL s", "ours/CGAL"});
+              "(n-1 unknowns); total = embedding stages validate..measure (no load/marks/write); "
+              "cpu/floor cpu = process CPU seconds of OrbifoldSolver setup+solve over those of the floor's "
+              "analyze+factorize+solve\n\n");
+  print_header({"case", "V", "floor", "floor a/f/s", "total/floor", "(a+f+s)/floor", "cpu/floor cpu", "solver",
+                "status", "peak MB", "B/vertex", "floor peak MB", "re-solve frac", "CGAL s", "ours/CGAL"});
   for (const auto& c : cases) {
     if (!c.contains("stages")) continue;
     const json& s = sub(c, "stages");
@@ -791,7 +805,8 @@ void print_tables(const json& cases) {
     }
     print_row({c.value("label", "?"), fmt(V, 0), fmt(floor_t),
                fmt(num(f, "analyze")) + "/" + fmt(num(f, "factorize")) + "/" + fmt(num(f, "solve")),
-               fmt(num(s, "total") / floor_t, 2), fmt(afs / floor_t, 2), c.value("solver", "?"),
+               fmt(num(s, "total") / floor_t, 2), fmt(afs / floor_t, 2), fmt(num(s, "cpu") / num(f, "cpu"), 2),
+               c.value("solver", "?"),
                c.value("status", "?"), fmt(peak_kb / 1024, 1), fmt((peak_kb - start_kb) * 1024 / V, 0),
                fmt(num(f, "peak_rss_kb") / 1024, 1), fmt(num(sub(c, "resolve"), "fraction"), 3), cg, ratio});
   }

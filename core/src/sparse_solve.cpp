@@ -138,6 +138,8 @@ void SparseSolve::analyze(const SpMat& A) {
   switch (s.kind) {
     case LinearSolver::Cholmod:
       s.cholmod = std::make_unique<CholmodLLT>();
+      // Failures come back as SolverError; CHOLMOD's own messages would be stray output lines.
+      s.cholmod->cholmod().print = 0;
       s.cholmod->analyzePattern(A);
       // Eigen does not check the symbolic factor; factorize() would dereference a null one.
       if (!s.cholmod->factor()) {

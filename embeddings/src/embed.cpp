@@ -56,6 +56,119 @@ void check_topology(const TriMesh& mesh, const WallpaperGroup& group) {
   }
 }
 
+namespace {
+
+/// The factorization of the eliminated system. When every unknown moves along x or along y only
+/// and no matrix entry couples the two (groups whose isometries have diagonal linear parts), the
+/// system splits into an x system and a y system; when those are equal (o, 2222) one factor
+/// serves both coordinates. Results equal the coupled solve (tested).
+class Factorization {
+public:
+  void setup(const SpMat& K, const std::vector<int>& axis, bool allow_split, LinearSolver kind, bool symmetric,
+             double cg_tol, double* t_analyze, double* t_factor) {
+    const int n = static_cast<int>(K.rows());
+    split_ = identical_ = false;
+    if (allow_split && n > 0) try_split(K, axis);
+    auto run = [&](SparseSolve& s, const SpMat& A) {
+      auto t0 = Clock::now();
+      s.analyze(A);
+      *t_analyze += seconds_since(t0);
+      t0 = Clock::now();
+      s.factorize(A);
+      *t_factor += seconds_since(t0);
+    };
+    *t_analyze = *t_factor = 0;
+    if (n == 0) return;
+    if (!split_) {
+      whole_ = std::make_unique<SparseSolve>(kind, symmetric, cg_tol);
+      run(*whole_, K);
+      return;
+    }
+    sx_ = std::make_unique<SparseSolve>(kind, symmetric, cg_tol);
+    run(*sx_, Kx_);
+    if (!identical_) {
+      sy_ = std::make_unique<SparseSolve>(kind, symmetric, cg_tol);
+      run(*sy_, Ky_);
+    }
+  }
+
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const {
+    if (!split_) return whole_->solve(rhs);
+    Eigen::VectorXd z(rhs.size());
+    const int nx = static_cast<int>(xs_.size()), ny = static_cast<int>(ys_.size());
+    if (identical_) {
+      Eigen::MatrixXd B(nx, 2);
+      for (int i = 0; i < nx; ++i) { B(i, 0) = rhs[xs_[i]]; B(i, 1) = rhs[ys_[i]]; }
+      const Eigen::MatrixXd X = sx_->solve(B);
+      for (int i = 0; i < nx; ++i) { z[xs_[i]] = X(i, 0); z[ys_[i]] = X(i, 1); }
+      return z;
+    }
+    Eigen::VectorXd bx(nx), by(ny);
+    for (int i = 0; i < nx; ++i) bx[i] = rhs[xs_[i]];
+    for (int i = 0; i < ny; ++i) by[i] = rhs[ys_[i]];
+    const Eigen::VectorXd zx = nx ? Eigen::VectorXd(sx_->solve(bx)) : Eigen::VectorXd();
+    const Eigen::VectorXd zy = ny ? Eigen::VectorXd(sy_->solve(by)) : Eigen::VectorXd();
+    for (int i = 0; i < nx; ++i) z[xs_[i]] = zx[i];
+    for (int i = 0; i < ny; ++i) z[ys_[i]] = zy[i];
+    return z;
+  }
+
+  std::string description() const {
+    const SparseSolve* s = split_ ? sx_.get() : whole_.get();
+    std::string d = s ? s->description() : "none (no unknowns)";
+    if (split_) d += identical_ ? ", x/y decoupled, one factor for both coordinates" : ", x/y decoupled, two factors";
+    return d;
+  }
+
+private:
+  void try_split(const SpMat& K, const std::vector<int>& axis) {
+    const int n = static_cast<int>(K.rows());
+    for (int a : axis) if (a < 0) return;
+    double scale = 0;
+    for (int c = 0; c < K.outerSize(); ++c)
+      for (SpMat::InnerIterator it(K, c); it; ++it) scale = std::max(scale, std::abs(it.value()));
+    for (int c = 0; c < K.outerSize(); ++c)
+      for (SpMat::InnerIterator it(K, c); it; ++it)
+        if (axis[it.row()] != axis[c] && std::abs(it.value()) > 1e-14 * scale) return;
+    xs_.clear();
+    ys_.clear();
+    std::vector<int> local(n);
+    for (int u = 0; u < n; ++u) {
+      local[u] = static_cast<int>(axis[u] == 0 ? xs_.size() : ys_.size());
+      (axis[u] == 0 ? xs_ : ys_).push_back(u);
+    }
+    auto sub = [&](const std::vector<int>& idx, int ax) {
+      std::vector<Eigen::Triplet<double>> t;
+      for (int c : idx)
+        for (SpMat::InnerIterator it(K, c); it; ++it)
+          if (axis[it.row()] == ax) t.emplace_back(local[it.row()], local[c], it.value());
+      SpMat A(static_cast<int>(idx.size()), static_cast<int>(idx.size()));
+      A.setFromTriplets(t.begin(), t.end());
+      return A;
+    };
+    Kx_ = sub(xs_, 0);
+    Ky_ = sub(ys_, 1);
+    split_ = true;
+    // Identical when the y unknowns are the x unknowns' partners (same vertex, unknown after it)
+    // and the two matrices agree entry by entry.
+    if (xs_.size() == ys_.size()) {
+      bool paired = true;
+      for (size_t i = 0; i < xs_.size() && paired; ++i) paired = ys_[i] == xs_[i] + 1;
+      if (paired) {
+        const double diff = (Kx_ - Ky_).norm(), ref = Kx_.norm();
+        identical_ = diff <= 1e-14 * ref;
+      }
+    }
+  }
+
+  bool split_ = false, identical_ = false;
+  std::vector<int> xs_, ys_;
+  SpMat Kx_, Ky_;
+  std::unique_ptr<SparseSolve> whole_, sx_, sy_;
+};
+
+}  // namespace
+
 struct OrbifoldSolver::Impl {
   TriMesh mesh;
   WallpaperGroup group;
@@ -74,7 +187,8 @@ struct OrbifoldSolver::Impl {
   std::vector<Eigen::Vector2d> q;
   int n = 0;
   SpMat K;
-  std::unique_ptr<SparseSolve> solver;
+  Factorization solver;
+  std::vector<int> axis;  // per unknown: 0 along x, 1 along y, -1 mixed
   std::vector<int> corner_cut;  // 3*#F: cut vertex of original corner (f,k)
 
   Impl(const TriMesh& m, const WallpaperGroup& g, const std::vector<int>& marks, const EmbedOptions& o)
@@ -118,13 +232,11 @@ struct OrbifoldSolver::Impl {
     build_frames(Eigen::Matrix2d::Identity());
     assemble_matrix();
     setup.assemble = seconds_since(t0);
-    t0 = Clock::now();
-    solver = std::make_unique<SparseSolve>(opt.solver, symmetric, opt.cg_tolerance);
-    if (n > 0) solver->analyze(K);
-    setup.analyze = seconds_since(t0);
-    t0 = Clock::now();
-    if (n > 0) solver->factorize(K);
-    setup.factorize = seconds_since(t0);
+    factor();
+  }
+
+  void factor() {
+    solver.setup(K, axis, opt.decouple, opt.solver, symmetric, opt.cg_tolerance, &setup.analyze, &setup.factorize);
   }
 
   /// The tile mapped by D, with conjugated isometries.
@@ -190,6 +302,12 @@ struct OrbifoldSolver::Impl {
       }
       if (k[v] > 0) { offset[v] = n; n += k[v]; }
     }
+    axis.assign(n, -1);
+    for (int v = 0; v < nv; ++v)
+      for (int i = 0; i < k[v]; ++i) {
+        const Eigen::Vector2d d = P[v].col(i);
+        axis[offset[v] + i] = std::abs(d.y()) < 1e-15 ? 0 : std::abs(d.x()) < 1e-15 ? 1 : -1;
+      }
   }
 
   /// u_c = B_c z + b_c for cut vertex c (B_c is 2 x k).
@@ -383,6 +501,18 @@ struct OrbifoldSolver::Impl {
       return Eigen::Matrix2d::Identity();
     }
     L /= std::sqrt(L.determinant());
+    // The LSCM energy is invariant under rotations applied after L, so the minimizer is a whole
+    // circle {R L}: take its upper-triangular member with a positive diagonal (QR), which keeps
+    // the tile's first axis horizontal and makes the result independent of the eigen solver.
+    if (group.shape_fix == ShapeFix::Affine) {
+      Eigen::HouseholderQR<Eigen::Matrix2d> qr(L);
+      Eigen::Matrix2d U = qr.matrixQR().triangularView<Eigen::Upper>();
+      if (U(0, 0) < 0) U.row(0) *= -1;
+      if (U(1, 1) < 0) U.row(1) *= -1;
+      L = U;
+    } else if (L.trace() < 0) {
+      L = -L;  // the eigenvector's sign is arbitrary
+    }
     if (before) *before = e0;
     if (after) *after = ev;
     return L;
@@ -396,7 +526,7 @@ struct OrbifoldSolver::Impl {
     r.added_vertices = added_vertices;
     if (added_vertices > 0) r.refined_mesh = mesh;
     r.unknowns = n;
-    r.solver = solver->description();
+    r.solver = solver.description();
     auto t0 = Clock::now();
     {
       // Frames (line offsets, pins) follow the shape; the matrix depends only on the frame
@@ -408,11 +538,11 @@ struct OrbifoldSolver::Impl {
       for (size_t v = 0; same && v < P.size(); ++v) same = (P[v] - P_before[v]).norm() < 1e-12;
       if (!same) {
         assemble_matrix();
-        if (n > 0) solver->compute(K);
+        factor();
       }
     }
     const Eigen::VectorXd rhs = assemble_rhs(D);
-    const Eigen::VectorXd z = n > 0 ? Eigen::VectorXd(solver->solve(rhs)) : Eigen::VectorXd();
+    const Eigen::VectorXd z = n > 0 ? solver.solve(rhs) : Eigen::VectorXd();
     r.uv = reconstruct(z, D);
     r.times.solve = seconds_since(t0);
     r.shape_map = D;

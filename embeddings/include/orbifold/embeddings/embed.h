@@ -24,6 +24,9 @@ struct EmbedOptions {
   /// Split interior edges joining two boundary vertices first (they would lie on a mirror line
   /// and flatten their faces). Adds vertices at the end; mark ids stay valid.
   bool split_boundary_chords = true;
+  /// Split the system into x and y systems when no entry couples them (diagonal groups), with
+  /// one factor for both when they are equal (o, 2222). Same result as the coupled solve.
+  bool decouple = true;
   unsigned cut_seed = 0;        ///< != 0: a different (perturbed shortest-path) cut through the same marks
   /// Tile shape for groups with moduli: the reference tile is mapped by this linear map (det > 0;
   /// it must commute with the group's point group: any map for o and 2222, diag(s1, s2) for the

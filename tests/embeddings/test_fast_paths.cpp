@@ -1,0 +1,60 @@
+// Fast paths give the straightforward path's result (to 1e-9), for every group.
+#include <gtest/gtest.h>
+#include "orbifold/core/generators.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/embed.h"
+
+using namespace orb;
+
+namespace {
+
+TriMesh mesh_of(SurfaceType t) {
+  switch (t) {
+    case SurfaceType::Sphere: return make_bumpy_blob(3, 0.3, 2);
+    case SurfaceType::Disk: return make_disk(9, 0.15, 0.2, 2);
+    case SurfaceType::Torus: return make_torus(20, 10, 1.0, 0.4, 0.1, 2);
+    case SurfaceType::Annulus: return make_annulus(28, 7, 0.5, 1.0, 0.1, 2);
+    case SurfaceType::MobiusBand: return make_moebius(36, 6, 0.05, 2);
+    case SurfaceType::KleinBottle: return make_klein_bottle(20, 14, 0.05, 2);
+    default: return make_projective_plane(9, 0.05, 2);
+  }
+}
+
+TEST(FastPaths, DecoupledAndAlternativeSolversMatchTheCoupledCholesky) {
+  int decoupled = 0, shared_factor = 0;
+  for (const WallpaperGroup& g : builtin_groups()) {
+    const TriMesh m = mesh_of(g.topology);
+    const auto marks = suggest_marks(m, g);
+    for (WeightType w : {WeightType::Cotan, WeightType::MeanValue}) {
+      EmbedOptions ref;
+      ref.weights = w;
+      ref.decouple = false;
+      ref.solver = w == WeightType::Cotan ? LinearSolver::EigenLDLT : LinearSolver::EigenLU;
+      const EmbedResult a = embed(m, g, marks, ref);
+      EmbedOptions fast;
+      fast.weights = w;
+      const EmbedResult b = embed(m, g, marks, fast);
+      ASSERT_EQ(a.uv.rows(), b.uv.rows());
+      EXPECT_LT((a.uv - b.uv).cwiseAbs().maxCoeff(), 1e-9) << g.conway << " " << to_string(w) << " " << b.solver;
+      if (b.solver.find("decoupled") != std::string::npos) ++decoupled;
+      if (b.solver.find("one factor") != std::string::npos) ++shared_factor;
+    }
+  }
+  // Diagonal groups (o 2222 ** xx *x *2222 22* 22x 2*22) decouple; o and 2222 share one factor.
+  EXPECT_GE(decoupled, 2 * 9);
+  EXPECT_GE(shared_factor, 2 * 2);
+}
+
+TEST(FastPaths, IterativeSolverMeetsItsTarget) {
+  const TriMesh m = make_bumpy_blob(3, 0.3, 4);
+  const WallpaperGroup& g = find_group("442");
+  const auto marks = suggest_marks(m, g);
+  const EmbedResult a = embed(m, g, marks);
+  EmbedOptions cg;
+  cg.solver = LinearSolver::ConjugateGradient;
+  const EmbedResult b = embed(m, g, marks, cg);
+  EXPECT_LT((a.uv - b.uv).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_EQ(b.status, EmbedStatus::Ok) << b.message;
+}
+
+}  // namespace
