@@ -1,5 +1,7 @@
 #include "orbifold/embeddings/embed.h"
+#include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
+#include <complex>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -79,6 +81,22 @@ public:
     };
     *t_analyze = *t_factor = 0;
     if (n == 0) return;
+    complex_ = false;
+    if (!split_ && allow_split && symmetric && (kind == LinearSolver::Auto || kind == LinearSolver::Cholmod))
+      try_complex(K);
+    if (complex_) {
+      auto t0 = Clock::now();
+      zchol_ = std::make_unique<ZChol>();
+      zchol_->analyzePattern(H_);
+      *t_analyze += seconds_since(t0);
+      t0 = Clock::now();
+      zchol_->factorize(H_);
+      *t_factor += seconds_since(t0);
+      if (zchol_->info() != Eigen::Success)
+        throw SolverError("CHOLMOD complex Cholesky failed to factor the " + std::to_string(H_.rows()) +
+                          "x" + std::to_string(H_.rows()) + " Hermitian system (not positive definite)");
+      return;
+    }
     if (!split_) {
       whole_ = std::make_unique<SparseSolve>(kind, symmetric, cg_tol);
       run(*whole_, K);
@@ -93,6 +111,16 @@ public:
   }
 
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const {
+    if (complex_) {
+      const int m = static_cast<int>(rhs.size()) / 2;
+      Eigen::VectorXcd b(m);
+      for (int i = 0; i < m; ++i) b[i] = {rhs[2 * i], rhs[2 * i + 1]};
+      const Eigen::VectorXcd x = zchol_->solve(b);
+      if (zchol_->info() != Eigen::Success || !x.allFinite()) throw SolverError("CHOLMOD complex solve failed");
+      Eigen::VectorXd z(rhs.size());
+      for (int i = 0; i < m; ++i) { z[2 * i] = x[i].real(); z[2 * i + 1] = x[i].imag(); }
+      return z;
+    }
     if (!split_) return whole_->solve(rhs);
     Eigen::VectorXd z(rhs.size());
     const int nx = static_cast<int>(xs_.size()), ny = static_cast<int>(ys_.size());
@@ -114,6 +142,7 @@ public:
   }
 
   std::string description() const {
+    if (complex_) return "CHOLMOD supernodal Cholesky, complex Hermitian (rotation group: u = x + iy)";
     const SparseSolve* s = split_ ? sx_.get() : whole_.get();
     std::string d = s ? s->description() : "none (no unknowns)";
     if (split_) d += identical_ ? ", x/y decoupled, one factor for both coordinates" : ", x/y decoupled, two factors";
@@ -161,6 +190,49 @@ private:
     }
   }
 
+  /// Rotation groups: every unknown pair (x, y) of a vertex is one complex number and every 2x2
+  /// block is a rotation-scaling [[a, -b], [b, a]], i.e. multiplication by a + ib: the real 2n
+  /// system is an n x n Hermitian one (half the factor memory, about half the flops).
+  void try_complex(const SpMat& K) {
+    const int n = static_cast<int>(K.rows());
+    if (n % 2) return;
+    for (size_t u = 0; u < axis_pairs_.size(); ++u) if (!axis_pairs_[u]) return;
+    if (static_cast<int>(axis_pairs_.size()) != n / 2) return;
+    double scale = 0;
+    for (int c = 0; c < K.outerSize(); ++c)
+      for (SpMat::InnerIterator it(K, c); it; ++it) scale = std::max(scale, std::abs(it.value()));
+    const double tol = 1e-13 * scale;
+    std::vector<Eigen::Triplet<std::complex<double>>> t;
+    t.reserve(K.nonZeros() / 4 + 1);
+    const int* outer = K.outerIndexPtr();
+    const int* inner = K.innerIndexPtr();
+    const double* val = K.valuePtr();
+    for (int c = 0; c < n; c += 2) {
+      // Columns c and c+1 share one pattern of (even, odd) row pairs: block [[a, -b], [b, a]].
+      const int p0 = outer[c], p1 = outer[c + 1], len = p1 - p0;
+      if (len != outer[c + 2] - p1 || len % 2) return;
+      for (int q = 0; q < len; q += 2) {
+        const int r = inner[p0 + q];
+        if (r % 2 || inner[p0 + q + 1] != r + 1 || inner[p1 + q] != r || inner[p1 + q + 1] != r + 1) return;
+        const double a = val[p0 + q], b = val[p0 + q + 1];
+        if (std::abs(val[p1 + q + 1] - a) > tol || std::abs(val[p1 + q] + b) > tol) return;
+        t.emplace_back(r / 2, c / 2, std::complex<double>(a, b));
+      }
+    }
+    H_.resize(n / 2, n / 2);
+    H_.setFromTriplets(t.begin(), t.end());
+    complex_ = true;
+  }
+
+ public:
+  /// Per vertex-pair of unknowns (2v, 2v+1): whether they are a free (x, y) pair.
+  std::vector<char> axis_pairs_;
+ private:
+  using ZMat = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
+  using ZChol = Eigen::CholmodSupernodalLLT<ZMat, Eigen::Lower>;
+  bool complex_ = false;
+  ZMat H_;
+  std::unique_ptr<ZChol> zchol_;
   bool split_ = false, identical_ = false;
   std::vector<int> xs_, ys_;
   SpMat Kx_, Ky_;
@@ -236,6 +308,17 @@ struct OrbifoldSolver::Impl {
   }
 
   void factor() {
+    // Free (x, y) pairs at consecutive unknowns, for the complex path.
+    solver.axis_pairs_.assign(n / 2, 0);
+    bool all_pairs = n % 2 == 0;
+    for (int v = 0; v < static_cast<int>(k.size()) && all_pairs; ++v) {
+      if (k[v] == 1) all_pairs = false;
+      if (k[v] == 2) {
+        const bool xy = offset[v] % 2 == 0 && (P[v] - Eigen::Matrix2d::Identity()).norm() < 1e-15;
+        if (!xy) all_pairs = false; else solver.axis_pairs_[offset[v] / 2] = 1;
+      }
+    }
+    if (!all_pairs) solver.axis_pairs_.clear();
     solver.setup(K, axis, opt.decouple, opt.solver, symmetric, opt.cg_tolerance, &setup.analyze, &setup.factorize);
   }
 
@@ -346,21 +429,72 @@ struct OrbifoldSolver::Impl {
     std::vector<Eigen::Matrix2d> B(nvc);
     std::vector<Eigen::Vector2d> bb(nvc);
     for (int c = 0; c < nvc; ++c) copy_affine(c, I, t, B[c], bb[c]);
-    std::vector<Eigen::Triplet<double>> trip;
-    trip.reserve(static_cast<size_t>(mesh.num_faces()) * 6 * 6);
+    // Direct CSC assembly on the vertex-adjacency pattern (no triplet sort): column (w, j) holds
+    // rows (v, i) for v in {w} + neighbours of w with unknowns, in increasing unknown order.
+    const int nv = mesh.num_vertices();
+    std::vector<int> nb_start(nv + 1, 0), nb_vert, nb_row;
+    nb_vert.reserve(static_cast<size_t>(topo->vert_edge.size()) + nv);
+    nb_row.reserve(nb_vert.capacity());
+    std::vector<int> tmp;
+    for (int w = 0; w < nv; ++w) {
+      if (k[w] > 0) {
+        tmp.assign(1, w);
+        for (int i = topo->vert_edge_start[w]; i < topo->vert_edge_start[w + 1]; ++i) {
+          const int e = topo->vert_edge[i];
+          const int x = topo->edge_v[e][0] == w ? topo->edge_v[e][1] : topo->edge_v[e][0];
+          if (k[x] > 0) tmp.push_back(x);
+        }
+        std::sort(tmp.begin(), tmp.end());
+        int rows = 0;
+        for (int x : tmp) { nb_vert.push_back(x); nb_row.push_back(rows); rows += k[x]; }
+      }
+      nb_start[w + 1] = static_cast<int>(nb_vert.size());
+    }
+    K.resize(n, n);
+    K.resizeNonZeros(0);
+    std::vector<int> colptr(n + 1, 0);
+    for (int w = 0; w < nv; ++w) {
+      if (k[w] == 0) continue;
+      int rows = 0;
+      for (int q = nb_start[w]; q < nb_start[w + 1]; ++q) rows += k[nb_vert[q]];
+      for (int j = 0; j < k[w]; ++j) colptr[offset[w] + j + 1] = rows;
+    }
+    for (int c = 0; c < n; ++c) colptr[c + 1] += colptr[c];
+    K.resizeNonZeros(colptr[n]);
+    int* outer = K.outerIndexPtr();
+    int* inner = K.innerIndexPtr();
+    double* val = K.valuePtr();
+    for (int c = 0; c <= n; ++c) outer[c] = colptr[c];
+    for (int w = 0; w < nv; ++w) {
+      if (k[w] == 0) continue;
+      for (int j = 0; j < k[w]; ++j) {
+        int pos = colptr[offset[w] + j];
+        for (int q = nb_start[w]; q < nb_start[w + 1]; ++q)
+          for (int i = 0; i < k[nb_vert[q]]; ++i) inner[pos++] = offset[nb_vert[q]] + i;
+      }
+    }
+    std::fill(val, val + colptr[n], 0.0);
+    auto slot = [&](int row_vertex, int col_vertex) {
+      // Row offset of row_vertex's block within col_vertex's columns.
+      const int* b = nb_vert.data() + nb_start[col_vertex];
+      const int* e = nb_vert.data() + nb_start[col_vertex + 1];
+      const int* it = std::lower_bound(b, e, row_vertex);
+      ORB_ASSERT(it != e && *it == row_vertex, "matrix pattern misses a mesh edge");
+      return nb_row[it - nb_vert.data()];
+    };
     for_each_contribution([&](int a, int b, double w) {
       const int va = oc.cut.orig[a], vb = oc.cut.orig[b];
       if (k[va] == 0) return;
       const Eigen::Matrix2d BaBa = B[a].transpose() * B[a];
+      const int s_aa = slot(va, va);
+      for (int j = 0; j < k[va]; ++j)
+        for (int i = 0; i < k[va]; ++i) val[colptr[offset[va] + j] + s_aa + i] += w * BaBa(i, j);
+      if (k[vb] == 0) return;
       const Eigen::Matrix2d BaBb = B[a].transpose() * B[b];
-      for (int i = 0; i < k[va]; ++i) {
-        for (int j = 0; j < k[va]; ++j) trip.emplace_back(offset[va] + i, offset[va] + j, w * BaBa(i, j));
-        for (int j = 0; j < k[vb]; ++j) trip.emplace_back(offset[va] + i, offset[vb] + j, -w * BaBb(i, j));
-      }
+      const int s_ab = slot(va, vb);
+      for (int j = 0; j < k[vb]; ++j)
+        for (int i = 0; i < k[va]; ++i) val[colptr[offset[vb] + j] + s_ab + i] -= w * BaBb(i, j);
     });
-    K.resize(n, n);
-    K.setFromTriplets(trip.begin(), trip.end());
-    K.makeCompressed();
   }
 
   Eigen::VectorXd assemble_rhs(const Eigen::Matrix2d& D) const {
