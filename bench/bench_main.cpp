@@ -306,7 +306,7 @@ Study run_study(const orb::TriMesh& mesh, const orb::OrbifoldSolver& solver, con
   const int nvc = oc.cut.num_vertices();
   J["unknowns"] = n;
 
-  // (1) the library's way: 2x2 blocks as triplets, explicit zeros kept, setFromTriplets.
+  // (1) 2x2 blocks as triplets, explicit zeros kept, setFromTriplets (the library's original assembly).
   auto t0 = Clock::now();
   orb::SpMat Kz(n, n);
   {
@@ -550,17 +550,20 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
   for (int rep = 0; rep < o.repeat; ++rep) {
     const double cpu0 = process_cpu();
     t0 = Clock::now();
+    if (rep == 0) out["rss_before_setup_kb"] = proc_status_kb("VmRSS");
     auto solver = std::make_unique<orb::OrbifoldSolver>(mesh, group, marks, eo);
     const double wall_setup = since(t0);
+    if (rep == 0) out["peak_after_setup_kb"] = proc_status_kb("VmHWM");
     t0 = Clock::now();
     orb::EmbedResult r = solver->solve();
     const double wall_solve = since(t0);
     const double cpu_embed = process_cpu() - cpu0;
     t0 = Clock::now();
+    const orb::TriMesh& emesh = r.mesh(mesh);  // the refined mesh if the solver added vertices
     {
       orb::TriMesh cut;
       cut.V.resize(r.cut.cut.num_vertices(), 3);
-      for (int c = 0; c < r.cut.cut.num_vertices(); ++c) cut.V.row(c) = mesh.V.row(r.cut.cut.orig[c]);
+      for (int c = 0; c < r.cut.cut.num_vertices(); ++c) cut.V.row(c) = emesh.V.row(r.cut.cut.orig[c]);
       cut.F = r.cut.cut.F;
       orb::write_obj(obj_path, cut, &r.uv, &r.cut.cut.F);
     }
@@ -574,7 +577,7 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
       out["obj_bytes"] = obj_bytes;
       if (o.cgal != "off") {
         // The cut edges, for the CGAL peer's fallback when its own shortest paths overlap.
-        const orb::EdgeTopology topo(mesh);
+        const orb::EdgeTopology topo(emesh);
         std::ostringstream ss;
         for (int e = 0; e < topo.num_edges(); ++e)
           if (r.cut.is_cut_edge[e]) ss << topo.edge_v[e][0] << ' ' << topo.edge_v[e][1] << '\n';
@@ -631,6 +634,7 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
       for (int i = 0; i < L.rows(); ++i) { B(i, 0) = mesh.V(i, 0); B(i, 1) = mesh.V(i, 1); }
       B = (L * B).eval();
       try {
+        if (r.added_vertices > 0) throw orb::InputError("the solver refined the mesh");
         Study st = run_study(mesh, *solver, r, eo, L, B);
         out["study"] = st.applicable ? st.out : json{{"skipped", st.why_not}};
       } catch (const std::exception& e) {
@@ -815,8 +819,9 @@ void print_tables(const json& cases) {
   if (any_study) {
     std::printf("\n### Solver study (CHOLMOD supernodal via Eigen; seconds analyze / factorize / solve, "
                 "factor nnz in millions)\n\n");
-    std::printf("with_zeros = the library's matrix (2x2 blocks with explicit zeros); pruned = same matrix, "
-                "exact zeros dropped; complex = the n x n Hermitian form (rotation groups); floor = plain Laplacian\n\n");
+    std::printf("with_zeros = the real 2n x 2n system with dense 2x2 blocks (explicit zeros kept, as the library's "
+                "real coupled path stores it); pruned = same matrix, exact zeros dropped; complex = the n x n "
+                "Hermitian form (rotation groups); floor = plain Laplacian\n\n");
     print_header({"case", "variant", "ordering", "analyze", "factorize", "solve", "a+f+s", "nnz(L) M", "GFlop",
                   "vs floor"});
     for (const auto& c : cases) {
@@ -830,7 +835,7 @@ void print_tables(const json& cases) {
                    fmt(num(v, "flops") / 1e9, 2), fmt(num(v, "total") / fl, 2)});
       }
       const json& st = c["study"];
-      std::printf("\n%s: assembly triplets (library-style) %s s, direct CSC pruned %s s%s; nnz %s -> %s; "
+      std::printf("\n%s: assembly by triplets %s s, direct CSC pruned %s s%s; nnz %s -> %s; "
                   "uv error vs library %s (pruned %s%s)\n\n",
                   c.value("label", "?").c_str(), fmt(num(st, "assemble_triplets")).c_str(),
                   fmt(num(st, "assemble_direct_pruned")).c_str(),

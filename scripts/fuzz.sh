@@ -9,6 +9,7 @@ set -euo pipefail
 SECS="${1:-30}"
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 B="$ROOT/build-fuzz"
+bash "$ROOT/scripts/install_deps.sh" --sanitizers
 FORMATS=(obj off ply)
 
 cmake -S "$ROOT" -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

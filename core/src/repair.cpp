@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_set>
 #include <numeric>
+#include <unordered_set>
 #include <utility>
 
 #include "orbifold/core/errors.h"
@@ -223,7 +223,7 @@ void weld(const RowMat3d& V, const std::vector<char>& referenced, Soup& soup, st
                           (kept_positions > 3 ? ", ..." : "") + ")");
 }
 
-/// Consistent orientation per face patch; returns faces flipped.
+/// Consistent orientation per face patch (faces joined across edges with exactly two faces).
 void orient(Soup& soup, RepairLog& log) {
   const int nf = soup.num_faces();
   // Half-edges keyed by (min, max) endpoint.
@@ -515,6 +515,8 @@ PolyMesh repair(const PolyMesh& mesh, const RepairOptions& options, RepairLog* l
   out.face_start = std::move(soup.start);
   out.face_index = std::move(soup.index);
   for (int& v : out.face_index) v = newid[static_cast<size_t>(v)];
+  log.vertex_map.resize(static_cast<size_t>(nv));
+  for (int v = 0; v < nv; ++v) log.vertex_map[static_cast<size_t>(v)] = newid[static_cast<size_t>(map[static_cast<size_t>(v)])];
 
   if (dropped_unref > 0) {
     log.dropped_unreferenced = dropped_unref;

@@ -115,6 +115,14 @@ double SparseSolve::Impl::predict_bytes(const SpMat& A) const {
       return ldlt ? static_cast<double>(ldlt->stored_nonzeros()) * (d + i) + (n + 1) * i + n * d + 2 * n * i : 0;
     case LinearSolver::UmfpackLU: {
       if (!umf) return 0;
+      // With the symmetric strategy (what UMFPACK picks for our symmetric patterns) the analysis
+      // knows nnz(L+U) without pivoting; allow 50% for off-diagonal pivots. Its own bound
+      // (NUMERIC_SIZE_ESTIMATE) assumes worst-case pivoting: ~18x the actual size on a mesh
+      // Laplacian, so it is only the fallback for the unsymmetric strategy.
+      const double strategy = umf->umfpack_info(UMFPACK_STRATEGY_USED);
+      const double lunz = umf->umfpack_info(UMFPACK_SYMMETRIC_LUNZ);
+      if (strategy == UMFPACK_STRATEGY_SYMMETRIC && std::isfinite(lunz) && lunz > 0)
+        return 1.5 * lunz * (d + i) + 6 * n * i;
       const double units = umf->umfpack_info(UMFPACK_NUMERIC_SIZE_ESTIMATE), unit = umf->umfpack_info(UMFPACK_SIZE_OF_UNIT);
       if (std::isfinite(units) && units > 0 && std::isfinite(unit) && unit > 0) return units * unit;
       return nnz * (8 + 2 * std::log2(std::max(2.0, n))) * (d + i);

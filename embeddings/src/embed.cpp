@@ -38,6 +38,7 @@ bool EmbedOptions::valid(std::string* why) const {
   auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
   if (!(max_residual > 0) || !std::isfinite(max_residual)) return fail("max_residual must be a positive number");
   if (!(cg_tolerance > 0) || cg_tolerance >= 1) return fail("cg_tolerance must be in (0, 1)");
+  if (!(memory_budget_mb >= 0) || !std::isfinite(memory_budget_mb)) return fail("memory_budget_mb must be >= 0 (0 = no limit)");
   if (!tile_shape.allFinite() || !(tile_shape.determinant() > 1e-12))
     return fail("tile_shape must be a finite 2x2 map with positive determinant");
   if (weights == WeightType::MeanValue &&
@@ -67,7 +68,18 @@ namespace {
 class Factorization {
 public:
   void setup(const SpMat& K, const std::vector<int>& axis, bool allow_split, LinearSolver kind, bool symmetric,
-             double cg_tol, double* t_analyze, double* t_factor) {
+             double cg_tol, double budget_bytes, double* t_analyze, double* t_factor) {
+    predicted_bytes_ = 0;
+    auto check_budget = [&](double more) {
+      predicted_bytes_ += more;
+      if (budget_bytes > 0 && predicted_bytes_ > budget_bytes) {
+        std::ostringstream m;
+        m.precision(4);
+        m << "the factorization would need about " << predicted_bytes_ / 1048576.0 << " MB, over the memory budget of "
+          << budget_bytes / 1048576.0 << " MB (raise memory_budget_mb, or use the iterative solver 'cg')";
+        throw SolverError(m.str());
+      }
+    };
     const int n = static_cast<int>(K.rows());
     split_ = identical_ = false;
     if (allow_split && n > 0) try_split(K, axis);
@@ -75,6 +87,7 @@ public:
       auto t0 = Clock::now();
       s.analyze(A);
       *t_analyze += seconds_since(t0);
+      check_budget(s.predicted_factor_bytes());
       t0 = Clock::now();
       s.factorize(A);
       *t_factor += seconds_since(t0);
@@ -87,8 +100,11 @@ public:
     if (complex_) {
       auto t0 = Clock::now();
       zchol_ = std::make_unique<ZChol>();
+      zchol_->cholmod().print = 0;
       zchol_->analyzePattern(H_);
       *t_analyze += seconds_since(t0);
+      // Complex supernodal factor: about lnz complex values plus their row indices.
+      check_budget(std::max(0.0, static_cast<double>(zchol_->cholmod().lnz)) * (sizeof(std::complex<double>) + sizeof(int)));
       t0 = Clock::now();
       zchol_->factorize(H_);
       *t_factor += seconds_since(t0);
@@ -140,6 +156,8 @@ public:
     for (int i = 0; i < ny; ++i) z[ys_[i]] = zy[i];
     return z;
   }
+
+  double predicted_bytes() const { return predicted_bytes_; }
 
   std::string description() const {
     if (complex_) return "CHOLMOD supernodal Cholesky, complex Hermitian (rotation group: u = x + iy)";
@@ -234,6 +252,7 @@ private:
   ZMat H_;
   std::unique_ptr<ZChol> zchol_;
   bool split_ = false, identical_ = false;
+  double predicted_bytes_ = 0;
   std::vector<int> xs_, ys_;
   SpMat Kx_, Ky_;
   std::unique_ptr<SparseSolve> whole_, sx_, sy_;
@@ -319,7 +338,8 @@ struct OrbifoldSolver::Impl {
       }
     }
     if (!all_pairs) solver.axis_pairs_.clear();
-    solver.setup(K, axis, opt.decouple, opt.solver, symmetric, opt.cg_tolerance, &setup.analyze, &setup.factorize);
+    solver.setup(K, axis, opt.decouple, opt.solver, symmetric, opt.cg_tolerance, opt.memory_budget_mb * 1048576.0,
+                 &setup.analyze, &setup.factorize);
   }
 
   /// The tile mapped by D, with conjugated isometries.
@@ -661,6 +681,7 @@ struct OrbifoldSolver::Impl {
     if (added_vertices > 0) r.refined_mesh = mesh;
     r.unknowns = n;
     r.solver = solver.description();
+    r.predicted_factor_mb = solver.predicted_bytes() / 1048576.0;
     auto t0 = Clock::now();
     {
       // Frames (line offsets, pins) follow the shape; the matrix depends only on the frame

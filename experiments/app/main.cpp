@@ -43,14 +43,33 @@ std::vector<int> parse_marks(const std::string& s) {
 }
 
 /// --repair: the default repairs (plus the largest component if asked), each action on stderr.
-PolyMesh repaired(const PolyMesh& p, bool keep_largest, std::vector<std::string>* actions) {
+PolyMesh repaired(const PolyMesh& p, bool keep_largest, RepairLog* log) {
   RepairOptions ro;
   ro.largest_component = keep_largest;
-  RepairLog log;
-  PolyMesh out = repair(p, ro, &log);
-  if (log.actions.empty()) std::fprintf(stderr, "orbifold: repair: nothing to repair\n");
-  for (const auto& line : log.actions) std::fprintf(stderr, "orbifold: repair: %s\n", line.c_str());
-  if (actions) *actions = log.actions;
+  PolyMesh out = repair(p, ro, log);
+  if (log->actions.empty()) std::fprintf(stderr, "orbifold: repair: nothing to repair\n");
+  for (const auto& line : log->actions) std::fprintf(stderr, "orbifold: repair: %s\n", line.c_str());
+  return out;
+}
+
+/// Marks given as ids of the file's vertices, renumbered for the repaired mesh (said on stderr).
+std::vector<int> marks_after_repair(const std::vector<int>& marks, const RepairLog& log) {
+  std::vector<int> out;
+  std::string moved;
+  const int nv = static_cast<int>(log.vertex_map.size());
+  for (size_t i = 0; i < marks.size(); ++i) {
+    const int m = marks[i];
+    if (m < 0 || m >= nv)
+      throw InputError("marked vertex " + std::to_string(m) + " (position " + std::to_string(i + 1) +
+                       ") is out of range: the file has " + std::to_string(nv) + " vertices (ids are 0-based)");
+    const int r = log.vertex_map[static_cast<size_t>(m)];
+    if (r < 0)
+      throw InputError("marked vertex " + std::to_string(m) + " (position " + std::to_string(i + 1) +
+                       ") was removed by --repair (unreferenced, or not in the largest component)");
+    if (r != m) moved += (moved.empty() ? "" : ", ") + std::to_string(m) + " -> " + std::to_string(r);
+    out.push_back(r);
+  }
+  if (!moved.empty()) std::fprintf(stderr, "orbifold: repair: marked vertices renumbered: %s\n", moved.c_str());
   return out;
 }
 
@@ -68,8 +87,8 @@ std::string problems_line(const std::string& path, const MeshReport& r, bool rep
 
 int cmd_info(const std::string& path, bool as_json, bool do_repair, bool keep_largest) {
   PolyMesh p = read_poly_mesh(path);
-  std::vector<std::string> repairs;
-  if (do_repair) p = repaired(p, keep_largest, &repairs);
+  RepairLog log;
+  if (do_repair) p = repaired(p, keep_largest, &log);
   const MeshReport r = make_report(p);
   if (as_json) {
     nlohmann::json j = {{"file", path}, {"vertices", r.vertices}, {"faces", r.faces}, {"edges", r.edges},
@@ -80,7 +99,7 @@ int cmd_info(const std::string& path, bool as_json, bool do_repair, bool keep_la
                         {"degenerate_faces", r.degenerate_faces}, {"non_triangle_faces", r.non_triangle_faces},
                         {"unreferenced_vertices", r.unreferenced_vertices}, {"clean", r.clean()},
                         {"problems", r.problems()}};
-    if (do_repair) j["repairs"] = repairs;
+    if (do_repair) j["repairs"] = log.actions;
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << path << "\n" << r.text();
@@ -138,21 +157,27 @@ int cmd_embed(const EmbedArgs& a) {
   if (!oo.valid(&why)) throw InputError(why);
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
   PolyMesh p = read_poly_mesh(a.mesh);
-  if (a.repair) p = repaired(p, a.keep_largest, nullptr);
+  std::vector<int> marks = parse_marks(a.cones);
+  RepairLog repair_log;
+  if (a.repair) {
+    p = repaired(p, a.keep_largest, &repair_log);
+    marks = marks_after_repair(marks, repair_log);
+  }
   {
     // Every group needs a clean mesh (check_topology); naming the file and all problems here.
     const MeshReport rep = make_report(p);
     if (!rep.clean()) throw MeshError(problems_line(a.mesh, rep, a.repair));
   }
   const TriMesh m = to_trimesh(p);
-  std::vector<int> marks = parse_marks(a.cones);
   if (marks.empty() && !g.marks().empty()) {
     check_topology(m, g);
     marks = suggest_marks(m, g);
   }
   const EmbedResult r = embed(m, g, marks, eo);
   StagedDir stage(a.out);
-  write_embedding_outputs(stage.path(), m, g, r, eo, oo, {{"mesh", a.mesh}, {"marks", marks}});
+  nlohmann::json extra = {{"mesh", a.mesh}, {"marks", marks}};
+  if (a.repair) extra["repairs"] = repair_log.actions;  // marks are ids of the repaired mesh then
+  write_embedding_outputs(stage.path(), m, g, r, eo, oo, extra);
   stage.commit();
   std::printf("%s -> %s: %s, group %s, tile %s%s, %d faces, distortion mean %.4f max %.3f, flips %d, "
               "harmonic residual %.2e, twin %.2e, total %.3f s\n",

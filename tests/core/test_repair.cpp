@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -161,6 +163,12 @@ TEST(Repair, DropsUnreferencedVertices) {
   ASSERT_EQ(log.actions.size(), 1u);
   EXPECT_EQ(log.actions[0], "dropped 3 unreferenced vertices");
   EXPECT_EQ(r.V, ico.V) << "survivors keep their relative order";
+  ASSERT_EQ(log.vertex_map.size(), static_cast<size_t>(nv + 3));
+  EXPECT_EQ(log.vertex_map[0], -1);
+  EXPECT_EQ(log.vertex_map[1], 0);
+  EXPECT_EQ(log.vertex_map[21], -1);
+  EXPECT_EQ(log.vertex_map[22], 20);
+  EXPECT_EQ(log.vertex_map[static_cast<size_t>(nv + 2)], -1);
   EXPECT_EQ(r.face_index, std::vector<int>(ico.F.data(), ico.F.data() + ico.F.size()));
   EXPECT_TRUE(orb::make_report(r).clean());
   // Not asked: kept.
@@ -185,6 +193,12 @@ TEST(Repair, WeldsATriangleSoupBackIntoTheSurface) {
                                 std::to_string(ico.num_vertices()) + " positions)");
   EXPECT_EQ(r.V.rows(), ico.num_vertices());
   EXPECT_EQ(geometry(r), geometry(soup)) << "welding renumbers, it does not move anything";
+  ASSERT_EQ(log.vertex_map.size(), static_cast<size_t>(soup.V.rows()));
+  for (int v = 0; v < soup.V.rows(); ++v) {
+    const int w = log.vertex_map[static_cast<size_t>(v)];
+    ASSERT_GE(w, 0);
+    EXPECT_EQ(r.V.row(w), soup.V.row(v)) << "vertex " << v;
+  }
   const orb::MeshReport after = orb::make_report(r);
   EXPECT_TRUE(after.clean()) << after.text();
   EXPECT_EQ(after.surface, orb::SurfaceType::Sphere);
@@ -410,6 +424,10 @@ TEST(Repair, KeepsTheLargestComponentOnlyWhenAsked) {
                                 std::to_string(small.V.rows() + disk.V.rows()) + " vertices");
   EXPECT_EQ(r.V, big.V);
   EXPECT_EQ(r.face_index, big.face_index);
+  for (int v = 0; v < three.V.rows(); ++v) {
+    const bool in_big = v >= small.V.rows() && v < small.V.rows() + big.V.rows();
+    EXPECT_EQ(log.vertex_map[static_cast<size_t>(v)], in_big ? v - static_cast<int>(small.V.rows()) : -1) << v;
+  }
   EXPECT_TRUE(orb::make_report(r).clean());
   // Ties: the component holding the lowest face index.
   const PolyMesh twins = join(small, translated(small, 3));
@@ -486,13 +504,17 @@ TEST(RepairShared, BadMeshesThatRepairCanFix) {
     EXPECT_FALSE(log.actions.empty());
     // The counts match the manifest's independent statistics.
     EXPECT_EQ(log.dropped_unreferenced, std::stoi(row.at("unref_vertices")));
-    if (!c.largest) EXPECT_EQ(log.triangulated_faces, std::stoi(row.at("non_tri_faces")));
+    if (!c.largest) {
+      EXPECT_EQ(log.triangulated_faces, std::stoi(row.at("non_tri_faces")));
+    }
     EXPECT_EQ(log.welded_vertices + log.unwelded_duplicates, std::stoi(row.at("dup_vertices")));
     if (c.largest) {
       EXPECT_EQ(log.dropped_components + 1, std::stoi(row.at("components")));
       EXPECT_EQ(rep.components, 1);
     }
-    if (rep.clean()) EXPECT_NO_THROW(orb::to_trimesh(r));
+    if (rep.clean()) {
+      EXPECT_NO_THROW(orb::to_trimesh(r));
+    }
   }
 }
 
@@ -519,4 +541,60 @@ TEST(RepairShared, TeapotWeldsItsSeamsButStaysPinched) {
   EXPECT_EQ(after.degenerate_faces + after.duplicate_faces + after.unreferenced_vertices, 0);
   EXPECT_EQ(after.clean(), after.nonmanifold_vertices == 0);
   EXPECT_EQ(geometry(r).size(), static_cast<size_t>(r.num_faces()));
+}
+
+TEST(Repair, RandomSoupsNeverCrashAndStayValid) {
+  // Small random polygon soups on a coarse grid of positions (many coincident vertices), faces of
+  // 0..5 corners with repeated indices, some NaN coordinates: repair never throws on a valid index
+  // array, its output is a valid index array over input positions, and only asked-for changes happen.
+  std::mt19937 rng(2024);
+  auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  for (int iter = 0; iter < 400; ++iter) {
+    SCOPED_TRACE(iter);
+    PolyMesh p;
+    const int nv = 1 + pick(14), nf = pick(14);
+    p.V.resize(nv, 3);
+    for (int v = 0; v < nv; ++v)
+      for (int k = 0; k < 3; ++k) p.V(v, k) = pick(3);
+    if (pick(10) == 0) p.V(pick(nv), pick(3)) = std::nan("");
+    for (int f = 0; f < nf; ++f) {
+      const int n = pick(10) == 0 ? pick(3) : 3 + pick(3);
+      for (int k = 0; k < n; ++k) p.face_index.push_back(pick(nv));
+      p.face_start.push_back(static_cast<int>(p.face_index.size()));
+    }
+    for (bool largest : {false, true}) {
+      RepairOptions o;
+      o.largest_component = largest;
+      RepairLog log;
+      PolyMesh r;
+      ASSERT_NO_THROW(r = orb::repair(p, o, &log));
+      ASSERT_EQ(r.face_start.front(), 0);
+      ASSERT_EQ(static_cast<size_t>(r.face_start.back()), r.face_index.size());
+      for (int v : r.face_index) ASSERT_TRUE(v >= 0 && v < r.V.rows());
+      ASSERT_NO_THROW(orb::make_report(r));
+      // Every output vertex is an input position (NaN rows compare unequal: match them by NaN-ness).
+      for (int v = 0; v < r.V.rows(); ++v) {
+        bool found = false;
+        for (int u = 0; u < nv && !found; ++u)
+          found = (r.V.row(v) == p.V.row(u)) || (r.V.row(v).hasNaN() && p.V.row(u).hasNaN());
+        ASSERT_TRUE(found) << "vertex " << v;
+      }
+      // Faces: polygons of n >= 3 corners become n - 2 triangles, the others stay; without
+      // largest_component none is lost.
+      int expected_faces = 0;
+      for (int f = 0; f < p.num_faces(); ++f) expected_faces += p.face_size(f) >= 3 ? p.face_size(f) - 2 : 1;
+      if (!largest) {
+        EXPECT_EQ(r.num_faces(), expected_faces);
+      } else {
+        EXPECT_LE(r.num_faces(), expected_faces);
+      }
+      // Nothing logged as changed: the output is the input.
+      if (!log.changed()) {
+        ASSERT_EQ(r.V.rows(), p.V.rows());
+        EXPECT_EQ(std::memcmp(r.V.data(), p.V.data(), sizeof(double) * static_cast<size_t>(p.V.size())), 0);
+        EXPECT_EQ(r.face_index, p.face_index);
+        EXPECT_EQ(r.face_start, p.face_start);
+      }
+    }
+  }
 }

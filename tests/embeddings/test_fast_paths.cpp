@@ -1,5 +1,6 @@
 // Fast paths give the straightforward path's result (to 1e-9), for every group.
 #include <gtest/gtest.h>
+#include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
@@ -57,4 +58,26 @@ TEST(FastPaths, IterativeSolverMeetsItsTarget) {
   EXPECT_EQ(b.status, EmbedStatus::Ok) << b.message;
 }
 
+}  // namespace
+
+namespace {
+TEST(MemoryBudget, FactorizationOverTheBudgetIsRefusedWithTheEstimate) {
+  const TriMesh m = make_icosphere(4, 0.1, 3);
+  const WallpaperGroup& g = find_group("442");
+  const auto marks = suggest_marks(m, g);
+  const EmbedResult ok = embed(m, g, marks);
+  EXPECT_GT(ok.predicted_factor_mb, 0.0);
+  EmbedOptions tight;
+  tight.memory_budget_mb = ok.predicted_factor_mb / 2;
+  try {
+    embed(m, g, marks, tight);
+    ADD_FAILURE() << "no error";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("memory budget"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("MB"), std::string::npos);
+  }
+  EmbedOptions loose;
+  loose.memory_budget_mb = ok.predicted_factor_mb * 2;
+  EXPECT_EQ(embed(m, g, marks, loose).status, EmbedStatus::Ok);
+}
 }  // namespace

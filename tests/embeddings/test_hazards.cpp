@@ -184,7 +184,9 @@ TEST(Hazards, NegativeCotanWeightsKeptAreReportedWhenTheyFlip) {
     EXPECT_GT(r.weight_stats.negative_edges, 0);
     EXPECT_EQ(r.weight_stats.clamped_edges, 0) << "keep must not clamp";
     EXPECT_FALSE(r.weight_stats.fell_back_to_mvc);
-    if (c.must_flip) EXPECT_GT(r.flipped_faces, 0);
+    if (c.must_flip) {
+      EXPECT_GT(r.flipped_faces, 0);
+    }
     if (r.flipped_faces + r.degenerate_faces > 0) {
       EXPECT_EQ(r.status, EmbedStatus::FlippedFaces);
       EXPECT_CONTAINS(r.message, "negative cotan weights were kept");
@@ -240,8 +242,12 @@ TEST(Hazards, NegativeWeightsOnADiskUnderEveryPolicy) {
     EXPECT_GT(r.weight_stats.negative_edges, 0);
     EXPECT_EQ(r.weight_stats.clamped_edges, p == NegativeWeightPolicy::Clamp ? r.weight_stats.negative_edges : 0);
     EXPECT_EQ(r.weight_stats.fell_back_to_mvc, p == NegativeWeightPolicy::MeanValueFallback);
-    if (p != NegativeWeightPolicy::Keep) EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
-    if (!r.usable()) EXPECT_FALSE(r.message.empty());
+    if (p != NegativeWeightPolicy::Keep) {
+      EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
+    }
+    if (!r.usable()) {
+      EXPECT_FALSE(r.message.empty());
+    }
   }
 }
 
@@ -287,13 +293,13 @@ TEST(Hazards, ConesOnAnEdgeOrOneFaceGiveAUsableMapOrANamedError) {
       } else {
         EXPECT_FALSE(r.message.empty());
       }
-    } catch (const InputError& e) {
-      const std::string msg = e.what();
+    } catch (const InputError& err) {
+      const std::string msg = err.what();
       bool names_a_cone = false;
       for (int x : marks) names_a_cone = names_a_cone || msg.find(std::to_string(x)) != std::string::npos;
       EXPECT_TRUE(names_a_cone) << msg;
-    } catch (const MeshError& e) {
-      ADD_FAILURE() << "a clean mesh was rejected: " << e.what();
+    } catch (const MeshError& err) {
+      ADD_FAILURE() << "a clean mesh was rejected: " << err.what();
     }
   }
 }

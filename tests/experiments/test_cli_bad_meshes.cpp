@@ -399,6 +399,26 @@ TEST(CliBadMeshes, RepairIsOnRequestAndEveryActionIsPrinted) {
   expect_names(yes.err, {"orbifold: repair: welded", "unreferenced"});
   EXPECT_TRUE(fs::exists(out / "summary.json"));
 
+  // Cones are ids of the file's vertices: renumbered for the repaired mesh, and said so.
+  ASSERT_NE(ico.F(0, 0), ico.F(100, 0));
+  ASSERT_NE(ico.F(0, 0), ico.F(200, 0));
+  ASSERT_NE(ico.F(100, 0), ico.F(200, 0));
+  const std::string cones = std::to_string(1 + 3 * 0) + "," + std::to_string(1 + 3 * 100) + "," + std::to_string(1 + 3 * 200);
+  const fs::path out2 = s / "out2";
+  const CliRun ren = s.run({"embed", soup, "--group", "442", "--repair", "--cones", cones, "--out", out2.string()});
+  EXPECT_EQ(ren.rc, 0) << ren.err;
+  expect_names(ren.err, {"orbifold: repair: marked vertices renumbered: 1 -> "});
+  const auto summary = nlohmann::json::parse(slurp(out2 / "summary.json"));
+  const auto used = summary.at("marks").get<std::vector<int>>();
+  ASSERT_EQ(used.size(), 3u);
+  for (int m : used) EXPECT_TRUE(m >= 0 && m < ico.num_vertices()) << "ids of the repaired mesh: " << m;
+  EXPECT_NE(used[1], 1 + 3 * 100);
+  EXPECT_FALSE(summary.at("repairs").empty());
+  const CliRun gone = s.run({"embed", soup, "--group", "442", "--repair", "--cones", "0,4,7", "--out", out2.string() + "x"});
+  EXPECT_EQ(gone.rc, 2);
+  expect_names(gone.err, {"marked vertex 0", "removed by --repair"});
+  expect_no_output(out2.string() + "x");
+
   // Nothing to repair is said too.
   const CliRun clean = s.run({"info", sphere_file(s), "--repair"});
   EXPECT_EQ(clean.rc, 0);

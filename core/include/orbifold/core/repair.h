@@ -17,7 +17,9 @@ struct RepairOptions {
   /// one fan, none of them uses it twice and no two of them have the same vertex set. Coincident
   /// vertices that would pinch the surface (e.g. two sheets touching at a point) stay apart.
   bool weld_duplicates = true;
-  /// Fan-split faces with more than three vertices (triangulate_polygons()).
+  /// Fan-split faces with more than three vertices (triangulate_polygons()), each fan started at
+  /// the corner whose diagonals are not edges of the mesh already (else that edge would get a
+  /// third face) and, among those, whose flattest triangle is the least flat.
   bool triangulate = true;
   /// Flip faces so that every orientable face patch (faces joined across edges with exactly two
   /// faces) is consistently oriented; in each patch the orientation of the majority of its faces
@@ -45,6 +47,9 @@ struct RepairLog {
   int dropped_components = 0;      ///< components removed by largest_component
   int dropped_faces = 0;           ///< faces removed with them
   int dropped_component_vertices = 0;  ///< vertices removed with them
+  /// Input vertex -> output vertex (-1: removed). Welded vertices map to the vertex they were
+  /// merged into; ids given for the input (e.g. cones) must go through this map.
+  std::vector<int> vertex_map;
   bool changed() const {
     return dropped_unreferenced + welded_vertices + triangulated_faces + flipped_faces + dropped_faces +
                dropped_component_vertices > 0;

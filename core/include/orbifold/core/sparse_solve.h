@@ -32,10 +32,11 @@ public:
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
   LinearSolver kind() const;  ///< the resolved kind (never Auto after analyze)
   /// Bytes the numeric factor is expected to take, known after analyze() (0 before): CHOLMOD
-  /// from its symbolic factor (supernode values, row indices, permutation), Eigen LDLT from its
-  /// symbolic column counts, UMFPACK from its symbolic analysis (an upper bound on the Numeric
-  /// object); Eigen SparseLU and CG have no symbolic estimate and get a conservative one from
-  /// nnz(A) (for SparseLU a fill of 8 + 2 log2(n) entries per nonzero of A).
+  /// from its symbolic factor (supernode values, row indices, permutation: exact), Eigen LDLT
+  /// from its symbolic column counts (exact), UMFPACK from its symbolic analysis (nnz(L+U)
+  /// without pivoting + 50%, or its worst-case bound for unsymmetric patterns); Eigen SparseLU
+  /// and CG have no symbolic estimate and get a conservative one from nnz(A) (SparseLU: a fill
+  /// of 8 + 2 log2(n) entries per nonzero of A, about 1.6x the actual on mesh Laplacians).
   double predicted_factor_bytes() const;
   std::string description() const;
 private:

@@ -27,6 +27,9 @@ struct EmbedOptions {
   /// Split the system into x and y systems when no entry couples them (diagonal groups), with
   /// one factor for both when they are equal (o, 2222). Same result as the coupled solve.
   bool decouple = true;
+  /// Refuse (SolverError, with the estimate) a factorization predicted after the symbolic
+  /// analysis to need more than this many MB; 0 = no limit.
+  double memory_budget_mb = 0;
   unsigned cut_seed = 0;        ///< != 0: a different (perturbed shortest-path) cut through the same marks
   /// Tile shape for groups with moduli: the reference tile is mapped by this linear map (det > 0;
   /// it must commute with the group's point group: any map for o and 2222, diag(s1, s2) for the
@@ -76,6 +79,7 @@ struct EmbedResult {
   /// The mesh the result refers to: the refined mesh if any vertices were added, else `input`.
   const TriMesh& mesh(const TriMesh& input) const { return added_vertices > 0 ? refined_mesh : input; }
   std::string solver;             ///< which linear-solver path ran
+  double predicted_factor_mb = 0; ///< factor memory predicted by the symbolic analysis
   StageTimes times;
   bool usable() const { return status == EmbedStatus::Ok; }
 };
