@@ -34,7 +34,7 @@ while [ $# -gt 0 ]; do
     --with-cgal) with_cgal=1 ;;
     --deps) deps=1 ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "bench.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
   shift

@@ -7,10 +7,13 @@ foreach(layer core groups embeddings analysis experiments)
   if(T_SRC)
     add_executable(test_${layer} ${T_SRC})
     target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(test_${layer} PRIVATE orb_experiments GTest::gtest_main)
+    # Each layer's tests link only that layer (and what it depends on).
+    target_link_libraries(test_${layer} PRIVATE orb_${layer} GTest::gtest_main)
     target_compile_definitions(test_${layer} PRIVATE ORB_SHARED_DIR="${ORB_SHARED_DIR}"
       ORB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ORB_CLI="$<TARGET_FILE:orbifold>")
-    add_dependencies(test_${layer} orbifold)
+    if(layer STREQUAL "experiments")
+      add_dependencies(test_${layer} orbifold)  # CLI tests run the binary
+    endif()
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()

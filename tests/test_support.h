@@ -16,35 +16,9 @@
 #include "orbifold/core/weights.h"
 #include "orbifold/embeddings/embed.h"
 #include "orbifold/groups/group.h"
+#include "test_data.h"
 
 namespace orb::test {
-
-inline std::string shared_dir() { return ORB_SHARED_DIR; }
-inline bool have_shared_meshes() { return std::filesystem::exists(shared_dir() + "/meshes/MANIFEST.tsv"); }
-
-/// Rows of shared/meshes/MANIFEST.tsv as column -> value maps.
-inline std::vector<std::map<std::string, std::string>> manifest() {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::ifstream in(shared_dir() + "/meshes/MANIFEST.tsv");
-  std::string line;
-  std::vector<std::string> head;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string x;
-    while (std::getline(ss, x, '\t')) out.push_back(x);
-    return out;
-  };
-  if (!std::getline(in, line)) return rows;
-  head = split(line);
-  while (std::getline(in, line)) {
-    auto cells = split(line);
-    std::map<std::string, std::string> r;
-    for (size_t i = 0; i < head.size(); ++i) r[head[i]] = i < cells.size() ? cells[i] : "";
-    rows.push_back(r);
-  }
-  return rows;
-}
 
 /// Independent cotangent weight of the side a->b opposite corner c (0.5 cot).
 inline double half_cot(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {

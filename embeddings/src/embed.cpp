@@ -53,8 +53,9 @@ void check_topology(const TriMesh& mesh, const WallpaperGroup& group) {
   require_clean(r, "mesh");
   if (r.surface != group.topology) {
     std::ostringstream s;
-    s << "group " << group.conway << " (" << group.iuc << ") needs a " << to_string(group.topology)
-      << " mesh, but this mesh is a " << to_string(r.surface) << " (" << r.topology_string() << ")";
+    s << "group " << group.conway << " (" << group.iuc << ") needs a " << to_string(group.topology) << " mesh, but this mesh is ";
+    if (r.surface == SurfaceType::Other) s << r.topology_string();
+    else s << "a " << to_string(r.surface) << " (" << r.topology_string() << ")";
     throw MeshError(s.str());
   }
 }

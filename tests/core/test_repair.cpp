@@ -18,7 +18,7 @@
 #include "orbifold/core/io.h"
 #include "orbifold/core/repair.h"
 #include "orbifold/core/report.h"
-#include "test_support.h"
+#include "test_data.h"
 
 namespace {
 
