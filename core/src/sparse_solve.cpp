@@ -49,6 +49,7 @@ struct UmfpackLU : Eigen::UmfPackLU<SpMat> {
 }  // namespace
 
 struct SparseSolve::Impl {
+  Ordering ordering = Ordering::Auto;
   LinearSolver kind;
   bool symmetric;
   double cg_tol;
@@ -77,6 +78,33 @@ SparseSolve::SparseSolve(SparseSolve&&) noexcept = default;
 SparseSolve& SparseSolve::operator=(SparseSolve&&) noexcept = default;
 
 LinearSolver SparseSolve::kind() const { return impl_->kind; }
+void SparseSolve::set_ordering(Ordering o) { impl_->ordering = o; }
+
+namespace {
+struct OrderingName { Ordering o; const char* name; };
+const OrderingName kOrderingNames[] = {{Ordering::Auto, "auto"}, {Ordering::AMD, "amd"}, {Ordering::METIS, "metis"},
+                                       {Ordering::CholmodDefault, "cholmod-default"}};
+}  // namespace
+const char* to_string(Ordering o) {
+  for (const auto& e : kOrderingNames) if (e.o == o) return e.name;
+  ORB_ASSERT(false, "ordering missing from table");
+}
+Ordering ordering_from_string(const std::string& s) {
+  for (const auto& e : kOrderingNames) if (s == e.name) return e.o;
+  throw InputError("unknown ordering '" + s + "' (expected auto, amd, metis or cholmod-default)");
+}
+const std::vector<Ordering>& all_orderings() {
+  static const std::vector<Ordering> v = {Ordering::Auto, Ordering::AMD, Ordering::METIS, Ordering::CholmodDefault};
+  return v;
+}
+void configure_cholmod_ordering(void* ptr, Ordering o, long n) {
+  cholmod_common& c = *static_cast<cholmod_common*>(ptr);
+  if (o == Ordering::CholmodDefault) return;
+  const bool metis = o == Ordering::METIS || (o == Ordering::Auto && n > 100000);
+  c.nmethods = 1;
+  c.method[0].ordering = metis ? CHOLMOD_METIS : CHOLMOD_AMD;
+  c.postorder = 1;
+}
 
 std::string SparseSolve::description() const {
   switch (impl_->kind) {
@@ -148,6 +176,7 @@ void SparseSolve::analyze(const SpMat& A) {
       s.cholmod = std::make_unique<CholmodLLT>();
       // Failures come back as SolverError; CHOLMOD's own messages would be stray output lines.
       s.cholmod->cholmod().print = 0;
+      configure_cholmod_ordering(&s.cholmod->cholmod(), s.ordering, A.rows());
       s.cholmod->analyzePattern(A);
       // Eigen does not check the symbolic factor; factorize() would dereference a null one.
       if (!s.cholmod->factor()) {

@@ -69,7 +69,9 @@ namespace {
 class Factorization {
 public:
   void setup(const SpMat& K, const std::vector<int>& axis, bool allow_split, LinearSolver kind, bool symmetric,
-             double cg_tol, double budget_bytes, double* t_analyze, double* t_factor) {
+             double cg_tol, double budget_bytes, Ordering ordering, double* t_analyze, double* t_factor,
+             double* t_convert) {
+    ordering_ = ordering;
     predicted_bytes_ = 0;
     auto check_budget = [&](double more) {
       predicted_bytes_ += more;
@@ -83,9 +85,14 @@ public:
     };
     const int n = static_cast<int>(K.rows());
     split_ = identical_ = false;
-    if (allow_split && n > 0) try_split(K, axis);
+    if (allow_split && n > 0) {
+      const auto tc = Clock::now();
+      try_split(K, axis);
+      *t_convert += seconds_since(tc);
+    }
     auto run = [&](SparseSolve& s, const SpMat& A) {
       auto t0 = Clock::now();
+      s.set_ordering(ordering_);
       s.analyze(A);
       *t_analyze += seconds_since(t0);
       check_budget(s.predicted_factor_bytes());
@@ -96,12 +103,16 @@ public:
     *t_analyze = *t_factor = 0;
     if (n == 0) return;
     complex_ = false;
-    if (!split_ && allow_split && symmetric && (kind == LinearSolver::Auto || kind == LinearSolver::Cholmod))
+    if (!split_ && allow_split && symmetric && (kind == LinearSolver::Auto || kind == LinearSolver::Cholmod)) {
+      const auto tc = Clock::now();
       try_complex(K);
+      *t_convert += seconds_since(tc);
+    }
     if (complex_) {
       auto t0 = Clock::now();
       zchol_ = std::make_unique<ZChol>();
       zchol_->cholmod().print = 0;
+      configure_cholmod_ordering(&zchol_->cholmod(), ordering_, H_.rows());
       zchol_->analyzePattern(H_);
       *t_analyze += seconds_since(t0);
       // Complex supernodal factor: about lnz complex values plus their row indices.
@@ -159,6 +170,16 @@ public:
   }
 
   double predicted_bytes() const { return predicted_bytes_; }
+  /// The factors keep what they need; the split/complex copies of the matrix can go.
+  void release_matrices() {
+    H_ = ZMat();
+    // UMFPACK and the Eigen solvers keep pointing at their matrix; CHOLMOD's factor does not.
+    const bool cholmod = sx_ && sx_->kind() == LinearSolver::Cholmod;
+    if (cholmod) {
+      Kx_ = SpMat();
+      Ky_ = SpMat();
+    }
+  }
 
   std::string description() const {
     if (complex_) return "CHOLMOD supernodal Cholesky, complex Hermitian (rotation group: u = x + iy)";
@@ -250,6 +271,7 @@ private:
   using ZMat = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
   using ZChol = Eigen::CholmodSupernodalLLT<ZMat, Eigen::Lower>;
   bool complex_ = false;
+  Ordering ordering_ = Ordering::Auto;
   ZMat H_;
   std::unique_ptr<ZChol> zchol_;
   bool split_ = false, identical_ = false;
@@ -340,7 +362,8 @@ struct OrbifoldSolver::Impl {
     }
     if (!all_pairs) solver.axis_pairs_.clear();
     solver.setup(K, axis, opt.decouple, opt.solver, symmetric, opt.cg_tolerance, opt.memory_budget_mb * 1048576.0,
-                 &setup.analyze, &setup.factorize);
+                 opt.ordering, &setup.analyze, &setup.factorize, &setup.assemble);
+    solver.release_matrices();
   }
 
   /// The tile mapped by D, with conjugated isometries.

@@ -102,6 +102,7 @@ void parse_run(Obj& o, RunConfig& r) {
     o.get("negative_weights", s);
     r.embed.negative_weights = wrap(o.key("negative_weights"), [&] { return negative_policy_from_string(s); });
   }
+  if (o.has("ordering")) { o.get("ordering", s); r.embed.ordering = wrap(o.key("ordering"), [&] { return ordering_from_string(s); }); }
   if (o.has("solver")) { o.get("solver", s); r.embed.solver = wrap(o.key("solver"), [&] { return linear_solver_from_string(s); }); }
   o.get("shape_fix", r.embed.shape_fix);
   if (o.has("tile_shape")) {
@@ -126,7 +127,7 @@ void parse_run(Obj& o, RunConfig& r) {
 }
 
 const std::vector<std::string> kRunKeys = {"name", "group", "group_file", "marks", "weights", "negative_weights",
-                                           "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed", "memory_budget_mb"};
+                                           "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed", "memory_budget_mb", "ordering"};
 
 }  // namespace
 
@@ -148,7 +149,7 @@ ExperimentConfig parse_experiment(const json& j, const std::string& source, cons
   Obj o(j, "");
   try {
     o.allow({"name", "description", "mesh", "outputs", "runs", "group", "group_file", "marks", "weights",
-             "negative_weights", "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed", "memory_budget_mb"});
+             "negative_weights", "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed", "memory_budget_mb", "ordering"});
     o.get("name", c.name);
     o.get("description", c.description);
     if (o.has("mesh")) {
@@ -263,7 +264,8 @@ json resolved_json(const ExperimentConfig& c) {
                {"max_residual", r.embed.max_residual},
                {"tile_shape", {{r.embed.tile_shape(0, 0), r.embed.tile_shape(0, 1)}, {r.embed.tile_shape(1, 0), r.embed.tile_shape(1, 1)}}},
                {"cut_seed", r.embed.cut_seed},
-               {"memory_budget_mb", r.embed.memory_budget_mb}};
+               {"memory_budget_mb", r.embed.memory_budget_mb},
+               {"ordering", to_string(r.embed.ordering)}};
     if (r.group_file.empty()) rj["group"] = r.group; else rj["group_file"] = r.group_file;
     if (r.marks.empty()) rj["marks"] = "auto"; else rj["marks"] = r.marks;
     runs.push_back(rj);

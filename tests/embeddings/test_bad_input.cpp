@@ -101,6 +101,7 @@ TEST(BadInput, EveryEnumTableRoundTrips) {
   for (WeightType w : all_weight_types()) EXPECT_EQ(weight_type_from_string(to_string(w)), w);
   for (NegativeWeightPolicy p : all_negative_policies()) EXPECT_EQ(negative_policy_from_string(to_string(p)), p);
   for (LinearSolver s : all_linear_solvers()) EXPECT_EQ(linear_solver_from_string(to_string(s)), s);
+  for (Ordering o : all_orderings()) EXPECT_EQ(ordering_from_string(to_string(o)), o);
   std::set<std::string> names;
   for (EmbedStatus s : all_embed_statuses()) EXPECT_TRUE(names.insert(to_string(s)).second);
   for (VertexKind k : all_vertex_kinds()) EXPECT_TRUE(names.insert(to_string(k)).second);

@@ -46,6 +46,22 @@ TEST(FastPaths, DecoupledAndAlternativeSolversMatchTheCoupledCholesky) {
   EXPECT_GE(shared_factor, 2 * 2);
 }
 
+TEST(FastPaths, EveryOrderingGivesTheSameEmbedding) {
+  const TriMesh m = make_bumpy_blob(3, 0.3, 6);
+  for (const char* gn : {"442", "2222"}) {
+    const WallpaperGroup& g = find_group(gn);
+    const auto marks = suggest_marks(m, g);
+    EmbedOptions ref;
+    ref.ordering = Ordering::CholmodDefault;
+    const EmbedResult a = embed(m, g, marks, ref);
+    for (Ordering o : {Ordering::AMD, Ordering::METIS, Ordering::Auto}) {
+      EmbedOptions opt;
+      opt.ordering = o;
+      EXPECT_LT((embed(m, g, marks, opt).uv - a.uv).cwiseAbs().maxCoeff(), 1e-10) << gn << " " << to_string(o);
+    }
+  }
+}
+
 TEST(FastPaths, IterativeSolverMeetsItsTarget) {
   const TriMesh m = make_bumpy_blob(3, 0.3, 4);
   const WallpaperGroup& g = find_group("442");

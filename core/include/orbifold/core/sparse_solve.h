@@ -16,6 +16,16 @@ const char* to_string(LinearSolver s);  ///< "auto", "cholmod", "ldlt", "umfpack
 LinearSolver linear_solver_from_string(const std::string&);
 const std::vector<LinearSolver>& all_linear_solvers();
 
+/// Fill-reducing ordering for the Cholesky paths. Auto: AMD below 100K unknowns, METIS (nested
+/// dissection) above; CholmodDefault: CHOLMOD's own choice (tries AMD, then METIS if the fill is
+/// high, keeping the better one — slower to analyze).
+enum class Ordering { Auto, AMD, METIS, CholmodDefault };
+const char* to_string(Ordering o);  ///< "auto", "amd", "metis", "cholmod-default"
+Ordering ordering_from_string(const std::string&);
+const std::vector<Ordering>& all_orderings();
+/// Configures a CHOLMOD common block for `o` and a matrix with n rows.
+void configure_cholmod_ordering(void* cholmod_common_ptr, Ordering o, long n);
+
 class SparseSolve {
 public:
   /// symmetric: A is SPD (Cholesky paths allowed). Auto picks CHOLMOD for SPD, UMFPACK otherwise.
@@ -31,6 +41,7 @@ public:
   /// B: n by k. Throws SolverError if not factorized or the solve fails.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
   LinearSolver kind() const;  ///< the resolved kind (never Auto after analyze)
+  void set_ordering(Ordering o);  ///< before analyze(); CHOLMOD only
   /// Bytes the numeric factor is expected to take, known after analyze() (0 before): CHOLMOD
   /// from its symbolic factor (supernode values, row indices, permutation: exact), Eigen LDLT
   /// from its symbolic column counts (exact), UMFPACK from its symbolic analysis (nnz(L+U)

@@ -27,6 +27,7 @@ struct EmbedOptions {
   /// Split the system into x and y systems when no entry couples them (diagonal groups), with
   /// one factor for both when they are equal (o, 2222). Same result as the coupled solve.
   bool decouple = true;
+  Ordering ordering = Ordering::Auto;  ///< fill-reducing ordering of the Cholesky paths
   /// Refuse (SolverError, with the estimate) a factorization predicted after the symbolic
   /// analysis to need more than this many MB; 0 = no limit.
   double memory_budget_mb = 0;
