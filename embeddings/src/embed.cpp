@@ -294,6 +294,8 @@ struct OrbifoldSolver::Impl {
   bool symmetric = true;
   bool symmetrized = false;
   int added_vertices = 0;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double unit = 1.0;
   StageTimes setup;
   // Frames: per mesh vertex, u_ref = P z + q with z of size k.
   std::vector<int> k, offset;
@@ -310,6 +312,16 @@ struct OrbifoldSolver::Impl {
     std::string why;
     if (!opt.valid(&why)) throw InputError("invalid embed options: " + why);
     auto t0 = Clock::now();
+    // Work in normalized coordinates (centroid at 0, bounding-box diagonal 1): weights, areas and
+    // the report then never underflow or overflow, whatever units the mesh came in. The map to
+    // the orbifold does not depend on them (all weights are scale invariant up to a factor).
+    if (mesh.num_vertices() > 0 && mesh.V.allFinite()) {
+      center = mesh.V.colwise().mean();
+      const double diag = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+      if (diag > 0 && std::isfinite(diag)) unit = diag;
+      mesh.V.rowwise() -= center.transpose();
+      mesh.V /= unit;
+    }
     check_topology(mesh, group);
     if (opt.split_boundary_chords) added_vertices = split_boundary_chords(mesh);
     topo = std::make_unique<EdgeTopology>(mesh);
@@ -702,7 +714,10 @@ struct OrbifoldSolver::Impl {
     r.weight_stats = wstats;
     r.weights_symmetrized = symmetrized;
     r.added_vertices = added_vertices;
-    if (added_vertices > 0) r.refined_mesh = mesh;
+    if (added_vertices > 0) {
+      r.refined_mesh = mesh;
+      r.refined_mesh.V = ((mesh.V * unit).rowwise() + center.transpose()).eval();
+    }
     r.unknowns = n;
     r.solver = solver.description();
     r.predicted_factor_mb = solver.predicted_bytes() / 1048576.0;

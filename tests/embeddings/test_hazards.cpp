@@ -352,11 +352,9 @@ void expect_scale_invariant(const std::vector<double>& scales) {
 
 TEST(Hazards, EmbeddingIsScaleInvariantOverAWideRange) { expect_scale_invariant({1e-60, 1e-20, 1e20, 1e60}); }
 
-// Known bug (core/src/report.cpp, core/src/weights.cpp, not fixed here): face areas and cotangents
-// use Vector3d::norm() of cross products, which underflows to 0 for edge lengths below ~1e-77
-// (the report then calls every face degenerate) and overflows to inf above ~1e77 (cotan weights
-// become 0 and CHOLMOD fails with "not positive definite"). Enable once they scale first.
-TEST(Hazards, DISABLED_EmbeddingIsScaleInvariantAtExtremeScales) { expect_scale_invariant({1e-100, 1e100}); }
+// Extreme units: cross products of such edges would underflow or overflow; the solver works in
+// normalized coordinates, so the embedding is the same.
+TEST(Hazards, EmbeddingIsScaleInvariantAtExtremeScales) { expect_scale_invariant({1e-100, 1e100, 1e-150, 1e150}); }
 
 // ---------------------------------------------------------------------------- factor size
 
