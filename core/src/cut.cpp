@@ -211,27 +211,45 @@ DoubleCover orientation_double_cover(const TriMesh& m, const EdgeTopology& topo)
   return dc;
 }
 
-std::vector<std::vector<int>> homology_cycles(const TriMesh& m, const EdgeTopology& topo, int root) {
-  const int nv = m.num_vertices(), nf = m.num_faces(), ne = topo.num_edges();
-  // Shortest-path tree.
-  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(nv, -1), parent_edge(nv, -1);
-  std::vector<char> in_tree(ne, 0), in_cotree(ne, 0);
+ShortestPathTree shortest_path_tree(const TriMesh& m, const EdgeTopology& topo, const std::vector<int>& sources) {
+  const int nv = m.num_vertices();
+  ShortestPathTree t;
+  t.dist.assign(nv, std::numeric_limits<double>::infinity());
+  t.parent.assign(nv, -1);
+  t.parent_edge.assign(nv, -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
-  dist[root] = 0;
-  pq.push({0, root});
+  for (int s : sources) {
+    ORB_ASSERT(s >= 0 && s < nv, "source out of range");
+    t.dist[s] = 0;
+    pq.push({0, s});
+  }
   while (!pq.empty()) {
     auto [d, v] = pq.top();
     pq.pop();
-    if (d > dist[v]) continue;
+    if (d > t.dist[v]) continue;
     for (int i = topo.vert_edge_start[v]; i < topo.vert_edge_start[v + 1]; ++i) {
       const int e = topo.vert_edge[i];
       const int w = topo.edge_v[e][0] == v ? topo.edge_v[e][1] : topo.edge_v[e][0];
       const double nd = d + (m.V.row(v) - m.V.row(w)).norm();
-      if (nd < dist[w]) { dist[w] = nd; parent[w] = v; parent_edge[w] = e; pq.push({nd, w}); }
+      if (nd < t.dist[w]) {
+        t.dist[w] = nd;
+        t.parent[w] = v;
+        t.parent_edge[w] = e;
+        pq.push({nd, w});
+      }
     }
   }
+  return t;
+}
+
+std::vector<std::vector<int>> homology_cycles(const TriMesh& m, const EdgeTopology& topo, int root) {
+  const int nv = m.num_vertices(), nf = m.num_faces(), ne = topo.num_edges();
+  // Shortest-path tree.
+  const ShortestPathTree tree = shortest_path_tree(m, topo, {root});
+  const std::vector<int>& parent = tree.parent;
+  const std::vector<int>& parent_edge = tree.parent_edge;
+  std::vector<char> in_tree(ne, 0), in_cotree(ne, 0);
   for (int v = 0; v < nv; ++v) if (parent_edge[v] >= 0) in_tree[parent_edge[v]] = 1;
   // Dual spanning tree over faces through edges not in the tree.
   std::vector<char> seen(nf, 0);

@@ -2,28 +2,14 @@
 #include <algorithm>
 #include <limits>
 #include <queue>
+#include "orbifold/core/cut.h"
 #include "orbifold/core/errors.h"
 
 namespace orb {
 
 namespace {
 std::vector<double> geodesic(const TriMesh& m, const EdgeTopology& t, const std::vector<int>& src) {
-  std::vector<double> d(m.num_vertices(), std::numeric_limits<double>::infinity());
-  using It = std::pair<double, int>;
-  std::priority_queue<It, std::vector<It>, std::greater<It>> pq;
-  for (int s : src) { d[s] = 0; pq.push({0, s}); }
-  while (!pq.empty()) {
-    auto [dv, v] = pq.top();
-    pq.pop();
-    if (dv > d[v]) continue;
-    for (int i = t.vert_edge_start[v]; i < t.vert_edge_start[v + 1]; ++i) {
-      const int e = t.vert_edge[i];
-      const int w = t.edge_v[e][0] == v ? t.edge_v[e][1] : t.edge_v[e][0];
-      const double nd = dv + (m.V.row(v) - m.V.row(w)).norm();
-      if (nd < d[w]) { d[w] = nd; pq.push({nd, w}); }
-    }
-  }
-  return d;
+  return shortest_path_tree(m, t, src).dist;
 }
 }  // namespace
 

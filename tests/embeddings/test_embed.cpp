@@ -11,18 +11,7 @@ using namespace orb;
 
 namespace {
 
-TriMesh mesh_for(const WallpaperGroup& g) {
-  switch (g.topology) {
-    case SurfaceType::Sphere: return make_icosphere(3, 0.15, 7);
-    case SurfaceType::Disk: return make_disk(10, 0.15, 0.3, 7);
-    case SurfaceType::Torus: return make_torus(24, 12, 1.0, 0.4, 0.1, 7);
-    case SurfaceType::Annulus: return make_annulus(32, 8, 0.5, 1.0, 0.1, 7);
-    case SurfaceType::MobiusBand: return make_moebius(40, 6, 0.05, 7);
-    case SurfaceType::KleinBottle: return make_klein_bottle(24, 16, 0.05, 7);
-    case SurfaceType::ProjectivePlane: return make_projective_plane(10, 0.05, 7);
-    default: return {};
-  }
-}
+TriMesh mesh_for(const WallpaperGroup& g) { return test::mesh_of(g.topology, 7); }
 
 struct Case {
   std::string group;

@@ -4,22 +4,13 @@
 #include "orbifold/core/generators.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
+#include "test_support.h"
 
 using namespace orb;
 
 namespace {
 
-TriMesh mesh_of(SurfaceType t) {
-  switch (t) {
-    case SurfaceType::Sphere: return make_bumpy_blob(3, 0.3, 2);
-    case SurfaceType::Disk: return make_disk(9, 0.15, 0.2, 2);
-    case SurfaceType::Torus: return make_torus(20, 10, 1.0, 0.4, 0.1, 2);
-    case SurfaceType::Annulus: return make_annulus(28, 7, 0.5, 1.0, 0.1, 2);
-    case SurfaceType::MobiusBand: return make_moebius(36, 6, 0.05, 2);
-    case SurfaceType::KleinBottle: return make_klein_bottle(20, 14, 0.05, 2);
-    default: return make_projective_plane(9, 0.05, 2);
-  }
-}
+TriMesh mesh_of(SurfaceType t) { return test::mesh_of(t, 2); }
 
 TEST(FastPaths, DecoupledAndAlternativeSolversMatchTheCoupledCholesky) {
   int decoupled = 0, shared_factor = 0;

@@ -11,17 +11,7 @@ using namespace orb;
 
 namespace {
 
-TriMesh mesh_of(SurfaceType t) {
-  switch (t) {
-    case SurfaceType::Sphere: return make_bumpy_blob(3, 0.3, 5);
-    case SurfaceType::Disk: return make_disk(9, 0.15, 0.2, 5);
-    case SurfaceType::Torus: return make_torus(20, 10, 1.0, 0.4, 0.1, 5);
-    case SurfaceType::Annulus: return make_annulus(28, 7, 0.5, 1.0, 0.1, 5);
-    case SurfaceType::MobiusBand: return make_moebius(36, 6, 0.05, 5);
-    case SurfaceType::KleinBottle: return make_klein_bottle(20, 14, 0.05, 5);
-    default: return make_projective_plane(9, 0.05, 5);
-  }
-}
+TriMesh mesh_of(SurfaceType t) { return test::mesh_of(t, 5); }
 
 // For every group with moduli: the solution for the tile mapped by D is D times the solution for
 // the reference tile (the reference's section 3.3), computed by a re-solve that reuses the

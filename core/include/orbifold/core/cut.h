@@ -15,6 +15,14 @@ std::vector<int> shortest_path(const TriMesh& m, const EdgeTopology& topo, const
                                const std::vector<char>* blocked_edges = nullptr,
                                const std::vector<double>* edge_length = nullptr);
 
+/// Dijkstra from `sources` on Euclidean edge lengths over the whole mesh: distance, parent vertex
+/// and parent edge per vertex (-1 for sources and unreachable vertices).
+struct ShortestPathTree {
+  std::vector<double> dist;
+  std::vector<int> parent, parent_edge;
+};
+ShortestPathTree shortest_path_tree(const TriMesh& m, const EdgeTopology& topo, const std::vector<int>& sources);
+
 /// A mesh cut open along edges. Every vertex splits into one copy per fan ("wedge") of faces
 /// connected across uncut interior edges. If `orient` is set, faces are re-oriented consistently
 /// (possible when the cut result is orientable, e.g. a disk); flipped[f] says which were reversed.
