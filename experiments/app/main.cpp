@@ -138,7 +138,8 @@ int cmd_groups(bool as_json, bool verify) {
 
 struct EmbedArgs {
   std::string mesh, group = "442", group_file, cones = "auto", weights = "cotan", negative = "clamp",
-                    solver = "auto", out;
+                    solver = "auto", out, tile_shape, ordering = "auto";
+  double memory_budget_mb = 0;
   bool no_shape_fix = false, tiling = false, repair = false, keep_largest = false;
   int width = 1200;
 };
@@ -149,6 +150,26 @@ int cmd_embed(const EmbedArgs& a) {
   eo.negative_weights = negative_policy_from_string(a.negative);
   eo.solver = linear_solver_from_string(a.solver);
   eo.shape_fix = !a.no_shape_fix;
+  eo.ordering = ordering_from_string(a.ordering);
+  eo.memory_budget_mb = a.memory_budget_mb;
+  if (!a.tile_shape.empty()) {
+    // "s" = diag(1, s) (aspect ratio), or "a,b,c,d" = [[a, b], [c, d]].
+    std::vector<double> v;
+    std::stringstream ss(a.tile_shape);
+    std::string tok;
+    while (std::getline(ss, tok, ',')) {
+      try {
+        size_t pos = 0;
+        v.push_back(std::stod(tok, &pos));
+        if (pos != tok.size()) throw std::invalid_argument(tok);
+      } catch (...) {
+        throw InputError("--tile-shape: '" + tok + "' is not a number (expected s or a,b,c,d)");
+      }
+    }
+    if (v.size() == 1) eo.tile_shape << 1, 0, 0, v[0];
+    else if (v.size() == 4) eo.tile_shape << v[0], v[1], v[2], v[3];
+    else throw InputError("--tile-shape: expected one number (aspect) or four (a,b,c,d), got " + std::to_string(v.size()));
+  }
   std::string why;
   if (!eo.valid(&why)) throw InputError(why);
   OutputOptions oo;
@@ -234,6 +255,10 @@ int main(int argc, char** argv) {
   emb->add_option("--negative-weights", ea.negative, "negative cotan weights: clamp | keep | mvc");
   emb->add_option("--solver", ea.solver, "auto | cholmod | ldlt | umfpack | eigen-lu | cg");
   emb->add_flag("--no-shape-fix", ea.no_shape_fix, "skip the affine/diagonal LSCM tile-shape fix");
+  emb->add_option("--tile-shape", ea.tile_shape,
+                  "tile shape for groups with moduli: s (= diag(1,s)) or a,b,c,d (= [[a,b],[c,d]])");
+  emb->add_option("--ordering", ea.ordering, "fill-reducing ordering: auto | amd | metis | cholmod-default");
+  emb->add_option("--memory-budget", ea.memory_budget_mb, "refuse factorizations predicted above this many MB (0 = no limit)");
   emb->add_flag("--tiling", ea.tiling, "also draw the tiling picture");
   auto* emb_rep = emb->add_flag("--repair", ea.repair,
                                 "repair first (weld duplicates, drop unreferenced vertices, triangulate, orient); "
