@@ -1,5 +1,6 @@
 // Orbifold-Tutte embeddings: the mathematics of the result, per group and weight type.
 #include <gtest/gtest.h>
+#include <set>
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
@@ -58,4 +59,23 @@ std::vector<Case> other_cases() {
 }
 INSTANTIATE_TEST_SUITE_P(OtherGroups, EmbedInvariants, testing::ValuesIn(other_cases()), case_name);
 
+}  // namespace
+
+namespace {
+// The Klein bottle admits two cut words (a b a b^-1 and a a b b); the cutter's first cycle is
+// two-sided or one-sided depending on the mesh, and the matcher must recognise which tile fits.
+TEST(KleinBottle, BothCutPatternsAreDetectedAndEmbedExactly) {
+  std::set<std::string> seen;
+  for (auto [n, m] : {std::pair{30, 12}, std::pair{12, 30}}) {
+    const TriMesh mesh = make_klein_bottle(n, m, 0.0, 1);
+    const WallpaperGroup& g = find_group("xx");
+    EmbedOptions o;
+    o.weights = WeightType::MeanValue;
+    const EmbedResult r = embed(mesh, g, {}, o);
+    seen.insert(r.cut.tile.name);
+    test::expect_orbifold_invariants(mesh, g, r, o.weights);
+    EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
+  }
+  EXPECT_EQ(seen, (std::set<std::string>{"xx-A", "xx-B"}));
+}
 }  // namespace
