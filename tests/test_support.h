@@ -21,6 +21,21 @@
 
 namespace orb::test {
 
+/// what() of the exception of type E thrown by f ("" and a test failure otherwise).
+template <class E, class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception type: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "no exception";
+  return "";
+}
+
 /// A small generated mesh of each topology (the fixture family of the group tests).
 inline TriMesh mesh_of(SurfaceType t, std::uint64_t seed) {
   switch (t) {

@@ -1051,16 +1051,9 @@ void write_obj(const std::string& path, const TriMesh& m, const RowMat2d* uv, co
   write_text_file_atomic(path, s);
 }
 
-void write_off(const std::string& path, const TriMesh& m) {
-  check_faces(m, path);
-  std::string s;
-  s.reserve(static_cast<size_t>(m.V.rows()) * 40 + static_cast<size_t>(m.F.rows()) * 24 + 32);
-  detail::advise_huge_pages(s.data(), s.capacity());
-  s += "OFF\n";
-  append_int(s, m.V.rows());
-  s += ' ';
-  append_int(s, m.F.rows());
-  s += " 0\n";
+/// The vertex lines "x y z" and face lines "3 a b c" shared by OFF and ascii PLY.
+namespace {
+void append_ascii_body(std::string& s, const TriMesh& m) {
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
     append_double(s, m.V(i, 0));
     s += ' ';
@@ -1077,6 +1070,20 @@ void write_off(const std::string& path, const TriMesh& m) {
     }
     s += '\n';
   }
+}
+}  // namespace
+
+void write_off(const std::string& path, const TriMesh& m) {
+  check_faces(m, path);
+  std::string s;
+  s.reserve(static_cast<size_t>(m.V.rows()) * 40 + static_cast<size_t>(m.F.rows()) * 24 + 32);
+  detail::advise_huge_pages(s.data(), s.capacity());
+  s += "OFF\n";
+  append_int(s, m.V.rows());
+  s += ' ';
+  append_int(s, m.F.rows());
+  s += " 0\n";
+  append_ascii_body(s, m);
   write_text_file_atomic(path, s);
 }
 
@@ -1102,22 +1109,7 @@ void write_ply(const std::string& path, const TriMesh& m, bool binary) {
   } else {
     s.reserve(s.size() + static_cast<size_t>(m.V.rows()) * 40 + static_cast<size_t>(m.F.rows()) * 24);
     detail::advise_huge_pages(s.data(), s.capacity());
-    for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-      append_double(s, m.V(i, 0));
-      s += ' ';
-      append_double(s, m.V(i, 1));
-      s += ' ';
-      append_double(s, m.V(i, 2));
-      s += '\n';
-    }
-    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-      s += '3';
-      for (int k = 0; k < 3; ++k) {
-        s += ' ';
-        append_int(s, m.F(f, k));
-      }
-      s += '\n';
-    }
+    append_ascii_body(s, m);
   }
   write_binary_file_atomic(path, s);
 }

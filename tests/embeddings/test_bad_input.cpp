@@ -1,5 +1,6 @@
 // Bad input gets one clear error naming what was found.
 #include <gtest/gtest.h>
+#include "test_support.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/embeddings/auto_marks.h"
@@ -9,19 +10,7 @@ using namespace orb;
 
 namespace {
 
-template <class E, class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "no exception";
-  return "";
-}
+using test::message_of;
 
 void expect_contains(const std::string& msg, std::initializer_list<const char*> parts) {
   for (const char* p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;

@@ -2,6 +2,7 @@
 // coordinates, negative cotan weights under every policy, cones next to each other, a residual
 // bound nothing can meet, extreme coordinate scales, and the factor-size prediction.
 #include <gtest/gtest.h>
+#include "test_support.h"
 
 #include <cmath>
 #include <limits>
@@ -25,20 +26,7 @@ namespace {
   EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                  \
       << "text: \"" << (haystack) << "\"\n does not contain: \"" << (needle) << "\""
 
-/// what() of the exception of type E thrown by f ("" and a failure otherwise).
-template <class E, class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "no exception";
-  return "";
-}
+using test::message_of;
 
 /// A mesh with one vertex moved (see push_towards_opposite_side).
 struct Needle {
