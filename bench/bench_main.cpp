@@ -29,6 +29,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
+#include "orbifold/core/process_tuning.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
@@ -615,6 +616,8 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
       out["status"] = orb::to_string(r.status);
       out["message"] = r.message;
       out["solver"] = r.solver;
+      out["solver_iterations"] = r.solver_iterations;
+      out["solver_residual"] = r.solver_residual;
       out["unknowns"] = r.unknowns;
       out["cut_vertices"] = r.cut.cut.num_vertices();
       out["flipped_faces"] = r.flipped_faces;
@@ -810,7 +813,11 @@ void print_tables(const json& cases) {
     print_row({c.value("label", "?"), fmt(V, 0), fmt(floor_t),
                fmt(num(f, "analyze")) + "/" + fmt(num(f, "factorize")) + "/" + fmt(num(f, "solve")),
                fmt(num(s, "total") / floor_t, 2), fmt(afs / floor_t, 2), fmt(num(s, "cpu") / num(f, "cpu"), 2),
-               c.value("solver", "?"),
+               c.value("solver", "?") +
+                   (c.value("solver_iterations", 0) > 0
+                        ? " [" + std::to_string(c.value("solver_iterations", 0)) + " it, residual " +
+                              fmt(c.value("solver_residual", 0.0), 1) + "]"
+                        : std::string()),
                c.value("status", "?"), fmt(peak_kb / 1024, 1), fmt((peak_kb - start_kb) * 1024 / V, 0),
                fmt(num(f, "peak_rss_kb") / 1024, 1), fmt(num(sub(c, "resolve"), "fraction"), 3), cg, ratio});
   }
@@ -913,7 +920,8 @@ int parent_main(const Options& o, int argc, char** argv) {
                {"repeat", o.repeat},
                {"noise", o.noise},
                {"seed", o.seed},
-               {"hardware_threads", static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN))}};
+               {"hardware_threads", static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN))},
+               {"glibc_tunables", std::getenv("GLIBC_TUNABLES") ? std::getenv("GLIBC_TUNABLES") : ""}};
   {
     std::ifstream la("/proc/loadavg");
     std::string l;
@@ -996,6 +1004,9 @@ int parent_main(const Options& o, int argc, char** argv) {
     std::printf("## orbifold_bench: group %s, %s weights, %s (git %s, %s)\n", group.conway.c_str(),
                 orb::to_string(o.weights), orb::to_string(o.solver), orb::git_revision().c_str(),
                 meta["date"].get<std::string>().c_str());
+    std::printf("\nallocator: GLIBC_TUNABLES=%s (set by orb::tune_allocator for every process of the run, the "
+                "floor and the CGAL peer included)\n",
+                meta["glibc_tunables"].get<std::string>().empty() ? "(unset)" : meta["glibc_tunables"].get<std::string>().c_str());
     print_tables(cases);
   }
   if (!o.json_out.empty()) {
@@ -1032,6 +1043,7 @@ int child_main(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  orb::tune_allocator(argv);  // re-executes once with allocator tunables (process_tuning.h)
   try {
     const Options o = parse_args(argc, argv);
     if (o.child_case >= 0) return child_main(o);

@@ -32,6 +32,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
+#include "orbifold/core/process_tuning.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
 
@@ -113,6 +114,7 @@ long proc_status_kb(const char* field) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  orb::tune_allocator(argv);  // re-executes once with allocator tunables (process_tuning.h)
   int size = 0;
   double noise = 0.2;
   std::uint64_t seed = 1;

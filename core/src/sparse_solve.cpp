@@ -6,6 +6,7 @@
 #include <Eigen/UmfPackSupport>
 #include <cmath>
 #include <sstream>
+#include "orbifold/core/amg.h"
 #include "orbifold/core/errors.h"
 
 namespace orb {
@@ -14,7 +15,8 @@ namespace {
 struct SolverName { LinearSolver s; const char* name; };
 const SolverName kSolverNames[] = {{LinearSolver::Auto, "auto"},         {LinearSolver::Cholmod, "cholmod"},
                                    {LinearSolver::EigenLDLT, "ldlt"},    {LinearSolver::UmfpackLU, "umfpack"},
-                                   {LinearSolver::EigenLU, "eigen-lu"},  {LinearSolver::ConjugateGradient, "cg"}};
+                                   {LinearSolver::EigenLU, "eigen-lu"},  {LinearSolver::ConjugateGradient, "cg"},
+                                   {LinearSolver::AmgCG, "amg"}};
 }  // namespace
 
 const char* to_string(LinearSolver s) {
@@ -30,9 +32,14 @@ LinearSolver linear_solver_from_string(const std::string& s) {
 const std::vector<LinearSolver>& all_linear_solvers() {
   static const std::vector<LinearSolver> v = {LinearSolver::Auto, LinearSolver::Cholmod, LinearSolver::EigenLDLT,
                                               LinearSolver::UmfpackLU, LinearSolver::EigenLU,
-                                              LinearSolver::ConjugateGradient};
+                                              LinearSolver::ConjugateGradient, LinearSolver::AmgCG};
   return v;
 }
+bool needs_symmetric(LinearSolver s) {
+  return s == LinearSolver::Cholmod || s == LinearSolver::EigenLDLT || s == LinearSolver::ConjugateGradient ||
+         s == LinearSolver::AmgCG;
+}
+bool is_iterative(LinearSolver s) { return s == LinearSolver::ConjugateGradient || s == LinearSolver::AmgCG; }
 
 namespace {
 // The Eigen wrappers keep the library objects holding the symbolic analysis in protected
@@ -60,13 +67,15 @@ struct SparseSolve::Impl {
   std::unique_ptr<UmfpackLU> umf;
   std::unique_ptr<Eigen::SparseLU<SpMat>> lu;
   std::unique_ptr<Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>> cg;
+  std::unique_ptr<AmgSolver<double>> amg;
+  mutable int iterations = 0;
+  mutable double residual = 0;
   double predict_bytes(const SpMat& A) const;
 };
 
 SparseSolve::SparseSolve(LinearSolver kind, bool symmetric, double cg_tol) : impl_(new Impl) {
   if (kind == LinearSolver::Auto) kind = symmetric ? LinearSolver::Cholmod : LinearSolver::UmfpackLU;
-  if (!symmetric && (kind == LinearSolver::Cholmod || kind == LinearSolver::EigenLDLT ||
-                     kind == LinearSolver::ConjugateGradient))
+  if (!symmetric && needs_symmetric(kind))
     throw InputError(std::string("linear solver '") + to_string(kind) +
                      "' needs a symmetric system; mean-value weights need umfpack or eigen-lu");
   impl_->kind = kind;
@@ -113,11 +122,15 @@ std::string SparseSolve::description() const {
     case LinearSolver::UmfpackLU: return "UMFPACK LU";
     case LinearSolver::EigenLU: return "Eigen SparseLU";
     case LinearSolver::ConjugateGradient: return "conjugate gradient (incomplete Cholesky)";
+    case LinearSolver::AmgCG:
+      return "conjugate gradient, " + (impl_->amg ? impl_->amg->description() : std::string("SA-AMG")) + " preconditioner";
     default: return "auto";
   }
 }
 
 double SparseSolve::predicted_factor_bytes() const { return impl_->predicted_bytes; }
+int SparseSolve::last_iterations() const { return impl_->iterations; }
+double SparseSolve::last_relative_residual() const { return impl_->residual; }
 
 double SparseSolve::Impl::predict_bytes(const SpMat& A) const {
   const double n = static_cast<double>(A.rows()), nnz = static_cast<double>(A.nonZeros());
@@ -163,6 +176,9 @@ double SparseSolve::Impl::predict_bytes(const SpMat& A) const {
       // Incomplete Cholesky (lower half of A plus the default fill of 10 per column, scaling,
       // permutations) and the solver's work vectors.
       return (0.5 * (nnz + n) + 10 * n) * (d + i) + 3 * n * i + 6 * n * d;
+    case LinearSolver::AmgCG:
+      // The hierarchy (fine copy plus coarse levels, operator complexity ~1.5) and CG vectors.
+      return 2.5 * nnz * (d + i) + 16 * n * d;
     default: return 0;
   }
 }
@@ -206,6 +222,7 @@ void SparseSolve::analyze(const SpMat& A) {
       s.cg->setTolerance(s.cg_tol);
       s.cg->setMaxIterations(std::max<Eigen::Index>(1000, 4 * A.rows()));
       break;
+    case LinearSolver::AmgCG: s.amg = std::make_unique<AmgSolver<double>>(); break;
     default: ORB_ASSERT(false, "unresolved solver kind");
   }
   s.predicted_bytes = s.predict_bytes(A);
@@ -220,6 +237,7 @@ void SparseSolve::factorize(const SpMat& A) {
     case LinearSolver::UmfpackLU: ORB_ASSERT(s.umf, "analyze first"); s.umf->factorize(A); info = s.umf->info(); break;
     case LinearSolver::EigenLU: ORB_ASSERT(s.lu, "analyze first"); s.lu->factorize(A); info = s.lu->info(); break;
     case LinearSolver::ConjugateGradient: ORB_ASSERT(s.cg, "analyze first"); s.cg->compute(A); info = s.cg->info(); break;
+    case LinearSolver::AmgCG: ORB_ASSERT(s.amg, "analyze first"); s.amg->setup(A); break;
     default: ORB_ASSERT(false, "unresolved solver kind");
   }
   if (info != Eigen::Success) {
@@ -241,12 +259,31 @@ Eigen::MatrixXd SparseSolve::solve(const Eigen::MatrixXd& B) const {
     case LinearSolver::EigenLDLT: X = s.ldlt->solve(B); info = s.ldlt->info(); break;
     case LinearSolver::UmfpackLU: X = s.umf->solve(B); info = s.umf->info(); break;
     case LinearSolver::EigenLU: X = s.lu->solve(B); info = s.lu->info(); break;
-    case LinearSolver::ConjugateGradient: X = s.cg->solve(B); info = s.cg->info(); break;
+    case LinearSolver::ConjugateGradient:
+      X = s.cg->solve(B);
+      info = s.cg->info();
+      s.iterations = static_cast<int>(s.cg->iterations());
+      s.residual = s.cg->error();
+      break;
+    case LinearSolver::AmgCG: {
+      CgOptions o;
+      o.tolerance = s.cg_tol;
+      const CgReport r = s.amg->solve(B, X, o);
+      s.iterations = r.iterations;
+      s.residual = r.relative_residual;
+      if (!r.converged) {
+        std::ostringstream m;
+        m << description() << ": no convergence (relative residual " << r.relative_residual << " after "
+          << r.iterations << " iterations, target " << s.cg_tol << ")";
+        throw SolverError(m.str());
+      }
+      break;
+    }
     default: ORB_ASSERT(false, "unresolved solver kind");
   }
   if (info != Eigen::Success || !X.allFinite())
     throw SolverError(description() + ": solve failed" +
-                      (s.kind == LinearSolver::ConjugateGradient ? " (no convergence within the iteration limit)" : ""));
+                      (is_iterative(s.kind) ? " (no convergence within the iteration limit)" : ""));
   return X;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include "orbifold/core/amg.h"
 #include "orbifold/core/distortion.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/refine.h"
@@ -42,7 +43,7 @@ bool EmbedOptions::valid(std::string* why) const {
   if (!tile_shape.allFinite() || !(tile_shape.determinant() > 1e-12))
     return fail("tile_shape must be a finite 2x2 map with positive determinant");
   if (weights == WeightType::MeanValue &&
-      (solver == LinearSolver::Cholmod || solver == LinearSolver::EigenLDLT || solver == LinearSolver::ConjugateGradient))
+      needs_symmetric(solver))
     return fail(std::string("mean-value weights give a non-symmetric system; solver '") + to_string(solver) +
                 "' needs a symmetric one (use umfpack, eigen-lu or auto)");
   return true;
@@ -103,10 +104,21 @@ public:
     *t_analyze = *t_factor = 0;
     if (n == 0) return;
     complex_ = false;
-    if (!split_ && allow_split && symmetric && (kind == LinearSolver::Auto || kind == LinearSolver::Cholmod)) {
+    if (!split_ && allow_split && symmetric &&
+        (kind == LinearSolver::Auto || kind == LinearSolver::Cholmod || kind == LinearSolver::AmgCG)) {
       const auto tc = Clock::now();
       try_complex(K);
       *t_convert += seconds_since(tc);
+    }
+    if (complex_ && kind == LinearSolver::AmgCG) {
+      cg_tol_ = cg_tol;
+      zamg_ = std::make_unique<AmgSolver<std::complex<double>>>();
+      check_budget(2.5 * static_cast<double>(H_.nonZeros()) * (sizeof(std::complex<double>) + sizeof(int)) +
+                   16.0 * H_.rows() * sizeof(std::complex<double>));
+      const auto t0 = Clock::now();
+      zamg_->setup(H_);
+      *t_factor += seconds_since(t0);
+      return;
     }
     if (complex_) {
       auto t0 = Clock::now();
@@ -143,8 +155,25 @@ public:
       const int m = static_cast<int>(rhs.size()) / 2;
       Eigen::VectorXcd b(m);
       for (int i = 0; i < m; ++i) b[i] = {rhs[2 * i], rhs[2 * i + 1]};
-      const Eigen::VectorXcd x = zchol_->solve(b);
-      if (zchol_->info() != Eigen::Success || !x.allFinite()) throw SolverError("CHOLMOD complex solve failed");
+      Eigen::VectorXcd x;
+      if (zamg_) {
+        Eigen::MatrixXcd X;
+        CgOptions o;
+        o.tolerance = cg_tol_;
+        const CgReport r = zamg_->solve(b, X, o);
+        iterations_ = r.iterations;
+        residual_ = r.relative_residual;
+        if (!r.converged) {
+          std::ostringstream m;
+          m << description() << ": no convergence (relative residual " << r.relative_residual << " after "
+            << r.iterations << " iterations, target " << cg_tol_ << ")";
+          throw SolverError(m.str());
+        }
+        x = X.col(0);
+      } else {
+        x = zchol_->solve(b);
+        if (zchol_->info() != Eigen::Success || !x.allFinite()) throw SolverError("CHOLMOD complex solve failed");
+      }
       Eigen::VectorXd z(rhs.size());
       for (int i = 0; i < m; ++i) { z[2 * i] = x[i].real(); z[2 * i + 1] = x[i].imag(); }
       return z;
@@ -170,11 +199,24 @@ public:
   }
 
   double predicted_bytes() const { return predicted_bytes_; }
+  /// Iterative paths: CG iterations and relative residual of the last solve (worst of x and y).
+  int iterations() const {
+    if (complex_) return iterations_;
+    int it = 0;
+    for (const SparseSolve* s : {whole_.get(), sx_.get(), sy_.get()}) if (s) it = std::max(it, s->last_iterations());
+    return it;
+  }
+  double residual() const {
+    if (complex_) return residual_;
+    double r = 0;
+    for (const SparseSolve* s : {whole_.get(), sx_.get(), sy_.get()}) if (s) r = std::max(r, s->last_relative_residual());
+    return r;
+  }
   /// The factors keep what they need; the split/complex copies of the matrix can go.
   void release_matrices() {
     H_ = ZMat();
     // UMFPACK and the Eigen solvers keep pointing at their matrix; CHOLMOD's factor does not.
-    const bool cholmod = sx_ && sx_->kind() == LinearSolver::Cholmod;
+    const bool cholmod = sx_ && (sx_->kind() == LinearSolver::Cholmod || sx_->kind() == LinearSolver::AmgCG);
     if (cholmod) {
       Kx_ = SpMat();
       Ky_ = SpMat();
@@ -182,6 +224,8 @@ public:
   }
 
   std::string description() const {
+    if (complex_ && zamg_)
+      return "conjugate gradient, " + zamg_->description() + " preconditioner, complex Hermitian (rotation group: u = x + iy)";
     if (complex_) return "CHOLMOD supernodal Cholesky, complex Hermitian (rotation group: u = x + iy)";
     const SparseSolve* s = split_ ? sx_.get() : whole_.get();
     std::string d = s ? s->description() : "none (no unknowns)";
@@ -274,6 +318,10 @@ private:
   Ordering ordering_ = Ordering::Auto;
   ZMat H_;
   std::unique_ptr<ZChol> zchol_;
+  std::unique_ptr<AmgSolver<std::complex<double>>> zamg_;
+  double cg_tol_ = 1e-12;
+  mutable int iterations_ = 0;
+  mutable double residual_ = 0;
   bool split_ = false, identical_ = false;
   double predicted_bytes_ = 0;
   std::vector<int> xs_, ys_;
@@ -737,6 +785,8 @@ struct OrbifoldSolver::Impl {
     }
     const Eigen::VectorXd rhs = assemble_rhs(D);
     const Eigen::VectorXd z = n > 0 ? solver.solve(rhs) : Eigen::VectorXd();
+    r.solver_iterations = solver.iterations();
+    r.solver_residual = solver.residual();
     r.uv = reconstruct(z, D);
     r.times.solve = seconds_since(t0);
     r.shape_map = D;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include "orbifold/core/process_tuning.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
@@ -224,6 +225,7 @@ int cmd_run(const std::string& file, std::string out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  orb::tune_allocator(argv);  // re-executes once with allocator tunables (process_tuning.h)
   CLI::App app{"orbifold: Tutte embeddings onto the 17 Euclidean orbifolds (version " + version_string() + ")"};
   app.require_subcommand(1);
   app.set_version_flag("--version", version_string() + " (" + git_revision() + ")");

@@ -1,7 +1,8 @@
 #pragma once
-// Sparse direct solves: CHOLMOD supernodal Cholesky for SPD systems, UMFPACK LU otherwise.
-// The object keeps the symbolic analysis and the numeric factor, so new right-hand sides and new
-// values with the same pattern re-solve cheaply.
+// Sparse solves: CHOLMOD supernodal Cholesky for SPD systems, UMFPACK LU otherwise, and two
+// iterative paths for SPD systems (CG with incomplete Cholesky; CG with smoothed-aggregation AMG,
+// see amg.h). The object keeps the symbolic analysis and the numeric factor (or the multigrid
+// hierarchy), so new right-hand sides and new values with the same pattern re-solve cheaply.
 #include <Eigen/Sparse>
 #include <memory>
 #include <string>
@@ -11,8 +12,12 @@ namespace orb {
 
 using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
-enum class LinearSolver { Auto, Cholmod, EigenLDLT, UmfpackLU, EigenLU, ConjugateGradient };
-const char* to_string(LinearSolver s);  ///< "auto", "cholmod", "ldlt", "umfpack", "eigen-lu", "cg"
+enum class LinearSolver { Auto, Cholmod, EigenLDLT, UmfpackLU, EigenLU, ConjugateGradient, AmgCG };
+const char* to_string(LinearSolver s);  ///< "auto", "cholmod", "ldlt", "umfpack", "eigen-lu", "cg", "amg"
+/// Whether `s` needs a symmetric (SPD) system: cholmod, ldlt, cg, amg.
+bool needs_symmetric(LinearSolver s);
+/// Whether `s` is iterative (cg, amg): its result meets a residual target rather than being exact.
+bool is_iterative(LinearSolver s);
 LinearSolver linear_solver_from_string(const std::string&);
 const std::vector<LinearSolver>& all_linear_solvers();
 
@@ -40,6 +45,9 @@ public:
   void compute(const SpMat& A) { analyze(A); factorize(A); }
   /// B: n by k. Throws SolverError if not factorized or the solve fails.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
+  /// Iterative kinds: iterations and relative residual of the last solve() (0 for direct ones).
+  int last_iterations() const;
+  double last_relative_residual() const;
   LinearSolver kind() const;  ///< the resolved kind (never Auto after analyze)
   void set_ordering(Ordering o);  ///< before analyze(); CHOLMOD only
   /// Bytes the numeric factor is expected to take, known after analyze() (0 before): CHOLMOD

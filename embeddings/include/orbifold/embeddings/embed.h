@@ -80,6 +80,8 @@ struct EmbedResult {
   /// The mesh the result refers to: the refined mesh if any vertices were added, else `input`.
   const TriMesh& mesh(const TriMesh& input) const { return added_vertices > 0 ? refined_mesh : input; }
   std::string solver;             ///< which linear-solver path ran
+  int solver_iterations = 0;      ///< iterative paths: CG iterations (worst coordinate); 0 for direct ones
+  double solver_residual = 0;     ///< iterative paths: relative residual ||b - Kz|| / ||b|| reached
   double predicted_factor_mb = 0; ///< factor memory predicted by the symbolic analysis
   StageTimes times;
   bool usable() const { return status == EmbedStatus::Ok; }

@@ -1,0 +1,17 @@
+#pragma once
+// Allocator settings for the project's executables. On the virtual machines we measure on, a
+// first touch of a 4 KiB page costs tens of microseconds; large solves allocate and free hundreds
+// of megabytes, and with glibc's defaults every large block comes from a fresh mmap and goes back
+// on free, so the same pages fault again and again (measured: a third of a 164K-vertex embedding
+// was kernel time). glibc reads its tunables only at start-up, so tune_allocator() re-executes
+// the program once with GLIBC_TUNABLES extended by: transparent huge pages for the heap
+// (glibc.malloc.hugetlb=1), large blocks from the heap (mmap_threshold) and freed memory kept
+// (trim_threshold). Call it first thing in main(). It does nothing when the variable already holds
+// those settings, when ORB_NO_ALLOCATOR_TUNING is set, or off Linux; if the re-exec fails the
+// program simply goes on with the defaults.
+namespace orb {
+
+/// argv as main() got it. Returns only if no re-exec happened (or it failed).
+void tune_allocator(char** argv);
+
+}  // namespace orb

@@ -1,0 +1,31 @@
+#include "orbifold/core/process_tuning.h"
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#if defined(__linux__) && defined(__GLIBC__)
+#include <unistd.h>
+#endif
+
+namespace orb {
+
+void tune_allocator(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__)
+  if (std::getenv("ORB_NO_ALLOCATOR_TUNING")) return;
+  const char* old = std::getenv("GLIBC_TUNABLES");
+  const std::string cur = old ? old : "";
+  if (cur.find("glibc.malloc.hugetlb") != std::string::npos) return;  // already tuned (or the user chose)
+  const std::string ours =
+      "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=68719476736";
+  const std::string next = cur.empty() ? ours : cur + ":" + ours;
+  if (::setenv("GLIBC_TUNABLES", next.c_str(), 1) != 0) return;
+  ::execv("/proc/self/exe", argv);
+  // exec failed: carry on untuned, and do not let children try again.
+  if (old) ::setenv("GLIBC_TUNABLES", old, 1);
+  else ::unsetenv("GLIBC_TUNABLES");
+  ::setenv("ORB_NO_ALLOCATOR_TUNING", "1", 1);
+#else
+  (void)argv;
+#endif
+}
+
+}  // namespace orb
