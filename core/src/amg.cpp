@@ -90,6 +90,8 @@ struct AmgSolver<T>::Impl {
   std::vector<Level> levels;
   Block coarse_dense;
   Eigen::LLT<Block> coarse;
+  int coarse_sweeps = 0;  // > 0: the coarsest level is smoothed, not solved
+  static constexpr int kDenseLimit = 3000;
   long fine_nnz = 0;
 
   void gauss_seidel(const Level& L, const T* b, T* x, bool forward, bool zero_start) const {
@@ -114,6 +116,13 @@ struct AmgSolver<T>::Impl {
   void vcycle(size_t l, const T* b, T* x) const {
     const Level& L = levels[l];
     const int n = L.A.rows;
+    if (l + 1 == levels.size() && coarse_sweeps > 0) {
+      for (int s = 0; s < coarse_sweeps; ++s) {
+        gauss_seidel(L, b, x, true, s == 0);
+        gauss_seidel(L, b, x, false, false);
+      }
+      return;
+    }
     if (l + 1 == levels.size()) {
       Eigen::Map<const Vec> bb(b, n);
       Eigen::Map<Vec> xx(x, n);
@@ -135,10 +144,10 @@ struct AmgSolver<T>::Impl {
   /// Aggregates of the strong-coupling graph (three passes: seeds with all-free neighbourhoods,
   /// then attach to the strongest aggregated neighbour, then leftovers group among themselves).
   /// Returns the number of aggregates; agg[i] is i's aggregate.
-  int aggregate(const Csr<T>& A, const std::vector<double>& d, std::vector<int>& sptr, std::vector<int>& scol,
-                std::vector<double>& sval, std::vector<int>& agg) const {
+  int aggregate(const Csr<T>& A, const std::vector<double>& d, double strength, std::vector<int>& sptr,
+                std::vector<int>& scol, std::vector<double>& sval, std::vector<int>& agg) const {
     const int n = A.rows;
-    const double th2 = opt.strength * opt.strength;
+    const double th2 = strength * strength;
     sptr.assign(n + 1, 0);
     scol.clear();
     sval.clear();
@@ -260,6 +269,7 @@ void AmgSolver<T>::setup(const Mat& A) {
   }
   s.levels.push_back(std::move(L0));
   s.fine_nnz = s.levels[0].A.nnz();
+  bool stalled = false;
   while (true) {
     typename Impl::Level& L = s.levels.back();
     const int n = L.A.rows;
@@ -277,11 +287,14 @@ void AmgSolver<T>::setup(const Mat& A) {
     L.x.assign(n, T(0));
     L.b.assign(n, T(0));
     L.r.assign(n, T(0));
-    if (n <= s.opt.coarse_size || static_cast<int>(s.levels.size()) >= s.opt.max_levels) break;
+    if (stalled || n <= s.opt.coarse_size || static_cast<int>(s.levels.size()) >= s.opt.max_levels) break;
     std::vector<int> sptr, scol, agg;
     std::vector<double> sval;
-    const int na = s.aggregate(L.A, d, sptr, scol, sval, agg);
-    if (na >= n || na == 0) break;  // nothing to coarsen (no strong couplings)
+    int na = s.aggregate(L.A, d, s.opt.strength, sptr, scol, sval, agg);
+    // Too few strong couplings at this threshold (weights of very different sizes): every
+    // in-sheet coupling counts.
+    if (na > 0.9 * n && s.opt.strength > 0) na = s.aggregate(L.A, d, 0.0, sptr, scol, sval, agg);
+    if (na >= n || na == 0) break;  // nothing to coarsen (no in-sheet couplings)
     L.P = s.prolongator(n, na, sptr, scol, sval, agg);
     // Galerkin coarse operator R A P with R = P^T (P real, so P^T = P^H).
     using RM = Eigen::SparseMatrix<T, Eigen::RowMajor, int>;
@@ -296,14 +309,18 @@ void AmgSolver<T>::setup(const Mat& A) {
     Ac.makeCompressed();
     typename Impl::Level C;
     C.A = from_eigen(Ac);
-    const bool stalled = na > 0.9 * n;
+    stalled = na > 0.9 * n;  // little gained: this coarse level is the last
     s.levels.push_back(std::move(C));
-    if (stalled) break;
   }
-  // Dense Cholesky of the coarsest level.
+  // Dense Cholesky of the coarsest level; if coarsening stalled above kDenseLimit unknowns, the
+  // coarsest level gets symmetric Gauss-Seidel sweeps instead (still a symmetric preconditioner).
   const typename Impl::Level& Lc = s.levels.back();
   const int nc = Lc.A.rows;
-  if (nc > 20000) throw SolverError("amg: coarsening stalled at " + std::to_string(nc) + " unknowns (too few strong couplings)");
+  s.coarse_sweeps = 0;
+  if (nc > Impl::kDenseLimit) {
+    s.coarse_sweeps = 4;
+    return;
+  }
   s.coarse_dense = Block::Zero(nc, nc);
   for (int i = 0; i < nc; ++i)
     for (int k = Lc.A.ptr[i]; k < Lc.A.ptr[i + 1]; ++k) s.coarse_dense(i, Lc.A.col[k]) = Lc.A.val[k];
@@ -396,7 +413,7 @@ template <class T> double AmgSolver<T>::bytes() const {
   double b = 0;
   for (const auto& L : impl_->levels)
     b += L.A.bytes() + L.P.bytes() + L.R.bytes() + L.dinv.size() * sizeof(double) + 3.0 * L.A.rows * sizeof(T);
-  if (!impl_->levels.empty()) {
+  if (!impl_->levels.empty() && impl_->coarse_sweeps == 0) {
     const double nc = impl_->levels.back().A.rows;
     b += nc * nc * sizeof(T);
   }
@@ -409,6 +426,7 @@ template <class T> std::string AmgSolver<T>::description() const {
   for (size_t i = 0; i < sz.size(); ++i) s << (i ? "/" : "") << sz[i];
   s.precision(3);
   s << "), operator complexity " << operator_complexity();
+  if (impl_->coarse_sweeps > 0) s << ", coarsening stalled (coarsest level smoothed)";
   return s.str();
 }
 

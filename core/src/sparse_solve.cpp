@@ -68,6 +68,7 @@ struct SparseSolve::Impl {
   std::unique_ptr<Eigen::SparseLU<SpMat>> lu;
   std::unique_ptr<Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>> cg;
   std::unique_ptr<AmgSolver<double>> amg;
+  AmgOptions amg_options;
   mutable int iterations = 0;
   mutable double residual = 0;
   double predict_bytes(const SpMat& A) const;
@@ -88,6 +89,7 @@ SparseSolve& SparseSolve::operator=(SparseSolve&&) noexcept = default;
 
 LinearSolver SparseSolve::kind() const { return impl_->kind; }
 void SparseSolve::set_ordering(Ordering o) { impl_->ordering = o; }
+void SparseSolve::set_amg_options(const AmgOptions& o) { impl_->amg_options = o; }
 
 namespace {
 struct OrderingName { Ordering o; const char* name; };
@@ -222,7 +224,7 @@ void SparseSolve::analyze(const SpMat& A) {
       s.cg->setTolerance(s.cg_tol);
       s.cg->setMaxIterations(std::max<Eigen::Index>(1000, 4 * A.rows()));
       break;
-    case LinearSolver::AmgCG: s.amg = std::make_unique<AmgSolver<double>>(); break;
+    case LinearSolver::AmgCG: s.amg = std::make_unique<AmgSolver<double>>(s.amg_options); break;
     default: ORB_ASSERT(false, "unresolved solver kind");
   }
   s.predicted_bytes = s.predict_bytes(A);

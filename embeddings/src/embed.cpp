@@ -39,6 +39,8 @@ bool EmbedOptions::valid(std::string* why) const {
   auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
   if (!(max_residual > 0) || !std::isfinite(max_residual)) return fail("max_residual must be a positive number");
   if (!(cg_tolerance > 0) || cg_tolerance >= 1) return fail("cg_tolerance must be in (0, 1)");
+  if (!amg.valid(why)) return false;
+  if (amg_min_unknowns < 0) return fail("amg_min_unknowns must be >= 0 (0 = never use AMG automatically)");
   if (!(memory_budget_mb >= 0) || !std::isfinite(memory_budget_mb)) return fail("memory_budget_mb must be >= 0 (0 = no limit)");
   if (!tile_shape.allFinite() || !(tile_shape.determinant() > 1e-12))
     return fail("tile_shape must be a finite 2x2 map with positive determinant");
@@ -63,95 +65,192 @@ void check_topology(const TriMesh& mesh, const WallpaperGroup& group) {
 
 namespace {
 
-/// The factorization of the eliminated system. When every unknown moves along x or along y only
-/// and no matrix entry couples the two (groups whose isometries have diagonal linear parts), the
-/// system splits into an x system and a y system; when those are equal (o, 2222) one factor
-/// serves both coordinates. Results equal the coupled solve (tested).
+/// The assembled system in one of three forms, chosen from the frames (not the matrix):
+/// Whole: the real n x n system; Split: every unknown moves along x or along y and no copy map
+/// mixes them (diagonal linear parts), so an x system and a y system (one matrix for both when
+/// equal: o, 2222); Complex: every unknown is a free (x, y) pair and every copy map is a rotation,
+/// so the real system is an n/2 x n/2 Hermitian one in u = x + iy. Results agree (tested).
+struct System {
+  enum class Form { Whole, Split, Complex };
+  Form form = Form::Whole;
+  SpMat K;                       // Whole
+  SpMat Kx, Ky;                  // Split (Ky empty when identical)
+  bool identical = false;
+  std::vector<int> xs, ys;       // Split: unknown ids of the x and y systems
+  Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int> H;  // Complex
+  int size() const {
+    return form == Form::Whole ? static_cast<int>(K.rows())
+           : form == Form::Split ? static_cast<int>(Kx.rows() + (identical ? 0 : Ky.rows()))
+                                 : static_cast<int>(H.rows());
+  }
+};
+
+/// The solver of one System: CHOLMOD (real or complex), another direct solver, or CG with the
+/// smoothed-aggregation AMG (real or complex). Auto: AMG-CG for symmetric systems of at least
+/// `amg_min` unknowns, CHOLMOD below; a non-converging AMG-CG falls back to CHOLMOD.
 class Factorization {
 public:
-  void setup(const SpMat& K, const std::vector<int>& axis, bool allow_split, LinearSolver kind, bool symmetric,
-             double cg_tol, double budget_bytes, Ordering ordering, double* t_analyze, double* t_factor,
-             double* t_convert) {
-    ordering_ = ordering;
-    predicted_bytes_ = 0;
-    auto check_budget = [&](double more) {
-      predicted_bytes_ += more;
-      if (budget_bytes > 0 && predicted_bytes_ > budget_bytes) {
-        std::ostringstream m;
-        m.precision(4);
-        m << "the factorization would need about " << predicted_bytes_ / 1048576.0 << " MB, over the memory budget of "
-          << budget_bytes / 1048576.0 << " MB (raise memory_budget_mb, or use the iterative solver 'cg')";
-        throw SolverError(m.str());
-      }
-    };
-    const int n = static_cast<int>(K.rows());
-    split_ = identical_ = false;
-    if (allow_split && n > 0) {
-      const auto tc = Clock::now();
-      try_split(K, axis);
-      *t_convert += seconds_since(tc);
-    }
-    auto run = [&](SparseSolve& s, const SpMat& A) {
-      auto t0 = Clock::now();
-      s.set_ordering(ordering_);
-      s.analyze(A);
-      *t_analyze += seconds_since(t0);
-      check_budget(s.predicted_factor_bytes());
-      t0 = Clock::now();
-      s.factorize(A);
-      *t_factor += seconds_since(t0);
-    };
+  struct Config {
+    LinearSolver kind = LinearSolver::Auto;
+    bool symmetric = true;
+    double cg_tol = 1e-12;
+    double budget_bytes = 0;
+    Ordering ordering = Ordering::Auto;
+    int amg_min = 0;
+    AmgOptions amg;
+  };
+
+  void setup(System sys, const Config& cfg, double* t_analyze, double* t_factor) {
+    sys_ = std::move(sys);
+    cfg_ = cfg;
+    fallback_ = false;
     *t_analyze = *t_factor = 0;
-    if (n == 0) return;
-    complex_ = false;
-    if (!split_ && allow_split && symmetric &&
-        (kind == LinearSolver::Auto || kind == LinearSolver::Cholmod || kind == LinearSolver::AmgCG)) {
-      const auto tc = Clock::now();
-      try_complex(K);
-      *t_convert += seconds_since(tc);
-    }
-    if (complex_ && kind == LinearSolver::AmgCG) {
-      cg_tol_ = cg_tol;
-      zamg_ = std::make_unique<AmgSolver<std::complex<double>>>();
-      check_budget(2.5 * static_cast<double>(H_.nonZeros()) * (sizeof(std::complex<double>) + sizeof(int)) +
-                   16.0 * H_.rows() * sizeof(std::complex<double>));
-      const auto t0 = Clock::now();
-      zamg_->setup(H_);
-      *t_factor += seconds_since(t0);
-      return;
-    }
-    if (complex_) {
-      auto t0 = Clock::now();
-      zchol_ = std::make_unique<ZChol>();
-      zchol_->cholmod().print = 0;
-      configure_cholmod_ordering(&zchol_->cholmod(), ordering_, H_.rows());
-      zchol_->analyzePattern(H_);
-      *t_analyze += seconds_since(t0);
-      // Complex supernodal factor: about lnz complex values plus their row indices.
-      check_budget(std::max(0.0, static_cast<double>(zchol_->cholmod().lnz)) * (sizeof(std::complex<double>) + sizeof(int)));
-      t0 = Clock::now();
-      zchol_->factorize(H_);
-      *t_factor += seconds_since(t0);
-      if (zchol_->info() != Eigen::Success)
-        throw SolverError("CHOLMOD complex Cholesky failed to factor the " + std::to_string(H_.rows()) +
-                          "x" + std::to_string(H_.rows()) + " Hermitian system (not positive definite)");
-      return;
-    }
-    if (!split_) {
-      whole_ = std::make_unique<SparseSolve>(kind, symmetric, cg_tol);
-      run(*whole_, K);
-      return;
-    }
-    sx_ = std::make_unique<SparseSolve>(kind, symmetric, cg_tol);
-    run(*sx_, Kx_);
-    if (!identical_) {
-      sy_ = std::make_unique<SparseSolve>(kind, symmetric, cg_tol);
-      run(*sy_, Ky_);
+    if (sys_.size() == 0) return;
+    kind_ = cfg.kind;
+    if (kind_ == LinearSolver::Auto)
+      kind_ = !cfg.symmetric ? LinearSolver::UmfpackLU
+              : (cfg.amg_min > 0 && sys_.size() >= cfg.amg_min) ? LinearSolver::AmgCG
+                                                                 : LinearSolver::Cholmod;
+    auto_amg_ = cfg.kind == LinearSolver::Auto && kind_ == LinearSolver::AmgCG;
+    if (sys_.form == System::Form::Complex && kind_ != LinearSolver::AmgCG && kind_ != LinearSolver::Cholmod)
+      throw InputError(std::string("internal: complex form with solver ") + to_string(kind_));
+    try {
+      build(t_analyze, t_factor);
+    } catch (const SolverError&) {
+      if (!auto_amg_) throw;
+      fall_back(t_analyze, t_factor);
     }
   }
 
-  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const {
-    if (complex_) {
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) {
+    try {
+      return solve_once(rhs);
+    } catch (const SolverError&) {
+      if (!auto_amg_ || fallback_) throw;
+      double ta = 0, tf = 0;
+      fall_back(&ta, &tf);
+      return solve_once(rhs);
+    }
+  }
+
+  double predicted_bytes() const { return predicted_bytes_; }
+  int iterations() const { return iterations_; }
+  double residual() const { return residual_; }
+
+  std::string description() const {
+    std::string d;
+    if (sys_.form == System::Form::Complex) {
+      d = zamg_ ? "conjugate gradient, " + zamg_->description() + " preconditioner" : "CHOLMOD supernodal Cholesky";
+      d += ", complex Hermitian (rotation group: u = x + iy)";
+    } else {
+      const SparseSolve* s = sys_.form == System::Form::Split ? sx_.get() : whole_.get();
+      d = s ? s->description() : "none (no unknowns)";
+      if (sys_.form == System::Form::Split)
+        d += sys_.identical ? ", x/y decoupled, one factor for both coordinates" : ", x/y decoupled, two factors";
+    }
+    if (fallback_) d += " (auto: AMG-CG did not converge; fell back to CHOLMOD)";
+    return d;
+  }
+
+private:
+  void check_budget(double more) {
+    predicted_bytes_ += more;
+    if (cfg_.budget_bytes > 0 && predicted_bytes_ > cfg_.budget_bytes) {
+      std::ostringstream m;
+      m.precision(4);
+      m << "the factorization would need about " << predicted_bytes_ / 1048576.0 << " MB, over the memory budget of "
+        << cfg_.budget_bytes / 1048576.0 << " MB (raise memory_budget_mb, or use the iterative solver 'amg')";
+      throw SolverError(m.str());
+    }
+  }
+
+  void build(double* t_analyze, double* t_factor) {
+    predicted_bytes_ = 0;
+    zamg_.reset();
+    zchol_.reset();
+    whole_.reset();
+    sx_.reset();
+    sy_.reset();
+    auto run = [&](std::unique_ptr<SparseSolve>& s, const SpMat& A) {
+      s = std::make_unique<SparseSolve>(kind_, cfg_.symmetric, cfg_.cg_tol);
+      s->set_amg_options(cfg_.amg);
+      auto t0 = Clock::now();
+      s->set_ordering(cfg_.ordering);
+      s->analyze(A);
+      *t_analyze += seconds_since(t0);
+      check_budget(s->predicted_factor_bytes());
+      t0 = Clock::now();
+      s->factorize(A);
+      *t_factor += seconds_since(t0);
+    };
+    switch (sys_.form) {
+      case System::Form::Whole: run(whole_, sys_.K); break;
+      case System::Form::Split:
+        run(sx_, sys_.Kx);
+        if (!sys_.identical) run(sy_, sys_.Ky);
+        break;
+      case System::Form::Complex: {
+        const ZMat& H = sys_.H;
+        if (kind_ == LinearSolver::AmgCG) {
+          check_budget(2.5 * static_cast<double>(H.nonZeros()) * (sizeof(std::complex<double>) + sizeof(int)) +
+                       16.0 * H.rows() * sizeof(std::complex<double>));
+          zamg_ = std::make_unique<AmgSolver<std::complex<double>>>(cfg_.amg);
+          const auto t0 = Clock::now();
+          zamg_->setup(H);
+          *t_factor += seconds_since(t0);
+          break;
+        }
+        auto t0 = Clock::now();
+        zchol_ = std::make_unique<ZChol>();
+        zchol_->cholmod().print = 0;
+        configure_cholmod_ordering(&zchol_->cholmod(), cfg_.ordering, H.rows());
+        zchol_->analyzePattern(H);
+        *t_analyze += seconds_since(t0);
+        // Complex supernodal factor: about lnz complex values plus their row indices.
+        check_budget(std::max(0.0, static_cast<double>(zchol_->cholmod().lnz)) * (sizeof(std::complex<double>) + sizeof(int)));
+        t0 = Clock::now();
+        zchol_->factorize(H);
+        *t_factor += seconds_since(t0);
+        if (zchol_->info() != Eigen::Success)
+          throw SolverError("CHOLMOD complex Cholesky failed to factor the " + std::to_string(H.rows()) + "x" +
+                            std::to_string(H.rows()) + " Hermitian system (not positive definite)");
+        break;
+      }
+    }
+    // CHOLMOD's factor and the AMG hierarchy keep their own copies; the other solvers point at
+    // the matrix, so it stays; auto's AMG keeps it for a possible fall-back.
+    if ((kind_ == LinearSolver::Cholmod || kind_ == LinearSolver::AmgCG) && !auto_amg_) {
+      sys_.K = SpMat();
+      sys_.Kx = SpMat();
+      sys_.Ky = SpMat();
+      sys_.H = ZMat();
+    }
+  }
+
+  void fall_back(double* t_analyze, double* t_factor) {
+    ORB_ASSERT(auto_amg_, "fall-back only from auto");
+    fallback_ = true;
+    kind_ = LinearSolver::Cholmod;
+    auto_amg_ = false;
+    ORB_ASSERT(sys_.K.rows() + sys_.Kx.rows() + sys_.H.rows() > 0, "auto keeps the matrix for the fall-back");
+    build(t_analyze, t_factor);
+  }
+
+  void report(const CgReport& r) {
+    iterations_ = std::max(iterations_, r.iterations);
+    residual_ = std::max(residual_, r.relative_residual);
+    if (!r.converged) {
+      std::ostringstream m;
+      m << description() << ": no convergence (relative residual " << r.relative_residual << " after "
+        << r.iterations << " iterations, target " << cfg_.cg_tol << ")";
+      throw SolverError(m.str());
+    }
+  }
+
+  Eigen::VectorXd solve_once(const Eigen::VectorXd& rhs) {
+    iterations_ = 0;
+    residual_ = 0;
+    if (sys_.form == System::Form::Complex) {
       const int m = static_cast<int>(rhs.size()) / 2;
       Eigen::VectorXcd b(m);
       for (int i = 0; i < m; ++i) b[i] = {rhs[2 * i], rhs[2 * i + 1]};
@@ -159,16 +258,8 @@ public:
       if (zamg_) {
         Eigen::MatrixXcd X;
         CgOptions o;
-        o.tolerance = cg_tol_;
-        const CgReport r = zamg_->solve(b, X, o);
-        iterations_ = r.iterations;
-        residual_ = r.relative_residual;
-        if (!r.converged) {
-          std::ostringstream m;
-          m << description() << ": no convergence (relative residual " << r.relative_residual << " after "
-            << r.iterations << " iterations, target " << cg_tol_ << ")";
-          throw SolverError(m.str());
-        }
+        o.tolerance = cfg_.cg_tol;
+        report(zamg_->solve(b, X, o));
         x = X.col(0);
       } else {
         x = zchol_->solve(b);
@@ -178,154 +269,47 @@ public:
       for (int i = 0; i < m; ++i) { z[2 * i] = x[i].real(); z[2 * i + 1] = x[i].imag(); }
       return z;
     }
-    if (!split_) return whole_->solve(rhs);
+    auto note = [&](const SparseSolve& s) {
+      iterations_ = std::max(iterations_, s.last_iterations());
+      residual_ = std::max(residual_, s.last_relative_residual());
+    };
+    if (sys_.form == System::Form::Whole) {
+      Eigen::VectorXd z = whole_->solve(rhs);
+      note(*whole_);
+      return z;
+    }
     Eigen::VectorXd z(rhs.size());
-    const int nx = static_cast<int>(xs_.size()), ny = static_cast<int>(ys_.size());
-    if (identical_) {
+    const int nx = static_cast<int>(sys_.xs.size()), ny = static_cast<int>(sys_.ys.size());
+    if (sys_.identical) {
       Eigen::MatrixXd B(nx, 2);
-      for (int i = 0; i < nx; ++i) { B(i, 0) = rhs[xs_[i]]; B(i, 1) = rhs[ys_[i]]; }
+      for (int i = 0; i < nx; ++i) { B(i, 0) = rhs[sys_.xs[i]]; B(i, 1) = rhs[sys_.ys[i]]; }
       const Eigen::MatrixXd X = sx_->solve(B);
-      for (int i = 0; i < nx; ++i) { z[xs_[i]] = X(i, 0); z[ys_[i]] = X(i, 1); }
+      note(*sx_);
+      for (int i = 0; i < nx; ++i) { z[sys_.xs[i]] = X(i, 0); z[sys_.ys[i]] = X(i, 1); }
       return z;
     }
     Eigen::VectorXd bx(nx), by(ny);
-    for (int i = 0; i < nx; ++i) bx[i] = rhs[xs_[i]];
-    for (int i = 0; i < ny; ++i) by[i] = rhs[ys_[i]];
-    const Eigen::VectorXd zx = nx ? Eigen::VectorXd(sx_->solve(bx)) : Eigen::VectorXd();
-    const Eigen::VectorXd zy = ny ? Eigen::VectorXd(sy_->solve(by)) : Eigen::VectorXd();
-    for (int i = 0; i < nx; ++i) z[xs_[i]] = zx[i];
-    for (int i = 0; i < ny; ++i) z[ys_[i]] = zy[i];
+    for (int i = 0; i < nx; ++i) bx[i] = rhs[sys_.xs[i]];
+    for (int i = 0; i < ny; ++i) by[i] = rhs[sys_.ys[i]];
+    Eigen::VectorXd zx, zy;
+    if (nx) { zx = sx_->solve(bx); note(*sx_); }
+    if (ny) { zy = sy_->solve(by); note(*sy_); }
+    for (int i = 0; i < nx; ++i) z[sys_.xs[i]] = zx[i];
+    for (int i = 0; i < ny; ++i) z[sys_.ys[i]] = zy[i];
     return z;
   }
 
-  double predicted_bytes() const { return predicted_bytes_; }
-  /// Iterative paths: CG iterations and relative residual of the last solve (worst of x and y).
-  int iterations() const {
-    if (complex_) return iterations_;
-    int it = 0;
-    for (const SparseSolve* s : {whole_.get(), sx_.get(), sy_.get()}) if (s) it = std::max(it, s->last_iterations());
-    return it;
-  }
-  double residual() const {
-    if (complex_) return residual_;
-    double r = 0;
-    for (const SparseSolve* s : {whole_.get(), sx_.get(), sy_.get()}) if (s) r = std::max(r, s->last_relative_residual());
-    return r;
-  }
-  /// The factors keep what they need; the split/complex copies of the matrix can go.
-  void release_matrices() {
-    H_ = ZMat();
-    // UMFPACK and the Eigen solvers keep pointing at their matrix; CHOLMOD's factor does not.
-    const bool cholmod = sx_ && (sx_->kind() == LinearSolver::Cholmod || sx_->kind() == LinearSolver::AmgCG);
-    if (cholmod) {
-      Kx_ = SpMat();
-      Ky_ = SpMat();
-    }
-  }
-
-  std::string description() const {
-    if (complex_ && zamg_)
-      return "conjugate gradient, " + zamg_->description() + " preconditioner, complex Hermitian (rotation group: u = x + iy)";
-    if (complex_) return "CHOLMOD supernodal Cholesky, complex Hermitian (rotation group: u = x + iy)";
-    const SparseSolve* s = split_ ? sx_.get() : whole_.get();
-    std::string d = s ? s->description() : "none (no unknowns)";
-    if (split_) d += identical_ ? ", x/y decoupled, one factor for both coordinates" : ", x/y decoupled, two factors";
-    return d;
-  }
-
-private:
-  void try_split(const SpMat& K, const std::vector<int>& axis) {
-    const int n = static_cast<int>(K.rows());
-    for (int a : axis) if (a < 0) return;
-    double scale = 0;
-    for (int c = 0; c < K.outerSize(); ++c)
-      for (SpMat::InnerIterator it(K, c); it; ++it) scale = std::max(scale, std::abs(it.value()));
-    for (int c = 0; c < K.outerSize(); ++c)
-      for (SpMat::InnerIterator it(K, c); it; ++it)
-        if (axis[it.row()] != axis[c] && std::abs(it.value()) > 1e-14 * scale) return;
-    xs_.clear();
-    ys_.clear();
-    std::vector<int> local(n);
-    for (int u = 0; u < n; ++u) {
-      local[u] = static_cast<int>(axis[u] == 0 ? xs_.size() : ys_.size());
-      (axis[u] == 0 ? xs_ : ys_).push_back(u);
-    }
-    auto sub = [&](const std::vector<int>& idx, int ax) {
-      std::vector<Eigen::Triplet<double>> t;
-      for (int c : idx)
-        for (SpMat::InnerIterator it(K, c); it; ++it)
-          if (axis[it.row()] == ax) t.emplace_back(local[it.row()], local[c], it.value());
-      SpMat A(static_cast<int>(idx.size()), static_cast<int>(idx.size()));
-      A.setFromTriplets(t.begin(), t.end());
-      return A;
-    };
-    Kx_ = sub(xs_, 0);
-    Ky_ = sub(ys_, 1);
-    split_ = true;
-    // Identical when the y unknowns are the x unknowns' partners (same vertex, unknown after it)
-    // and the two matrices agree entry by entry.
-    if (xs_.size() == ys_.size()) {
-      bool paired = true;
-      for (size_t i = 0; i < xs_.size() && paired; ++i) paired = ys_[i] == xs_[i] + 1;
-      if (paired) {
-        const double diff = (Kx_ - Ky_).norm(), ref = Kx_.norm();
-        identical_ = diff <= 1e-14 * ref;
-      }
-    }
-  }
-
-  /// Rotation groups: every unknown pair (x, y) of a vertex is one complex number and every 2x2
-  /// block is a rotation-scaling [[a, -b], [b, a]], i.e. multiplication by a + ib: the real 2n
-  /// system is an n x n Hermitian one (half the factor memory, about half the flops).
-  void try_complex(const SpMat& K) {
-    const int n = static_cast<int>(K.rows());
-    if (n % 2) return;
-    for (size_t u = 0; u < axis_pairs_.size(); ++u) if (!axis_pairs_[u]) return;
-    if (static_cast<int>(axis_pairs_.size()) != n / 2) return;
-    double scale = 0;
-    for (int c = 0; c < K.outerSize(); ++c)
-      for (SpMat::InnerIterator it(K, c); it; ++it) scale = std::max(scale, std::abs(it.value()));
-    const double tol = 1e-13 * scale;
-    std::vector<Eigen::Triplet<std::complex<double>>> t;
-    t.reserve(K.nonZeros() / 4 + 1);
-    const int* outer = K.outerIndexPtr();
-    const int* inner = K.innerIndexPtr();
-    const double* val = K.valuePtr();
-    for (int c = 0; c < n; c += 2) {
-      // Columns c and c+1 share one pattern of (even, odd) row pairs: block [[a, -b], [b, a]].
-      const int p0 = outer[c], p1 = outer[c + 1], len = p1 - p0;
-      if (len != outer[c + 2] - p1 || len % 2) return;
-      for (int q = 0; q < len; q += 2) {
-        const int r = inner[p0 + q];
-        if (r % 2 || inner[p0 + q + 1] != r + 1 || inner[p1 + q] != r || inner[p1 + q + 1] != r + 1) return;
-        const double a = val[p0 + q], b = val[p0 + q + 1];
-        if (std::abs(val[p1 + q + 1] - a) > tol || std::abs(val[p1 + q] + b) > tol) return;
-        t.emplace_back(r / 2, c / 2, std::complex<double>(a, b));
-      }
-    }
-    H_.resize(n / 2, n / 2);
-    H_.setFromTriplets(t.begin(), t.end());
-    complex_ = true;
-  }
-
- public:
-  /// Per vertex-pair of unknowns (2v, 2v+1): whether they are a free (x, y) pair.
-  std::vector<char> axis_pairs_;
- private:
   using ZMat = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
   using ZChol = Eigen::CholmodSupernodalLLT<ZMat, Eigen::Lower>;
-  bool complex_ = false;
-  Ordering ordering_ = Ordering::Auto;
-  ZMat H_;
+  System sys_;
+  Config cfg_;
+  LinearSolver kind_ = LinearSolver::Cholmod;
+  bool auto_amg_ = false, fallback_ = false;
+  double predicted_bytes_ = 0;
+  int iterations_ = 0;
+  double residual_ = 0;
   std::unique_ptr<ZChol> zchol_;
   std::unique_ptr<AmgSolver<std::complex<double>>> zamg_;
-  double cg_tol_ = 1e-12;
-  mutable int iterations_ = 0;
-  mutable double residual_ = 0;
-  bool split_ = false, identical_ = false;
-  double predicted_bytes_ = 0;
-  std::vector<int> xs_, ys_;
-  SpMat Kx_, Ky_;
   std::unique_ptr<SparseSolve> whole_, sx_, sy_;
 };
 
@@ -350,7 +334,7 @@ struct OrbifoldSolver::Impl {
   std::vector<Eigen::Matrix2d> P;
   std::vector<Eigen::Vector2d> q;
   int n = 0;
-  SpMat K;
+  System sys;
   Factorization solver;
   std::vector<int> axis;  // per unknown: 0 along x, 1 along y, -1 mixed
   std::vector<int> corner_cut;  // 3*#F: cut vertex of original corner (f,k)
@@ -410,20 +394,16 @@ struct OrbifoldSolver::Impl {
   }
 
   void factor() {
-    // Free (x, y) pairs at consecutive unknowns, for the complex path.
-    solver.axis_pairs_.assign(n / 2, 0);
-    bool all_pairs = n % 2 == 0;
-    for (int v = 0; v < static_cast<int>(k.size()) && all_pairs; ++v) {
-      if (k[v] == 1) all_pairs = false;
-      if (k[v] == 2) {
-        const bool xy = offset[v] % 2 == 0 && (P[v] - Eigen::Matrix2d::Identity()).norm() < 1e-15;
-        if (!xy) all_pairs = false; else solver.axis_pairs_[offset[v] / 2] = 1;
-      }
-    }
-    if (!all_pairs) solver.axis_pairs_.clear();
-    solver.setup(K, axis, opt.decouple, opt.solver, symmetric, opt.cg_tolerance, opt.memory_budget_mb * 1048576.0,
-                 opt.ordering, &setup.analyze, &setup.factorize, &setup.assemble);
-    solver.release_matrices();
+    Factorization::Config c;
+    c.kind = opt.solver;
+    c.symmetric = symmetric;
+    c.cg_tol = opt.cg_tolerance;
+    c.budget_bytes = opt.memory_budget_mb * 1048576.0;
+    c.ordering = opt.ordering;
+    c.amg_min = opt.amg_min_unknowns;
+    c.amg = opt.amg;
+    solver.setup(std::move(sys), c, &setup.analyze, &setup.factorize);
+    sys = System();
   }
 
   /// The tile mapped by D, with conjugated isometries.
@@ -526,13 +506,140 @@ struct OrbifoldSolver::Impl {
       }
   }
 
-  void assemble_matrix() {
+  /// Linear parts B_c of the copy maps u_c = B_c z + b_c (reference tile), per cut vertex.
+  std::vector<Eigen::Matrix2d> copy_linear_parts() const {
     const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
     const Tile t = mapped_tile(I);
     const int nvc = oc.cut.num_vertices();
     std::vector<Eigen::Matrix2d> B(nvc);
-    std::vector<Eigen::Vector2d> bb(nvc);
-    for (int c = 0; c < nvc; ++c) copy_affine(c, I, t, B[c], bb[c]);
+    Eigen::Vector2d b;
+    for (int c = 0; c < nvc; ++c) copy_affine(c, I, t, B[c], b);
+    return B;
+  }
+
+  /// Which form the frames allow (see System): Split when every unknown moves along x or y and
+  /// every copy map has a diagonal linear part; Complex when every unknown is a free pair and
+  /// every copy map is a rotation (and the solver is one with a complex path).
+  System::Form choose_form() const {
+    if (!opt.decouple || n == 0) return System::Form::Whole;
+    bool diagonal = true, rotation = n % 2 == 0;
+    for (int a : axis) diagonal = diagonal && a >= 0;
+    for (size_t v = 0; v < k.size() && rotation; ++v)
+      rotation = k[v] == 0 || (k[v] == 2 && offset[v] % 2 == 0 && (P[v] - Eigen::Matrix2d::Identity()).norm() < 1e-15);
+    const double tol = 1e-14;
+    for (int c = 0; c < oc.cut.num_vertices() && (diagonal || rotation); ++c) {
+      if (k[oc.cut.orig[c]] == 0) continue;
+      const Eigen::Matrix2d& A = oc.copy_map[c].A;
+      if (std::abs(A(0, 1)) > tol || std::abs(A(1, 0)) > tol) diagonal = false;
+      if (std::abs(A(0, 0) - A(1, 1)) > tol || std::abs(A(0, 1) + A(1, 0)) > tol) rotation = false;
+    }
+    if (diagonal) return System::Form::Split;
+    const bool complex_solver = symmetric && (opt.solver == LinearSolver::Auto || opt.solver == LinearSolver::Cholmod ||
+                                              opt.solver == LinearSolver::AmgCG);
+    if (rotation && complex_solver) return System::Form::Complex;
+    return System::Form::Whole;
+  }
+
+  /// A scalar system over the vertices with idx[v] >= 0 (one unknown each, idx increasing with v):
+  /// column idx[w] holds rows idx[x] for x in {w} and w's neighbours. Each contribution (a, b, w)
+  /// adds w coef(a, a) at (va, va) and -w coef(a, b) at (va, vb); coef(a, b) = B_a^T B_b restricted
+  /// to the system's component.
+  template <class S, class Coef>
+  Eigen::SparseMatrix<S, Eigen::ColMajor, int> assemble_scalar(const std::vector<int>& idx, int m, Coef&& coef) const {
+    const int nv = mesh.num_vertices();
+    std::vector<int> nb_start(nv + 1, 0), nb_vert;
+    nb_vert.reserve(static_cast<size_t>(topo->vert_edge.size()) + nv);
+    std::vector<int> tmp;
+    for (int w = 0; w < nv; ++w) {
+      if (idx[w] >= 0) {
+        tmp.assign(1, w);
+        for (int i = topo->vert_edge_start[w]; i < topo->vert_edge_start[w + 1]; ++i) {
+          const int e = topo->vert_edge[i];
+          const int x = topo->edge_v[e][0] == w ? topo->edge_v[e][1] : topo->edge_v[e][0];
+          if (idx[x] >= 0) tmp.push_back(x);
+        }
+        std::sort(tmp.begin(), tmp.end());
+        nb_vert.insert(nb_vert.end(), tmp.begin(), tmp.end());
+      }
+      nb_start[w + 1] = static_cast<int>(nb_vert.size());
+    }
+    Eigen::SparseMatrix<S, Eigen::ColMajor, int> M(m, m);
+    M.resizeNonZeros(static_cast<Eigen::Index>(nb_vert.size()));
+    int* outer = M.outerIndexPtr();
+    int* inner = M.innerIndexPtr();
+    S* val = M.valuePtr();
+    outer[0] = 0;
+    for (int w = 0; w < nv; ++w) {
+      if (idx[w] < 0) continue;
+      outer[idx[w] + 1] = nb_start[w + 1] - nb_start[w];
+      for (int q = nb_start[w]; q < nb_start[w + 1]; ++q) inner[q] = idx[nb_vert[q]];
+    }
+    for (int c = 0; c < m; ++c) outer[c + 1] += outer[c];
+    std::fill(val, val + nb_vert.size(), S(0));
+    auto slot = [&](int row_vertex, int col_vertex) {
+      const int* b = nb_vert.data() + nb_start[col_vertex];
+      const int* e = nb_vert.data() + nb_start[col_vertex + 1];
+      const int* it = std::lower_bound(b, e, row_vertex);
+      ORB_ASSERT(it != e && *it == row_vertex, "matrix pattern misses a mesh edge");
+      return static_cast<int>(it - nb_vert.data());
+    };
+    for_each_contribution([&](int a, int b, double w) {
+      const int va = oc.cut.orig[a], vb = oc.cut.orig[b];
+      if (idx[va] < 0) return;
+      val[slot(va, va)] += w * coef(a, a);
+      if (idx[vb] < 0) return;
+      val[slot(va, vb)] -= w * coef(a, b);
+    });
+    return M;
+  }
+
+  void assemble_matrix() {
+    const std::vector<Eigen::Matrix2d> B = copy_linear_parts();
+    sys = System();
+    sys.form = choose_form();
+    const int nv = mesh.num_vertices();
+    if (sys.form == System::Form::Whole) {
+      assemble_whole(B);
+      return;
+    }
+    if (sys.form == System::Form::Complex) {
+      std::vector<int> idx(nv, -1);
+      for (int v = 0; v < nv; ++v) if (k[v] == 2) idx[v] = offset[v] / 2;
+      std::vector<std::complex<double>> z(B.size());
+      for (size_t c = 0; c < B.size(); ++c) z[c] = {B[c](0, 0), B[c](1, 0)};
+      sys.H = assemble_scalar<std::complex<double>>(idx, n / 2, [&](int a, int b) { return std::conj(z[a]) * z[b]; });
+      return;
+    }
+    // Split: per vertex the frame column along x and along y.
+    std::vector<int> col[2] = {std::vector<int>(nv, -1), std::vector<int>(nv, -1)};
+    std::vector<int> idx[2] = {col[0], col[1]};
+    for (int v = 0; v < nv; ++v)
+      for (int i = 0; i < k[v]; ++i) {
+        const int ax = axis[offset[v] + i];
+        col[ax][v] = i;
+        idx[ax][v] = static_cast<int>((ax == 0 ? sys.xs : sys.ys).size());
+        (ax == 0 ? sys.xs : sys.ys).push_back(offset[v] + i);
+      }
+    auto component = [&](int ax) {
+      return assemble_scalar<double>(idx[ax], static_cast<int>((ax == 0 ? sys.xs : sys.ys).size()), [&](int a, int b) {
+        return B[a].col(col[ax][oc.cut.orig[a]]).dot(B[b].col(col[ax][oc.cut.orig[b]]));
+      });
+    };
+    sys.Kx = component(0);
+    // Identical when every vertex has both unknowns and the two matrices agree entry by entry.
+    bool both = sys.xs.size() == sys.ys.size();
+    for (int v = 0; v < nv && both; ++v) both = (col[0][v] >= 0) == (col[1][v] >= 0);
+    sys.Ky = component(1);
+    if (both) {
+      const double diff = (sys.Kx - sys.Ky).norm(), ref = sys.Kx.norm();
+      sys.identical = diff <= 1e-14 * ref;
+      if (sys.identical) sys.Ky = SpMat();
+    }
+  }
+
+  /// The real n x n system (form Whole). B: per cut vertex, the linear part of its copy map.
+  void assemble_whole(const std::vector<Eigen::Matrix2d>& B) {
+    SpMat& K = sys.K;
     // Direct CSC assembly on the vertex-adjacency pattern (no triplet sort): column (w, j) holds
     // rows (v, i) for v in {w} + neighbours of w with unknowns, in increasing unknown order.
     const int nv = mesh.num_vertices();
@@ -767,7 +874,6 @@ struct OrbifoldSolver::Impl {
       r.refined_mesh.V = ((mesh.V * unit).rowwise() + center.transpose()).eval();
     }
     r.unknowns = n;
-    r.solver = solver.description();
     r.predicted_factor_mb = solver.predicted_bytes() / 1048576.0;
     auto t0 = Clock::now();
     {
@@ -785,6 +891,7 @@ struct OrbifoldSolver::Impl {
     }
     const Eigen::VectorXd rhs = assemble_rhs(D);
     const Eigen::VectorXd z = n > 0 ? solver.solve(rhs) : Eigen::VectorXd();
+    r.solver = solver.description();
     r.solver_iterations = solver.iterations();
     r.solver_residual = solver.residual();
     r.uv = reconstruct(z, D);

@@ -65,6 +65,63 @@ TEST(FastPaths, IterativeSolverMeetsItsTarget) {
   EXPECT_EQ(b.status, EmbedStatus::Ok) << b.message;
 }
 
+TEST(FastPaths, MultigridMatchesTheDirectSolveForEveryGroup) {
+  int complex_paths = 0, levels_seen = 0;
+  for (const WallpaperGroup& g : builtin_groups()) {
+    const TriMesh m = mesh_of(g.topology);
+    const auto marks = suggest_marks(m, g);
+    EmbedOptions ref;
+    ref.decouple = false;
+    ref.solver = LinearSolver::EigenLDLT;
+    const EmbedResult a = embed(m, g, marks, ref);
+    EmbedOptions amg;
+    amg.solver = LinearSolver::AmgCG;
+    amg.amg.coarse_size = 20;  // several levels on test-sized meshes
+    amg.cg_tolerance = 1e-13;
+    const EmbedResult b = embed(m, g, marks, amg);
+    ASSERT_EQ(a.uv.rows(), b.uv.rows());
+    EXPECT_LT((a.uv - b.uv).cwiseAbs().maxCoeff(), 1e-9) << g.conway << " " << b.solver;
+    EXPECT_EQ(b.status, EmbedStatus::Ok) << g.conway << ": " << b.message;
+    EXPECT_GT(b.solver_iterations, 0) << g.conway;
+    EXPECT_LE(b.solver_residual, 1e-12) << g.conway;
+    EXPECT_NE(b.solver.find("SA-AMG"), std::string::npos) << b.solver;
+    if (b.solver.find("complex Hermitian") != std::string::npos) ++complex_paths;
+    if (b.solver.find("SA-AMG 1 levels") == std::string::npos) ++levels_seen;
+    test::expect_orbifold_invariants(m, g, b, WeightType::Cotan);
+  }
+  // 333, 442 and 632 are rotation groups with one complex unknown per vertex.
+  EXPECT_EQ(complex_paths, 3);
+  EXPECT_GE(levels_seen, 15);
+}
+
+TEST(FastPaths, AutoPicksMultigridAboveTheThresholdAndFallsBackWhenItFails) {
+  for (const char* gn : {"442", "2222", "*442"}) {
+    const WallpaperGroup& g = find_group(gn);
+    const TriMesh m = mesh_of(g.topology);
+    const auto marks = suggest_marks(m, g);
+    const EmbedResult direct = embed(m, g, marks);
+    EXPECT_EQ(direct.solver.find("AMG"), std::string::npos) << "small systems stay direct: " << direct.solver;
+    EXPECT_EQ(direct.solver_iterations, 0);
+    EmbedOptions low;
+    low.amg_min_unknowns = 1;
+    low.amg.coarse_size = 20;
+    low.cg_tolerance = 1e-13;
+    const EmbedResult a = embed(m, g, marks, low);
+    EXPECT_NE(a.solver.find("SA-AMG"), std::string::npos) << a.solver;
+    EXPECT_LT((a.uv - direct.uv).cwiseAbs().maxCoeff(), 1e-9) << gn;
+    // An unreachable target: CG gives up and auto falls back to CHOLMOD, with the same result.
+    low.cg_tolerance = 1e-30;
+    const EmbedResult b = embed(m, g, marks, low);
+    EXPECT_NE(b.solver.find("fell back to CHOLMOD"), std::string::npos) << b.solver;
+    EXPECT_EQ(b.status, EmbedStatus::Ok) << b.message;
+    EXPECT_LT((b.uv - direct.uv).cwiseAbs().maxCoeff(), 1e-10) << gn;
+    // Asked for explicitly, the same failure is an error, not a silent switch.
+    EmbedOptions forced = low;
+    forced.solver = LinearSolver::AmgCG;
+    EXPECT_THROW(embed(m, g, marks, forced), SolverError) << gn;
+  }
+}
+
 }  // namespace
 
 namespace {

@@ -4,6 +4,7 @@
 // see amg.h). The object keeps the symbolic analysis and the numeric factor (or the multigrid
 // hierarchy), so new right-hand sides and new values with the same pattern re-solve cheaply.
 #include <Eigen/Sparse>
+#include "orbifold/core/amg.h"
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,6 +51,7 @@ public:
   double last_relative_residual() const;
   LinearSolver kind() const;  ///< the resolved kind (never Auto after analyze)
   void set_ordering(Ordering o);  ///< before analyze(); CHOLMOD only
+  void set_amg_options(const AmgOptions& o);  ///< before analyze(); amg only
   /// Bytes the numeric factor is expected to take, known after analyze() (0 before): CHOLMOD
   /// from its symbolic factor (supernode values, row indices, permutation: exact), Eigen LDLT
   /// from its symbolic column counts (exact), UMFPACK from its symbolic analysis (nnz(L+U)

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+#include "orbifold/core/amg.h"
 #include "orbifold/core/sparse_solve.h"
 #include "orbifold/core/weights.h"
 #include "orbifold/embeddings/orbifold_cut.h"
@@ -20,7 +21,12 @@ struct EmbedOptions {
   LinearSolver solver = LinearSolver::Auto;
   bool shape_fix = true;        ///< affine (o, 2222) / diagonal (1-modulus groups) LSCM fix
   double max_residual = 1e-8;   ///< relative harmonic residual above which the result is not usable
-  double cg_tolerance = 1e-12;  ///< relative residual target of the iterative path
+  double cg_tolerance = 1e-12;  ///< relative residual target of the iterative paths (cg, amg)
+  /// Solver auto: symmetric systems with at least this many unknowns use CG with the AMG
+  /// preconditioner (falling back to CHOLMOD if it does not converge); smaller ones CHOLMOD.
+  /// 0 = never AMG. (A complex system counts its complex unknowns.)
+  int amg_min_unknowns = 40000;
+  AmgOptions amg;               ///< multigrid settings of the amg path
   /// Split interior edges joining two boundary vertices first (they would lie on a mirror line
   /// and flatten their faces). Adds vertices at the end; mark ids stay valid.
   bool split_boundary_chords = true;
