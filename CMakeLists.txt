@@ -38,6 +38,8 @@ target_link_libraries(suitesparse INTERFACE ${CHOLMOD_LIB} ${UMFPACK_LIB} ${AMD_
   ${CAMD_LIB} ${CCOLAMD_LIB} ${SSCONFIG_LIB})
 
 find_package(Threads REQUIRED)
+# OpenMP: the multigrid kernels (amg.cpp) split rows between threads.
+find_package(OpenMP REQUIRED)
 
 # Git revision, recorded in every experiment output folder.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

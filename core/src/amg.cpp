@@ -14,6 +14,7 @@ bool AmgOptions::valid(std::string* why) const {
   if (max_levels < 1) return fail("amg max_levels must be >= 1");
   if (!(jacobi_omega >= 0 && jacobi_omega < 2)) return fail("amg jacobi_omega must be in [0, 2)");
   if (sweeps < 1 || sweeps > 10) return fail("amg sweeps must be in [1, 10]");
+  if (smoother_blocks < 1 || smoother_blocks > 256) return fail("amg smoother_blocks must be in [1, 256]");
   return true;
 }
 
@@ -41,27 +42,108 @@ struct Csr {
   double bytes() const { return static_cast<double>(ptr.size()) * sizeof(int) + col.size() * (sizeof(int) + sizeof(S)); }
 };
 
-template <class S>
-Csr<S> from_eigen(Eigen::SparseMatrix<S, Eigen::RowMajor, int> M) {
-  M.makeCompressed();
-  Csr<S> c;
-  c.rows = static_cast<int>(M.rows());
-  c.cols = static_cast<int>(M.cols());
-  c.ptr.assign(M.outerIndexPtr(), M.outerIndexPtr() + c.rows + 1);
-  c.col.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
-  c.val.assign(M.valuePtr(), M.valuePtr() + M.nonZeros());
-  return c;
+/// A Hermitian matrix as a real part over the whole pattern and an imaginary part over the few
+/// entries that have one (seam couplings carrying a rotation; none for real matrices): the
+/// kernels stream R-sized values instead of complex ones. R = double for CG's products, float for
+/// the V-cycle (arithmetic stays double): the smoother and the residual stream the matrix, and the
+/// preconditioner is then an exact symmetric V-cycle of the rounded matrix, which is all CG needs.
+template <class R>
+struct SplitCsr {
+  Csr<R> re;                 // full pattern
+  Csr<R> im;                 // rows of all n, entries only where the imaginary part is nonzero
+  std::vector<int> dpos;     // per row, position of the diagonal entry in re
+  int rows() const { return re.rows; }
+  long nnz() const { return re.nnz(); }
+  double bytes() const { return re.bytes() + im.bytes() + dpos.size() * sizeof(int); }
+};
+
+inline double real_part(double a) { return a; }
+inline double real_part(std::complex<double> a) { return a.real(); }
+inline double imag_part(double) { return 0; }
+inline double imag_part(std::complex<double> a) { return a.imag(); }
+/// i v x (only reached for complex vectors: real matrices have no imaginary entries).
+inline double times_i(double, double) { return 0; }
+inline std::complex<double> times_i(double v, std::complex<double> x) { return {-v * x.imag(), v * x.real()}; }
+
+template <class R, class S>
+SplitCsr<R> split(const Csr<S>& M) {
+  SplitCsr<R> o;
+  o.re.rows = o.re.cols = o.im.rows = o.im.cols = M.rows;
+  o.re.ptr = M.ptr;
+  o.re.col = M.col;
+  o.re.val.resize(M.val.size());
+  o.im.ptr.assign(M.rows + 1, 0);
+  o.dpos.assign(M.rows, -1);
+  for (int i = 0; i < M.rows; ++i) {
+    for (int k = M.ptr[i]; k < M.ptr[i + 1]; ++k) {
+      o.re.val[k] = static_cast<R>(real_part(M.val[k]));
+      if (M.col[k] == i) o.dpos[i] = k;
+      const double im = imag_part(M.val[k]);
+      if (im != 0) {
+        o.im.col.push_back(M.col[k]);
+        o.im.val.push_back(static_cast<R>(im));
+      }
+    }
+    o.im.ptr[i + 1] = static_cast<int>(o.im.col.size());
+  }
+  return o;
 }
 
-template <class S>
-Eigen::SparseMatrix<S, Eigen::RowMajor, int> to_eigen(const Csr<S>& c) {
-  Eigen::SparseMatrix<S, Eigen::RowMajor, int> M(c.rows, c.cols);
-  M.resizeNonZeros(c.nnz());
-  std::copy(c.ptr.begin(), c.ptr.end(), M.outerIndexPtr());
-  std::copy(c.col.begin(), c.col.end(), M.innerIndexPtr());
-  std::copy(c.val.begin(), c.val.end(), M.valuePtr());
-  return M;
+/// Transpose of a CSR matrix (columns sorted in each row of the result).
+Csr<double> transpose(const Csr<double>& M) {
+  Csr<double> T;
+  T.rows = M.cols;
+  T.cols = M.rows;
+  T.ptr.assign(T.rows + 1, 0);
+  for (int c : M.col) ++T.ptr[c + 1];
+  for (int i = 0; i < T.rows; ++i) T.ptr[i + 1] += T.ptr[i];
+  T.col.resize(M.col.size());
+  T.val.resize(M.col.size());
+  std::vector<int> fill(T.ptr.begin(), T.ptr.end() - 1);
+  for (int i = 0; i < M.rows; ++i)
+    for (int k = M.ptr[i]; k < M.ptr[i + 1]; ++k) {
+      const int q = fill[M.col[k]]++;
+      T.col[q] = i;
+      T.val[q] = M.val[k];
+    }
+  return T;
 }
+
+/// R A P for R = P^T, row by row with a dense accumulator over the coarse columns.
+template <class S>
+Csr<S> galerkin(const Csr<double>& R, const Csr<S>& A, const Csr<double>& P) {
+  Csr<S> C;
+  C.rows = C.cols = R.rows;
+  C.ptr.assign(C.rows + 1, 0);
+  C.col.reserve(static_cast<size_t>(R.rows) * 12);
+  C.val.reserve(static_cast<size_t>(R.rows) * 12);
+  std::vector<int> mark(P.cols, -1);
+  std::vector<S> acc(P.cols, S(0));
+  std::vector<int> cols;
+  for (int I = 0; I < R.rows; ++I) {
+    cols.clear();
+    for (int kr = R.ptr[I]; kr < R.ptr[I + 1]; ++kr) {
+      const int i = R.col[kr];
+      const double ri = R.val[kr];
+      for (int ka = A.ptr[i]; ka < A.ptr[i + 1]; ++ka) {
+        const int j = A.col[ka];
+        const S ra = ri * A.val[ka];
+        for (int kp = P.ptr[j]; kp < P.ptr[j + 1]; ++kp) {
+          const int J = P.col[kp];
+          if (mark[J] != I) { mark[J] = I; acc[J] = S(0); cols.push_back(J); }
+          acc[J] += ra * P.val[kp];
+        }
+      }
+    }
+    std::sort(cols.begin(), cols.end());
+    for (int J : cols) { C.col.push_back(J); C.val.push_back(acc[J]); }
+    C.ptr[I + 1] = static_cast<int>(C.col.size());
+  }
+  return C;
+}
+
+/// Rows from which the kernels split work between threads.
+constexpr int kParallelRows = 20000;
 
 /// y = M x (or y += M x).
 template <class S, class T>
@@ -69,9 +151,48 @@ void spmv(const Csr<S>& M, const T* x, T* y, bool add) {
   const int* p = M.ptr.data();
   const int* c = M.col.data();
   const S* v = M.val.data();
+#pragma omp parallel for schedule(static) if (M.rows >= kParallelRows)
   for (int i = 0; i < M.rows; ++i) {
     T s = add ? y[i] : T(0);
     for (int k = p[i]; k < p[i + 1]; ++k) s += v[k] * x[c[k]];
+    y[i] = s;
+  }
+}
+
+/// sum over i of f(i), in 16 fixed chunks added in order: parallel, and the same result whatever
+/// the number of threads. f may also update entry i (each i is visited once).
+template <class F>
+double chunked_sum(int n, F&& f) {
+  constexpr int kChunks = 16;
+  double part[kChunks] = {};
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+  for (int c = 0; c < kChunks; ++c) {
+    const int lo = static_cast<int>(static_cast<long>(n) * c / kChunks);
+    const int hi = static_cast<int>(static_cast<long>(n) * (c + 1) / kChunks);
+    double s = 0;
+    for (int i = lo; i < hi; ++i) s += f(i);
+    part[c] = s;
+  }
+  double s = 0;
+  for (double v : part) s += v;
+  return s;
+}
+
+/// y = M x for a split matrix.
+template <class R, class T>
+void spmv(const SplitCsr<R>& M, const T* x, T* y) {
+  const int* p = M.re.ptr.data();
+  const int* c = M.re.col.data();
+  const R* v = M.re.val.data();
+  const int* ip = M.im.ptr.data();
+  const int* ic = M.im.col.data();
+  const R* iv = M.im.val.data();
+  const int n = M.rows();
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+  for (int i = 0; i < n; ++i) {
+    T s(0);
+    for (int k = p[i]; k < p[i + 1]; ++k) s += static_cast<double>(v[k]) * x[c[k]];
+    for (int k = ip[i]; k < ip[i + 1]; ++k) s += times_i(iv[k], x[ic[k]]);
     y[i] = s;
   }
 }
@@ -82,10 +203,12 @@ template <class T>
 struct AmgSolver<T>::Impl {
   AmgOptions opt;
   struct Level {
-    Csr<T> A;
+    Csr<T> A;                  // during setup only
+    SplitCsr<float> S;         // the smoother's and the residual's copy
     std::vector<double> dinv;  // 1 / a_ii
     Csr<double> P, R;          // prolongator (n by nc) and its transpose
-    mutable std::vector<T> x, b, r;
+    mutable std::vector<T> x, b, r, xold;
+    int rows() const { return static_cast<int>(dinv.size()); }
   };
   std::vector<Level> levels;
   Block coarse_dense;
@@ -93,29 +216,76 @@ struct AmgSolver<T>::Impl {
   int coarse_sweeps = 0;  // > 0: the coarsest level is smoothed, not solved
   static constexpr int kDenseLimit = 3000;
   long fine_nnz = 0;
+  SplitCsr<double> fine;       // the fine matrix for CG
 
+  /// One Gauss-Seidel sweep (forward or backward). Large levels split their rows into
+  /// opt.smoother_blocks contiguous blocks swept side by side: Gauss-Seidel inside a block, the
+  /// other blocks' values from before the sweep. Backward mirrors forward, so the V-cycle stays
+  /// symmetric; the result depends on the block count, never on the thread count.
   void gauss_seidel(const Level& L, const T* b, T* x, bool forward, bool zero_start) const {
-    const int n = L.A.rows;
-    const int* p = L.A.ptr.data();
-    const int* c = L.A.col.data();
-    const T* v = L.A.val.data();
+    const int n = L.rows();
+    const int* p = L.S.re.ptr.data();
+    const int* c = L.S.re.col.data();
+    const float* v = L.S.re.val.data();
+    const int* ip = L.S.im.ptr.data();
+    const int* ic = L.S.im.col.data();
+    const float* iv = L.S.im.val.data();
     const double* dinv = L.dinv.data();
-    auto row = [&](int i) {
-      T s = b[i];
-      for (int k = p[i]; k < p[i + 1]; ++k) {
-        const int j = c[k];
-        if (j != i) s -= v[k] * x[j];
-      }
-      x[i] = s * dinv[i];
-    };
+    const int nb = n >= kParallelRows ? opt.smoother_blocks : 1;
     if (zero_start) std::fill(x, x + n, T(0));
-    if (forward) for (int i = 0; i < n; ++i) row(i);
-    else for (int i = n - 1; i >= 0; --i) row(i);
+    T* xold = L.xold.data();
+    if (nb > 1 && !zero_start) std::copy(x, x + n, xold);
+#pragma omp parallel for schedule(static, 1) if (nb > 1)
+    for (int blk = 0; blk < nb; ++blk) {
+      const int lo = static_cast<int>(static_cast<long>(n) * blk / nb);
+      const int hi = static_cast<int>(static_cast<long>(n) * (blk + 1) / nb);
+      // Inside the block the newest values; outside it the values from before the sweep (0 from a zero start).
+      auto value = [&](int j) -> T { return (j >= lo && j < hi) ? x[j] : (zero_start ? T(0) : xold[j]); };
+      auto row = [&](int i) {
+        T s = b[i];
+        for (int k = p[i]; k < p[i + 1]; ++k) {
+          const int j = c[k];
+          if (j != i) s -= static_cast<double>(v[k]) * (nb == 1 ? x[j] : value(j));
+        }
+        for (int k = ip[i]; k < ip[i + 1]; ++k) s -= times_i(iv[k], nb == 1 ? x[ic[k]] : value(ic[k]));
+        x[i] = s * dinv[i];
+      };
+      if (forward) for (int i = lo; i < hi; ++i) row(i);
+      else for (int i = hi - 1; i >= lo; --i) row(i);
+    }
+  }
+
+  /// r = b - A x right after one forward sweep from x = 0: the sweep solved (D + L_block) x = b,
+  /// so r = -(U_block + off-block) x, i.e. row i's entries right of the diagonal and those left of
+  /// its block: about half the matrix.
+  void residual_after_forward(const Level& L, const T* x, T* r) const {
+    const int n = L.rows();
+    const int* p = L.S.re.ptr.data();
+    const int* c = L.S.re.col.data();
+    const float* v = L.S.re.val.data();
+    const int* ip = L.S.im.ptr.data();
+    const int* ic = L.S.im.col.data();
+    const float* iv = L.S.im.val.data();
+    const int* dpos = L.S.dpos.data();
+    const int nb = n >= kParallelRows ? opt.smoother_blocks : 1;
+#pragma omp parallel for schedule(static, 1) if (nb > 1)
+    for (int blk = 0; blk < nb; ++blk) {
+      const int lo = static_cast<int>(static_cast<long>(n) * blk / nb);
+      const int hi = static_cast<int>(static_cast<long>(n) * (blk + 1) / nb);
+      for (int i = lo; i < hi; ++i) {
+        T s(0);
+        for (int k = p[i]; k < p[i + 1] && c[k] < lo; ++k) s += static_cast<double>(v[k]) * x[c[k]];
+        for (int k = dpos[i] + 1; k < p[i + 1]; ++k) s += static_cast<double>(v[k]) * x[c[k]];
+        for (int k = ip[i]; k < ip[i + 1]; ++k)
+          if (ic[k] < lo || ic[k] > i) s += times_i(iv[k], x[ic[k]]);
+        r[i] = -s;
+      }
+    }
   }
 
   void vcycle(size_t l, const T* b, T* x) const {
     const Level& L = levels[l];
-    const int n = L.A.rows;
+    const int n = L.rows();
     if (l + 1 == levels.size() && coarse_sweeps > 0) {
       for (int s = 0; s < coarse_sweeps; ++s) {
         gauss_seidel(L, b, x, true, s == 0);
@@ -132,8 +302,13 @@ struct AmgSolver<T>::Impl {
     for (int s = 0; s < opt.sweeps; ++s) gauss_seidel(L, b, x, true, s == 0);
     // r = b - A x; coarse rhs = R r
     T* r = L.r.data();
-    spmv(L.A, x, r, false);
-    for (int i = 0; i < n; ++i) r[i] = b[i] - r[i];
+    if (opt.sweeps == 1) {
+      residual_after_forward(L, x, r);
+    } else {
+      spmv(L.S, x, r);
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+      for (int i = 0; i < n; ++i) r[i] = b[i] - r[i];
+    }
     const Level& C = levels[l + 1];
     spmv(L.R, r, C.b.data(), false);
     vcycle(l + 1, C.b.data(), C.x.data());
@@ -195,6 +370,34 @@ struct AmgSolver<T>::Impl {
     return na;
   }
 
+  /// Largest eigenvalue of D_f^-1 A_f (the lumped strong-coupling matrix), by 12 power steps
+  /// from a fixed pseudo-random start; in (0, 2].
+  static double filtered_lambda_max(int n, const std::vector<int>& sptr, const std::vector<int>& scol,
+                                    const std::vector<double>& sval) {
+    std::vector<double> x(n), y(n), dsum(n, 0.0);
+    for (int i = 0; i < n; ++i) {
+      for (int k = sptr[i]; k < sptr[i + 1]; ++k) dsum[i] += sval[k];
+      x[i] = 1.0 + 0.5 * std::sin(12.9898 * i + 0.5);  // deterministic, not constant (A_f 1 = 0)
+    }
+    double lambda = 1.0;
+    for (int it = 0; it < 12; ++it) {
+      double num = 0, den = 0;
+      for (int i = 0; i < n; ++i) {
+        if (dsum[i] <= 0) { y[i] = 0; continue; }
+        double s = dsum[i] * x[i];
+        for (int k = sptr[i]; k < sptr[i + 1]; ++k) s -= sval[k] * x[scol[k]];
+        y[i] = s / dsum[i];
+        num += y[i] * y[i];
+        den += x[i] * x[i];
+      }
+      if (den == 0 || num == 0) return 1.0;
+      lambda = std::sqrt(num / den);
+      const double inv = 1.0 / std::sqrt(num);
+      for (int i = 0; i < n; ++i) x[i] = y[i] * inv;
+    }
+    return std::min(2.0, std::max(lambda, 1e-3));
+  }
+
   /// Smoothed prolongator P = (I - w D_f^-1 A_f) P0, with A_f the strong couplings lumped so
   /// that its rows sum to zero (P keeps the constant vector on every aggregate).
   Csr<double> prolongator(int n, int na, const std::vector<int>& sptr, const std::vector<int>& scol,
@@ -205,7 +408,7 @@ struct AmgSolver<T>::Impl {
     P.ptr.assign(n + 1, 0);
     P.col.reserve(static_cast<size_t>(n) * 3);
     P.val.reserve(static_cast<size_t>(n) * 3);
-    const double w = opt.jacobi_omega;
+    const double w = opt.jacobi_omega > 0 ? opt.jacobi_omega : 4.0 / (3.0 * filtered_lambda_max(n, sptr, scol, sval));
     for (int i = 0; i < n; ++i) {
       const size_t start = P.col.size();
       double s = 0;
@@ -222,13 +425,17 @@ struct AmgSolver<T>::Impl {
         add(agg[i], 1.0 - w);
         for (int k = sptr[i]; k < sptr[i + 1]; ++k) add(agg[scol[k]], w * sval[k] / s);
       }
-      // Sorted columns within the row.
-      std::vector<std::pair<int, double>> row;
-      for (size_t q = start; q < P.col.size(); ++q) if (P.val[q] != 0) row.emplace_back(P.col[q], P.val[q]);
-      std::sort(row.begin(), row.end());
-      P.col.resize(start);
-      P.val.resize(start);
-      for (auto& e : row) { P.col.push_back(e.first); P.val.push_back(e.second); }
+      // Sorted columns within the row (insertion sort: a handful of entries), zeros dropped.
+      for (size_t a = start + 1; a < P.col.size(); ++a)
+        for (size_t b = a; b > start && P.col[b - 1] > P.col[b]; --b) {
+          std::swap(P.col[b - 1], P.col[b]);
+          std::swap(P.val[b - 1], P.val[b]);
+        }
+      size_t keep = start;
+      for (size_t q = start; q < P.col.size(); ++q)
+        if (P.val[q] != 0) { P.col[keep] = P.col[q]; P.val[keep] = P.val[q]; ++keep; }
+      P.col.resize(keep);
+      P.val.resize(keep);
       P.ptr[i + 1] = static_cast<int>(P.col.size());
     }
     return P;
@@ -284,9 +491,12 @@ void AmgSolver<T>::setup(const Mat& A) {
                           " matrix is not positive (" + std::to_string(d[i]) + "): the system is not positive definite");
       L.dinv[i] = 1.0 / d[i];
     }
+    L.S = split<float>(L.A);
+    if (s.levels.size() == 1) s.fine = split<double>(L.A);
     L.x.assign(n, T(0));
     L.b.assign(n, T(0));
     L.r.assign(n, T(0));
+    if (n >= kParallelRows && s.opt.smoother_blocks > 1) L.xold.assign(n, T(0));
     if (stalled || n <= s.opt.coarse_size || static_cast<int>(s.levels.size()) >= s.opt.max_levels) break;
     std::vector<int> sptr, scol, agg;
     std::vector<double> sval;
@@ -297,19 +507,11 @@ void AmgSolver<T>::setup(const Mat& A) {
     if (na >= n || na == 0) break;  // nothing to coarsen (no in-sheet couplings)
     L.P = s.prolongator(n, na, sptr, scol, sval, agg);
     // Galerkin coarse operator R A P with R = P^T (P real, so P^T = P^H).
-    using RM = Eigen::SparseMatrix<T, Eigen::RowMajor, int>;
-    using RD = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
-    const RD Pd = to_eigen(L.P);
-    RD Rd = Pd.transpose();
-    L.R = from_eigen(Rd);
-    const RM Pt = Pd.template cast<T>();
-    const RM Rt = Rd.template cast<T>();
-    const RM AP = to_eigen(L.A) * Pt;
-    RM Ac = Rt * AP;
-    Ac.makeCompressed();
+    L.R = transpose(L.P);
     typename Impl::Level C;
-    C.A = from_eigen(Ac);
+    C.A = galerkin(L.R, L.A, L.P);
     stalled = na > 0.9 * n;  // little gained: this coarse level is the last
+    L.A = Csr<T>();  // the level keeps its split copies only
     s.levels.push_back(std::move(C));
   }
   // Dense Cholesky of the coarsest level; if coarsening stalled above kDenseLimit unknowns, the
@@ -319,12 +521,14 @@ void AmgSolver<T>::setup(const Mat& A) {
   s.coarse_sweeps = 0;
   if (nc > Impl::kDenseLimit) {
     s.coarse_sweeps = 4;
+    s.levels.back().A = Csr<T>();
     return;
   }
   s.coarse_dense = Block::Zero(nc, nc);
   for (int i = 0; i < nc; ++i)
     for (int k = Lc.A.ptr[i]; k < Lc.A.ptr[i + 1]; ++k) s.coarse_dense(i, Lc.A.col[k]) = Lc.A.val[k];
   s.coarse.compute(s.coarse_dense);
+  s.levels.back().A = Csr<T>();
   if (s.coarse.info() != Eigen::Success)
     throw SolverError("amg: the coarsest " + std::to_string(nc) + "x" + std::to_string(nc) +
                       " matrix is not positive definite");
@@ -335,7 +539,7 @@ template <class T>
 void AmgSolver<T>::apply(const Vec& r, Vec& z) const {
   const Impl& s = *impl_;
   ORB_ASSERT(!s.levels.empty(), "amg: setup() first");
-  ORB_ASSERT(r.size() == s.levels[0].A.rows, "amg: vector size");
+  ORB_ASSERT(r.size() == s.levels[0].rows(), "amg: vector size");
   z.resize(r.size());
   s.vcycle(0, r.data(), z.data());
 }
@@ -344,8 +548,8 @@ template <class T>
 CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, const Block* X0) const {
   const Impl& s = *impl_;
   ORB_ASSERT(!s.levels.empty(), "amg: setup() first");
-  const Csr<T>& A = s.levels[0].A;
-  const int n = A.rows;
+  const SplitCsr<double>& A = s.fine;
+  const int n = A.rows();
   ORB_ASSERT(B.rows() == n, "amg: right-hand side size");
   X.resize(n, B.cols());
   CgReport worst;
@@ -360,7 +564,7 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
       x.setZero();
       rep.converged = true;
     } else {
-      spmv(A, x.data(), q.data(), false);
+      spmv(A, x.data(), q.data());
       r = b - q;
       const double target = cg.tolerance * bnorm;
       double rnorm = r.norm();
@@ -370,21 +574,27 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
         p = z;
         double rz = re(r.dot(z));
         for (; it < cg.max_iterations; ++it) {
-          spmv(A, p.data(), q.data(), false);
-          const double pq = re(p.dot(q));
+          spmv(A, p.data(), q.data());
+          const double pq = chunked_sum(n, [&](int i) { return re(conj_(p[i]) * q[i]); });
           if (!(pq > 0)) break;  // breakdown: not positive definite (or exactly converged)
           const double alpha = rz / pq;
-          x += alpha * p;
-          r -= alpha * q;
-          rnorm = r.norm();
+          // x += alpha p; r -= alpha q; |r|^2, in one pass
+          const double rr = chunked_sum(n, [&](int i) {
+            x[i] += alpha * p[i];
+            r[i] -= alpha * q[i];
+            return mag2(r[i]);
+          });
+          rnorm = std::sqrt(rr);
           if (rnorm <= target) { ++it; break; }
           apply(r, z);
-          const double rz2 = re(r.dot(z));
-          p = z + (rz2 / rz) * p;
+          const double rz2 = chunked_sum(n, [&](int i) { return re(conj_(r[i]) * z[i]); });
+          const double beta = rz2 / rz;
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+          for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
           rz = rz2;
         }
       }
-      spmv(A, x.data(), q.data(), false);
+      spmv(A, x.data(), q.data());
       rep.iterations = it;
       rep.relative_residual = (b - q).norm() / bnorm;
       // The recurrence can drift below the true residual; allow the true one a factor of 10.
@@ -401,20 +611,21 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
 template <class T> int AmgSolver<T>::levels() const { return static_cast<int>(impl_->levels.size()); }
 template <class T> std::vector<int> AmgSolver<T>::level_sizes() const {
   std::vector<int> v;
-  for (const auto& L : impl_->levels) v.push_back(L.A.rows);
+  for (const auto& L : impl_->levels) v.push_back(L.rows());
   return v;
 }
 template <class T> double AmgSolver<T>::operator_complexity() const {
   double total = 0;
-  for (const auto& L : impl_->levels) total += static_cast<double>(L.A.nnz());
+  for (const auto& L : impl_->levels) total += static_cast<double>(L.S.nnz());
   return impl_->fine_nnz ? total / static_cast<double>(impl_->fine_nnz) : 0;
 }
 template <class T> double AmgSolver<T>::bytes() const {
-  double b = 0;
+  double b = impl_->fine.bytes();
   for (const auto& L : impl_->levels)
-    b += L.A.bytes() + L.P.bytes() + L.R.bytes() + L.dinv.size() * sizeof(double) + 3.0 * L.A.rows * sizeof(T);
+    b += L.S.bytes() + L.P.bytes() + L.R.bytes() + L.dinv.size() * (sizeof(double) + sizeof(int)) +
+         (3.0 + (L.xold.empty() ? 0 : 1)) * L.rows() * sizeof(T);
   if (!impl_->levels.empty() && impl_->coarse_sweeps == 0) {
-    const double nc = impl_->levels.back().A.rows;
+    const double nc = impl_->levels.back().rows();
     b += nc * nc * sizeof(T);
   }
   return b;

@@ -22,8 +22,13 @@ struct AmgOptions {
   double strength = 0.08;      ///< |a_ij| >= strength * sqrt(a_ii a_jj) for a strong coupling
   int coarse_size = 600;       ///< stop coarsening at or below this many unknowns (dense Cholesky)
   int max_levels = 16;
-  double jacobi_omega = 2.0 / 3.0;  ///< prolongator smoothing P = (I - w D^-1 A_f) P0
+  /// Prolongator smoothing P = (I - w D_f^-1 A_f) P0; 0 = 4 / (3 lambda_max(D_f^-1 A_f)), estimated
+  /// by power iteration on each level.
+  double jacobi_omega = 0;
   int sweeps = 1;              ///< Gauss-Seidel sweeps before and after each coarse correction
+  /// Levels of 20000+ unknowns split their rows into this many blocks smoothed in parallel
+  /// (Gauss-Seidel inside, Jacobi between); results depend on this number, not on the threads.
+  int smoother_blocks = 2;
   bool valid(std::string* why = nullptr) const;
 };
 
