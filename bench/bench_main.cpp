@@ -80,7 +80,8 @@ struct Options {
   std::uint64_t seed = 1;
   bool study = false;
   std::string cgal = "auto";        ///< "auto" (beside this executable), "off", or a path
-  int cgal_max_vertices = 200000;   ///< skip the CGAL peer above this (its SparseLU is slow)
+  int cgal_max_vertices = 700000;   ///< skip the CGAL peer above this
+  std::string cgal_solver = "umfpack";  ///< the peer's linear solver: umfpack (its fastest) or sparselu (its default)
   int study_max_vertices = 1000000; ///< skip the study above this (it factors ten variants)
   bool markdown = true;
   // hidden (child mode)
@@ -95,7 +96,8 @@ struct Options {
                "usage: orbifold_bench [--sizes 10000,40000,160000,650000] [--group 442] [--weights cotan]\n"
                "                      [--solver auto] [--mesh FILE [--cones a,b,c]]... [--repeat N]\n"
                "                      [--noise 0.2] [--seed 1] [--study] [--cgal auto|off|PATH]\n"
-               "                      [--cgal-max-vertices 200000] [--study-max-vertices 1000000] [--json OUT]\n"
+               "                      [--cgal-max-vertices 700000] [--cgal-solver umfpack|sparselu]\n"
+               "                      [--study-max-vertices 1000000] [--json OUT]\n"
                "  --sizes     icosphere target vertex counts (make_icosphere_near; default when no --mesh)\n"
                "  --mesh      a mesh file; the following --cones (0-based vertex ids) belong to it\n"
                "              (no --cones: orb::suggest_marks)\n"
@@ -149,6 +151,10 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--study") o.study = true;
     else if (a == "--cgal") o.cgal = next();
     else if (a == "--cgal-max-vertices") o.cgal_max_vertices = std::atoi(next().c_str());
+    else if (a == "--cgal-solver") {
+      o.cgal_solver = next();
+      if (o.cgal_solver != "umfpack" && o.cgal_solver != "sparselu") usage("--cgal-solver must be umfpack or sparselu");
+    }
     else if (a == "--study-max-vertices") o.study_max_vertices = std::atoi(next().c_str());
     else if (a == "--no-markdown") o.markdown = false;
     else if (a == "--child-case") o.child_case = std::atoi(next().c_str());
@@ -855,16 +861,18 @@ void print_tables(const json& cases) {
   bool any_cgal = false;
   for (const auto& c : cases) any_cgal |= c.contains("cgal") && c["cgal"].is_object() && c["cgal"].contains("total");
   if (any_cgal) {
-    std::printf("\n### CGAL peer (Orbifold_Tutte_parameterizer_3, Eigen SparseLU; seconds)\n\n");
-    print_header({"case", "type", "convert", "seams", "seam mesh+cones", "assemble", "solve (finalize+LU)", "uv out",
-                  "total", "peak MB", "ours total", "ours/CGAL", "seam source"});
+    std::printf("\n### CGAL peer (Orbifold_Tutte_parameterizer_3; seconds)\n\n");
+    print_header({"case", "type", "solver", "convert", "seams", "seam mesh+cones", "assemble", "solve (finalize+LU)",
+                  "uv out", "total", "flipped", "peak MB", "ours total", "ours/CGAL", "CGAL/ours", "seam source"});
     for (const auto& c : cases) {
       if (!c.contains("cgal") || !c["cgal"].contains("total")) continue;
       const json& g = c["cgal"];
-      print_row({c.value("label", "?"), g.value("type", "?"), fmt(num(g, "convert")), fmt(num(g, "seams")),
-                 fmt(num(g, "seam_mesh")), fmt(num(g, "assemble")), fmt(num(g, "solve")), fmt(num(g, "uv_out")),
-                 fmt(num(g, "total")), fmt(num(g, "peak_rss_kb") / 1024, 1), fmt(num(sub(c, "stages"), "total")),
-                 fmt(num(sub(c, "stages"), "total") / num(g, "total")), g.value("seam_source", "?")});
+      print_row({c.value("label", "?"), g.value("type", "?"), g.value("solver_option", "?"), fmt(num(g, "convert")),
+                 fmt(num(g, "seams")), fmt(num(g, "seam_mesh")), fmt(num(g, "assemble")), fmt(num(g, "solve")),
+                 fmt(num(g, "uv_out")), fmt(num(g, "total")), fmt(num(g, "flipped_faces"), 0),
+                 fmt(num(g, "peak_rss_kb") / 1024, 1), fmt(num(sub(c, "stages"), "total")),
+                 fmt(num(sub(c, "stages"), "total") / num(g, "total")),
+                 fmt(num(g, "total") / num(sub(c, "stages"), "total"), 1), g.value("seam_source", "?")});
     }
     for (const auto& c : cases)
       if (c.contains("cgal") && c["cgal"].contains("error"))
@@ -974,7 +982,7 @@ int parent_main(const Options& o, int argc, char** argv) {
         std::string cones;
         for (int v : c["path_marks"]) cones += (cones.empty() ? "" : ",") + std::to_string(v);
         std::vector<std::string> a = {cgal_exe, "--type", cgal_type_for(group.conway), "--cones", cones,
-                                      "--out", cg_out};
+                                      "--solver", o.cgal_solver, "--out", cg_out};
         if (c.contains("seams_file")) a.insert(a.end(), {"--seams", c["seams_file"].get<std::string>()});
         if (mc.file.empty()) {
           char nb[32];

@@ -7,8 +7,10 @@
 // CGAL's pipeline: Surface_mesh from the vertex/face arrays; seams = Dijkstra shortest paths between
 // consecutive cones (orbifold_shortest_path.h) marked on a Seam_mesh; cones located on the seam
 // mesh; parameterize() assembles the KKT system (cotan Laplacian of the cut mesh plus Lagrange
-// multipliers for cone positions and seam rotations) and solves it with its default solver, Eigen
-// SparseLU (COLAMD ordering). A timing wrapper around the solver traits splits the linear solve.
+// multipliers for cone positions and seam rotations) and solves it with UMFPACK (64-bit indices;
+// --solver umfpack, the default: the fastest solver CGAL's traits can use) or CGAL's default Eigen
+// SparseLU (COLAMD ordering; --solver sparselu). A timing wrapper around the solver traits splits
+// the linear solve.
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -17,6 +19,7 @@
 #include <CGAL/boost/graph/Seam_mesh.h>
 
 #include <Eigen/SparseLU>
+#include <Eigen/UmfPackSupport>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -63,6 +66,7 @@ struct SolveTimes {
   long n = 0, nnz = 0;
 };
 SolveTimes g_solve;
+bool g_umfpack = true;
 
 typedef Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType> LU;
 struct Timed_solver_traits : public CGAL::Eigen_solver_traits<LU> {
@@ -77,6 +81,22 @@ struct Timed_solver_traits : public CGAL::Eigen_solver_traits<LU> {
     g_solve.finalize = since(t0);
     g_solve.n = static_cast<long>(E.rows());
     g_solve.nnz = static_cast<long>(E.nonZeros());
+    if (g_umfpack) {
+      // UMFPACK with 64-bit indices (umfpack_dl_*), on a long-index copy of the matrix.
+      t0 = Clock::now();
+      const Eigen::SparseMatrix<double, Eigen::ColMajor, long> EL = E.cast<double>();
+      Eigen::UmfPackLU<Eigen::SparseMatrix<double, Eigen::ColMajor, long>> umf;
+      umf.analyzePattern(EL);
+      g_solve.analyze = since(t0);
+      t0 = Clock::now();
+      umf.factorize(EL);
+      g_solve.factorize = since(t0);
+      if (umf.info() != Eigen::Success) return false;
+      t0 = Clock::now();
+      X = umf.solve(B);
+      g_solve.solve = since(t0);
+      return umf.info() == Eigen::Success;
+    }
     t0 = Clock::now();
     solver().analyzePattern(E);
     g_solve.analyze = since(t0);
@@ -105,7 +125,7 @@ long proc_status_kb(const char* field) {
   std::fprintf(stderr,
                "usage: orbifold_cgal_peer (--size N [--noise 0.2] [--seed 1] | --mesh FILE) --cones a,b,c[,d]\n"
                "                          [--type square|diamond|triangle|parallelogram] [--weights cotan|mvc]\n"
-               "                          [--seams FILE] [--out FILE]\n"
+               "                          [--seams FILE] [--solver umfpack|sparselu] [--out FILE]\n"
                "  cones: 0-based vertex ids in the order the seam visits them (square: order-4, order-2, order-4)\n"
                "  seams: 'u v' vertex pairs of a cut through the cones, used if CGAL's own paths overlap\n");
   std::exit(2);
@@ -134,6 +154,11 @@ int main(int argc, char** argv) {
     else if (a == "--seams") seams_file = next();
     else if (a == "--type") type = next();
     else if (a == "--weights") weights = next();
+    else if (a == "--solver") {
+      const std::string v = next();
+      if (v != "umfpack" && v != "sparselu") usage("--solver must be umfpack or sparselu");
+      g_umfpack = v == "umfpack";
+    }
     else if (a == "--cones") {
       std::stringstream ss(next());
       std::string item;
@@ -155,7 +180,8 @@ int main(int argc, char** argv) {
   out["type"] = type;
   out["weights"] = weights;
   out["cones"] = cones;
-  out["solver"] = "Eigen SparseLU (COLAMD), CGAL default";
+  out["solver"] = g_umfpack ? "UMFPACK LU (64-bit indices) via Eigen::UmfPackLU" : "Eigen SparseLU (COLAMD), CGAL default";
+  out["solver_option"] = g_umfpack ? "umfpack" : "sparselu";
   try {
     auto t0 = Clock::now();
     const orb::TriMesh tm = size > 0 ? orb::make_icosphere_near(size, noise, seed) : orb::read_mesh(mesh_file);

@@ -144,7 +144,9 @@ public:
       d += ", complex Hermitian (rotation group: u = x + iy)";
     } else {
       const SparseSolve* s = sys_.form == System::Form::Split ? sx_.get() : whole_.get();
-      d = s ? s->description() : "none (no unknowns)";
+      d = zamg_ ? "conjugate gradient, " + zamg_->description() + " preconditioner, x + iy as one right-hand side"
+          : s   ? s->description()
+                : "none (no unknowns)";
       if (sys_.form == System::Form::Split)
         d += sys_.identical ? ", x/y decoupled, one factor for both coordinates" : ", x/y decoupled, two factors";
     }
@@ -186,6 +188,18 @@ private:
     switch (sys_.form) {
       case System::Form::Whole: run(whole_, sys_.K); break;
       case System::Form::Split:
+        if (sys_.identical && kind_ == LinearSolver::AmgCG) {
+          // One hierarchy, and x + iy as one complex right-hand side: CG then solves both
+          // coordinates in the same iterations, reading the (real) matrix once per iteration.
+          const ZMat H = sys_.Kx.cast<std::complex<double>>();
+          check_budget(2.5 * static_cast<double>(H.nonZeros()) * (sizeof(double) + sizeof(int)) +
+                       16.0 * H.rows() * sizeof(std::complex<double>));
+          zamg_ = std::make_unique<AmgSolver<std::complex<double>>>(cfg_.amg);
+          const auto t0 = Clock::now();
+          zamg_->setup(H);
+          *t_factor += seconds_since(t0);
+          break;
+        }
         run(sx_, sys_.Kx);
         if (!sys_.identical) run(sy_, sys_.Ky);
         break;
@@ -280,6 +294,16 @@ private:
     }
     Eigen::VectorXd z(rhs.size());
     const int nx = static_cast<int>(sys_.xs.size()), ny = static_cast<int>(sys_.ys.size());
+    if (sys_.identical && zamg_) {
+      Eigen::VectorXcd b(nx);
+      for (int i = 0; i < nx; ++i) b[i] = {rhs[sys_.xs[i]], rhs[sys_.ys[i]]};
+      Eigen::MatrixXcd X;
+      CgOptions o;
+      o.tolerance = cfg_.cg_tol;
+      report(zamg_->solve(b, X, o));
+      for (int i = 0; i < nx; ++i) { z[sys_.xs[i]] = X(i, 0).real(); z[sys_.ys[i]] = X(i, 0).imag(); }
+      return z;
+    }
     if (sys_.identical) {
       Eigen::MatrixXd B(nx, 2);
       for (int i = 0; i < nx; ++i) { B(i, 0) = rhs[sys_.xs[i]]; B(i, 1) = rhs[sys_.ys[i]]; }

@@ -429,8 +429,8 @@ OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const 
   oc.tile_vertex.assign(nvc, -1);
   for (int j = 0; j < n; ++j) oc.tile_vertex[L[oc.corner_position[j]]] = j;
   oc.mirror_side_of.assign(nvc, -1);
-  // Twin graph over cut vertices.
-  std::vector<std::vector<std::pair<int, Isometry>>> adj(nvc);
+  // Twin graph over cut vertices (edges only at seam vertices), as flat lists.
+  std::vector<std::pair<int, std::pair<int, Isometry>>> twin_edges;
   for (int j = 0; j < n; ++j) {
     const TileSide& sd = t.sides[j];
     const auto seg = segment(j);
@@ -454,40 +454,57 @@ OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const 
     if (sd.g.det() > 0) std::reverse(tw.begin(), tw.end());
     sp.b = tw;
     for (size_t i = 0; i < sp.a.size(); ++i) {
-      adj[sp.a[i]].push_back({sp.b[i], sp.g});
-      adj[sp.b[i]].push_back({sp.a[i], sp.g.inverse()});
+      twin_edges.push_back({sp.a[i], {sp.b[i], sp.g}});
+      twin_edges.push_back({sp.b[i], {sp.a[i], sp.g.inverse()}});
     }
     oc.seams.push_back(std::move(sp));
   }
-  // Copies of each mesh vertex.
-  std::vector<std::vector<int>> copies(m.num_vertices());
-  for (int c = 0; c < nvc; ++c) copies[oc.cut.orig[c]].push_back(c);
-  oc.kind.assign(m.num_vertices(), VertexKind::Free);
-  oc.reference_copy.assign(m.num_vertices(), -1);
+  std::vector<int> adj_start(nvc + 1, 0);
+  for (const auto& e : twin_edges) ++adj_start[e.first + 1];
+  for (int c = 0; c < nvc; ++c) adj_start[c + 1] += adj_start[c];
+  std::vector<std::pair<int, Isometry>> adj(twin_edges.size());
+  {
+    std::vector<int> fill(adj_start.begin(), adj_start.end() - 1);
+    for (const auto& e : twin_edges) adj[fill[e.first]++] = e.second;
+  }
+  // Copies of each mesh vertex, grouped by vertex (copies in increasing order).
+  const int nv = m.num_vertices();
+  std::vector<int> copy_start(nv + 1, 0), copies(nvc);
+  for (int c = 0; c < nvc; ++c) ++copy_start[oc.cut.orig[c] + 1];
+  for (int v = 0; v < nv; ++v) copy_start[v + 1] += copy_start[v];
+  {
+    std::vector<int> fill(copy_start.begin(), copy_start.end() - 1);
+    for (int c = 0; c < nvc; ++c) copies[fill[oc.cut.orig[c]]++] = c;
+  }
+  oc.kind.assign(nv, VertexKind::Free);
+  oc.reference_copy.assign(nv, -1);
   oc.copy_map.assign(nvc, Isometry::identity());
   std::vector<char> done(nvc, 0);
-  for (int v = 0; v < m.num_vertices(); ++v) {
-    const auto& cs = copies[v];
-    if (cs.empty()) continue;  // unreferenced
+  std::vector<int> queue;
+  for (int v = 0; v < nv; ++v) {
+    const int* cs = copies.data() + copy_start[v];
+    const int ncs = copy_start[v + 1] - copy_start[v];
+    if (ncs == 0) continue;  // unreferenced
     int ref = cs[0];
     bool sliding = false;
-    for (int c : cs)
-      if (oc.mirror_side_of[c] >= 0) { ref = c; sliding = true; break; }
+    for (int q = 0; q < ncs; ++q)
+      if (oc.mirror_side_of[cs[q]] >= 0) { ref = cs[q]; sliding = true; break; }
     const std::string& role = mt.vertex_role[v];
     const bool fixed = !role.empty() && is_mark(group.role(role).kind);
     oc.kind[v] = fixed ? VertexKind::Fixed : sliding ? VertexKind::Sliding : VertexKind::Free;
     oc.reference_copy[v] = ref;
-    std::deque<int> q = {ref};
     done[ref] = 1;
-    while (!q.empty()) {
-      const int c = q.front();
-      q.pop_front();
-      for (const auto& [d, g] : adj[c]) {
-        const Isometry gd = g * oc.copy_map[c];
+    if (ncs == 1 && adj_start[ref] == adj_start[ref + 1]) continue;  // interior vertex: one copy, identity
+    queue.assign(1, ref);
+    for (size_t head = 0; head < queue.size(); ++head) {
+      const int c = queue[head];
+      for (int a = adj_start[c]; a < adj_start[c + 1]; ++a) {
+        const int d = adj[a].first;
+        const Isometry gd = adj[a].second * oc.copy_map[c];
         if (!done[d]) {
           done[d] = 1;
           oc.copy_map[d] = gd;
-          q.push_back(d);
+          queue.push_back(d);
         } else if (!fixed && gd.distance(oc.copy_map[d]) > 1e-9) {
           std::ostringstream s;
           s << "inconsistent seam transforms around vertex " << v << " (tile '" << t.name << "')";
@@ -495,7 +512,7 @@ OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const 
         }
       }
     }
-    for (int c : cs) ORB_ASSERT(done[c] || fixed, "copy not reached by the twin relations");
+    for (int q = 0; q < ncs; ++q) ORB_ASSERT(done[cs[q]] || fixed, "copy not reached by the twin relations");
   }
   return oc;
 }
