@@ -12,20 +12,38 @@ std::vector<int> shortest_path(const TriMesh& m, const EdgeTopology& topo, const
                                const std::vector<char>& is_target, const std::vector<char>& blocked,
                                const std::vector<char>* blocked_edges, const std::vector<double>* edge_length) {
   const int n = m.num_vertices();
+  // With Euclidean edge lengths and a few targets, A*: the straight-line distance to the nearest
+  // target is a consistent lower bound, so the first target popped is still the nearest one, and
+  // far fewer vertices are visited than by Dijkstra's full disk.
+  std::vector<int> targets;
+  if (!edge_length) {
+    for (int v = 0; v < n && targets.size() <= 8; ++v)
+      if (is_target[v]) targets.push_back(v);
+    if (targets.size() > 8) targets.clear();
+  }
+  auto h = [&](int v) {
+    double best = 0;
+    for (size_t i = 0; i < targets.size(); ++i) {
+      const double d = (m.V.row(v) - m.V.row(targets[i])).norm();
+      best = i == 0 ? d : std::min(best, d);
+    }
+    return best;
+  };
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<int> parent(n, -1);
-  using Item = std::pair<double, int>;
+  using Item = std::pair<double, int>;  // (dist + heuristic, vertex)
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
   for (int s : sources) {
     ORB_ASSERT(s >= 0 && s < n, "source out of range");
     dist[s] = 0;
-    pq.push({0.0, s});
+    pq.push({h(s), s});
   }
   int found = -1;
   while (!pq.empty()) {
-    auto [d, v] = pq.top();
+    const auto [key, v] = pq.top();
     pq.pop();
-    if (d > dist[v]) continue;
+    const double d = dist[v];
+    if (key > d + h(v) * (1 + 1e-12) + 1e-300) continue;  // stale entry
     if (is_target[v] && !(std::find(sources.begin(), sources.end(), v) != sources.end() && d == 0)) {
       found = v;
       break;
@@ -41,7 +59,7 @@ std::vector<int> shortest_path(const TriMesh& m, const EdgeTopology& topo, const
       if (nd < dist[w]) {
         dist[w] = nd;
         parent[w] = v;
-        pq.push({nd, w});
+        pq.push({nd + h(w), w});
       }
     }
   }

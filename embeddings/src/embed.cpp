@@ -51,8 +51,8 @@ bool EmbedOptions::valid(std::string* why) const {
   return true;
 }
 
-void check_topology(const TriMesh& mesh, const WallpaperGroup& group) {
-  const MeshReport r = make_report(mesh);
+MeshReport check_topology(const TriMesh& mesh, const WallpaperGroup& group) {
+  MeshReport r = make_report(mesh);
   require_clean(r, "mesh");
   if (r.surface != group.topology) {
     std::ostringstream s;
@@ -61,6 +61,7 @@ void check_topology(const TriMesh& mesh, const WallpaperGroup& group) {
     else s << "a " << to_string(r.surface) << " (" << r.topology_string() << ")";
     throw MeshError(s.str());
   }
+  return r;
 }
 
 namespace {
@@ -378,8 +379,8 @@ struct OrbifoldSolver::Impl {
       mesh.V.rowwise() -= center.transpose();
       mesh.V /= unit;
     }
-    check_topology(mesh, group);
-    if (opt.split_boundary_chords) added_vertices = split_boundary_chords(mesh);
+    const MeshReport rep = check_topology(mesh, group);
+    if (opt.split_boundary_chords && rep.boundary_edges > 0) added_vertices = split_boundary_chords(mesh);
     topo = std::make_unique<EdgeTopology>(mesh);
     setup.validate = seconds_since(t0);
     t0 = Clock::now();

@@ -121,13 +121,16 @@ void parse_run(Obj& o, RunConfig& r) {
   }
   o.get("max_residual", r.embed.max_residual);
   o.get("memory_budget_mb", r.embed.memory_budget_mb);
+  o.get("cg_tolerance", r.embed.cg_tolerance);
+  o.get("amg_min_unknowns", r.embed.amg_min_unknowns);
   std::string why;
   if (!r.embed.valid(&why)) throw ConfigError((o.key("").empty() || o.key("") == "." ? std::string("options") : o.key("")) + ": " + why);
   if (r.group_file.empty()) wrap(o.key("group"), [&] { find_group(r.group); return 0; });
 }
 
 const std::vector<std::string> kRunKeys = {"name", "group", "group_file", "marks", "weights", "negative_weights",
-                                           "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed", "memory_budget_mb", "ordering"};
+                                           "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed", "memory_budget_mb", "ordering",
+                                           "cg_tolerance", "amg_min_unknowns"};
 
 }  // namespace
 
@@ -149,7 +152,8 @@ ExperimentConfig parse_experiment(const json& j, const std::string& source, cons
   Obj o(j, "");
   try {
     o.allow({"name", "description", "mesh", "outputs", "runs", "group", "group_file", "marks", "weights",
-             "negative_weights", "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed", "memory_budget_mb", "ordering"});
+             "negative_weights", "solver", "shape_fix", "max_residual", "tile_shape", "cut_seed", "memory_budget_mb", "ordering",
+             "cg_tolerance", "amg_min_unknowns"});
     o.get("name", c.name);
     o.get("description", c.description);
     if (o.has("mesh")) {
@@ -265,7 +269,9 @@ json resolved_json(const ExperimentConfig& c) {
                {"tile_shape", {{r.embed.tile_shape(0, 0), r.embed.tile_shape(0, 1)}, {r.embed.tile_shape(1, 0), r.embed.tile_shape(1, 1)}}},
                {"cut_seed", r.embed.cut_seed},
                {"memory_budget_mb", r.embed.memory_budget_mb},
-               {"ordering", to_string(r.embed.ordering)}};
+               {"ordering", to_string(r.embed.ordering)},
+               {"cg_tolerance", r.embed.cg_tolerance},
+               {"amg_min_unknowns", r.embed.amg_min_unknowns}};
     if (r.group_file.empty()) rj["group"] = r.group; else rj["group_file"] = r.group_file;
     if (r.marks.empty()) rj["marks"] = "auto"; else rj["marks"] = r.marks;
     runs.push_back(rj);

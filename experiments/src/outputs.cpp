@@ -45,6 +45,8 @@ nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, con
   j["fell_back_to_mvc"] = r.weight_stats.fell_back_to_mvc;
   j["weights_symmetrized"] = r.weights_symmetrized;
   j["solver"] = r.solver;
+  j["solver_iterations"] = r.solver_iterations;
+  j["solver_residual"] = r.solver_residual;
   j["predicted_factor_mb"] = r.predicted_factor_mb;
   j["unknowns"] = r.unknowns;
   j["added_vertices"] = r.added_vertices;

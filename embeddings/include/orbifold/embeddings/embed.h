@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 #include "orbifold/core/amg.h"
+#include "orbifold/core/report.h"
 #include "orbifold/core/sparse_solve.h"
 #include "orbifold/core/weights.h"
 #include "orbifold/embeddings/orbifold_cut.h"
@@ -120,6 +121,7 @@ private:
 };
 
 /// Checks the mesh (report) against the group's topology; throws MeshError naming both.
-void check_topology(const TriMesh& mesh, const WallpaperGroup& group);
+/// Returns the report.
+MeshReport check_topology(const TriMesh& mesh, const WallpaperGroup& group);
 
 }  // namespace orb
