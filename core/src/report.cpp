@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -287,7 +288,9 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
   for (int f = 0; f < nf; ++f) {
     const int b = fstart[f], n = fstart[f + 1] - b;
     bool degenerate = n < 3;
-    if (!degenerate) {
+    if (!degenerate && n == 3) {
+      degenerate = fidx[b] == fidx[b + 1] || fidx[b] == fidx[b + 2] || fidx[b + 1] == fidx[b + 2];
+    } else if (!degenerate) {
       tmp.assign(fidx + b, fidx + b + n);
       std::sort(tmp.begin(), tmp.end());
       degenerate = std::adjacent_find(tmp.begin(), tmp.end()) != tmp.end();
@@ -315,9 +318,20 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
     detail::reserve_huge(sidx, static_cast<size_t>(nc));
     for (int f = 0; f < nf; ++f) {
       const size_t b = sidx.size();
-      sidx.insert(sidx.end(), fidx + fstart[f], fidx + fstart[f + 1]);
-      std::sort(sidx.begin() + static_cast<long>(b), sidx.end());
-      sidx.erase(std::unique(sidx.begin() + static_cast<long>(b), sidx.end()), sidx.end());
+      if (fstart[f + 1] - fstart[f] == 3) {
+        // Triangles: a three-element sorting network.
+        int a = fidx[fstart[f]], c = fidx[fstart[f] + 1], d = fidx[fstart[f] + 2];
+        if (a > c) std::swap(a, c);
+        if (c > d) std::swap(c, d);
+        if (a > c) std::swap(a, c);
+        sidx.push_back(a);
+        if (c != a) sidx.push_back(c);
+        if (d != c) sidx.push_back(d);
+      } else {
+        sidx.insert(sidx.end(), fidx + fstart[f], fidx + fstart[f + 1]);
+        std::sort(sidx.begin() + static_cast<long>(b), sidx.end());
+        sidx.erase(std::unique(sidx.begin() + static_cast<long>(b), sidx.end()), sidx.end());
+      }
       sstart[static_cast<size_t>(f) + 1] = static_cast<int>(sidx.size());
     }
     std::vector<int> fb = detail::make_huge(static_cast<size_t>(nv) + 1, 0);
@@ -358,24 +372,31 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
     for (size_t i = 0; i < dups.size() && i < kFirst; ++i) r.first_duplicate_faces.push_back(dups[i]);
   }
 
-  // Duplicate vertices: exact coordinate equality among finite vertices.
+  // Duplicate vertices: exact coordinate equality among finite vertices, by an open-addressing
+  // hash of the coordinates (-0 counted equal to 0, as == does): each vertex equal to an earlier
+  // one counts once.
   {
-    struct P {
-      double x, y, z;
-      int i;
+    auto bits = [](double x) {
+      if (x == 0) x = 0;  // -0 -> +0
+      std::uint64_t u;
+      std::memcpy(&u, &x, sizeof u);
+      return u;
     };
-    std::vector<P> pts;
-    detail::reserve_huge(pts, static_cast<size_t>(nv));
-    for (int v = 0; v < nv; ++v)
-      if (finite[static_cast<size_t>(v)]) pts.push_back({V(v, 0), V(v, 1), V(v, 2), v});
-    std::sort(pts.begin(), pts.end(), [](const P& a, const P& b) {
-      if (a.x != b.x) return a.x < b.x;
-      if (a.y != b.y) return a.y < b.y;
-      if (a.z != b.z) return a.z < b.z;
-      return a.i < b.i;
-    });
-    for (size_t k = 1; k < pts.size(); ++k)
-      if (pts[k].x == pts[k - 1].x && pts[k].y == pts[k - 1].y && pts[k].z == pts[k - 1].z) ++r.duplicate_vertices;
+    size_t cap = 16;
+    while (cap < 2 * static_cast<size_t>(nv)) cap *= 2;
+    std::vector<int> slot = detail::make_huge<int>(cap, -1);
+    for (int v = 0; v < nv; ++v) {
+      if (!finite[static_cast<size_t>(v)]) continue;
+      std::uint64_t h = bits(V(v, 0)) * 0x9E3779B97F4A7C15ull;
+      h ^= bits(V(v, 1)) + 0xBF58476D1CE4E5B9ull + (h << 6) + (h >> 2);
+      h ^= bits(V(v, 2)) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+      h ^= h >> 31;
+      for (size_t q = h & (cap - 1);; q = (q + 1) & (cap - 1)) {
+        const int w = slot[q];
+        if (w < 0) { slot[q] = v; break; }
+        if (V(w, 0) == V(v, 0) && V(w, 1) == V(v, 1) && V(w, 2) == V(v, 2)) { ++r.duplicate_vertices; break; }
+      }
+    }
   }
 
   // Genus and surface type (manifold only).
