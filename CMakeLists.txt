@@ -38,8 +38,12 @@ target_link_libraries(suitesparse INTERFACE ${CHOLMOD_LIB} ${UMFPACK_LIB} ${AMD_
   ${CAMD_LIB} ${CCOLAMD_LIB} ${SSCONFIG_LIB})
 
 find_package(Threads REQUIRED)
-# OpenMP: the multigrid kernels (amg.cpp) split rows between threads.
-find_package(OpenMP REQUIRED)
+# OpenMP: the multigrid kernels (amg.cpp) split rows between threads. Optional (g++ has it; clang
+# needs libomp-dev): without it the same kernels run on one thread, with the same results.
+find_package(OpenMP)
+if(NOT OpenMP_CXX_FOUND)
+  message(STATUS "orbifold: OpenMP not found, the multigrid kernels run single-threaded")
+endif()
 
 # Git revision, recorded in every experiment output folder.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

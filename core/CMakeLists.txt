@@ -2,4 +2,7 @@
 file(GLOB ORB_CORE_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(orb_core STATIC ${ORB_CORE_SRC})
 target_include_directories(orb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(orb_core PUBLIC Eigen3::Eigen suitesparse Threads::Threads PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(orb_core PUBLIC Eigen3::Eigen suitesparse Threads::Threads)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(orb_core PRIVATE OpenMP::OpenMP_CXX)
+endif()

@@ -251,7 +251,7 @@ void SparseSolve::factorize(const SpMat& A) {
   s.factored = true;
 }
 
-Eigen::MatrixXd SparseSolve::solve(const Eigen::MatrixXd& B) const {
+Eigen::MatrixXd SparseSolve::solve(const Eigen::MatrixXd& B, const Eigen::MatrixXd* X0) const {
   const Impl& s = *impl_;
   if (!s.factored) throw SolverError("solve() called before a successful factorize()");
   Eigen::MatrixXd X;
@@ -262,7 +262,7 @@ Eigen::MatrixXd SparseSolve::solve(const Eigen::MatrixXd& B) const {
     case LinearSolver::UmfpackLU: X = s.umf->solve(B); info = s.umf->info(); break;
     case LinearSolver::EigenLU: X = s.lu->solve(B); info = s.lu->info(); break;
     case LinearSolver::ConjugateGradient:
-      X = s.cg->solve(B);
+      X = X0 ? Eigen::MatrixXd(s.cg->solveWithGuess(B, *X0)) : Eigen::MatrixXd(s.cg->solve(B));
       info = s.cg->info();
       s.iterations = static_cast<int>(s.cg->iterations());
       s.residual = s.cg->error();
@@ -270,7 +270,7 @@ Eigen::MatrixXd SparseSolve::solve(const Eigen::MatrixXd& B) const {
     case LinearSolver::AmgCG: {
       CgOptions o;
       o.tolerance = s.cg_tol;
-      const CgReport r = s.amg->solve(B, X, o);
+      const CgReport r = s.amg->solve(B, X, o, X0);
       s.iterations = r.iterations;
       s.residual = r.relative_residual;
       if (!r.converged) {

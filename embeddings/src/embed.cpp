@@ -119,21 +119,26 @@ public:
       build(t_analyze, t_factor);
     } catch (const SolverError&) {
       if (!auto_amg_) throw;
-      fall_back(t_analyze, t_factor);
+      fall_back(t_analyze, t_factor, "the AMG setup failed");
     }
   }
 
-  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) {
+  /// guess: a starting point for the iterative paths (ignored by the direct ones), or null.
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs, const Eigen::VectorXd* guess = nullptr) {
     try {
-      return solve_once(rhs);
+      return solve_once(rhs, guess);
     } catch (const SolverError&) {
       if (!auto_amg_ || fallback_) throw;
       double ta = 0, tf = 0;
-      fall_back(&ta, &tf);
-      return solve_once(rhs);
+      fall_back(&ta, &tf, "AMG-CG did not converge");
+      return solve_once(rhs, guess);
     }
   }
 
+  /// Auto chose AMG-CG and has not fallen back yet: the caller may still ask for CHOLMOD.
+  bool can_fall_back() const { return auto_amg_ && !fallback_; }
+  /// Switch auto's AMG-CG to CHOLMOD (factors now); why goes into description().
+  void use_direct(double* t_analyze, double* t_factor, const std::string& why) { fall_back(t_analyze, t_factor, why); }
   double predicted_bytes() const { return predicted_bytes_; }
   int iterations() const { return iterations_; }
   double residual() const { return residual_; }
@@ -151,7 +156,7 @@ public:
       if (sys_.form == System::Form::Split)
         d += sys_.identical ? ", x/y decoupled, one factor for both coordinates" : ", x/y decoupled, two factors";
     }
-    if (fallback_) d += " (auto: AMG-CG did not converge; fell back to CHOLMOD)";
+    if (fallback_) d += " (auto: " + fallback_why_ + "; fell back to CHOLMOD)";
     return d;
   }
 
@@ -242,9 +247,10 @@ private:
     }
   }
 
-  void fall_back(double* t_analyze, double* t_factor) {
+  void fall_back(double* t_analyze, double* t_factor, const std::string& why) {
     ORB_ASSERT(auto_amg_, "fall-back only from auto");
     fallback_ = true;
+    fallback_why_ = why;
     kind_ = LinearSolver::Cholmod;
     auto_amg_ = false;
     ORB_ASSERT(sys_.K.rows() + sys_.Kx.rows() + sys_.H.rows() > 0, "auto keeps the matrix for the fall-back");
@@ -262,7 +268,7 @@ private:
     }
   }
 
-  Eigen::VectorXd solve_once(const Eigen::VectorXd& rhs) {
+  Eigen::VectorXd solve_once(const Eigen::VectorXd& rhs, const Eigen::VectorXd* guess) {
     iterations_ = 0;
     residual_ = 0;
     if (sys_.form == System::Form::Complex) {
@@ -271,10 +277,14 @@ private:
       for (int i = 0; i < m; ++i) b[i] = {rhs[2 * i], rhs[2 * i + 1]};
       Eigen::VectorXcd x;
       if (zamg_) {
-        Eigen::MatrixXcd X;
+        Eigen::MatrixXcd X, X0;
+        if (guess) {
+          X0.resize(m, 1);
+          for (int i = 0; i < m; ++i) X0(i, 0) = {(*guess)[2 * i], (*guess)[2 * i + 1]};
+        }
         CgOptions o;
         o.tolerance = cfg_.cg_tol;
-        report(zamg_->solve(b, X, o));
+        report(zamg_->solve(b, X, o, guess ? &X0 : nullptr));
         x = X.col(0);
       } else {
         x = zchol_->solve(b);
@@ -289,7 +299,8 @@ private:
       residual_ = std::max(residual_, s.last_relative_residual());
     };
     if (sys_.form == System::Form::Whole) {
-      Eigen::VectorXd z = whole_->solve(rhs);
+      const Eigen::MatrixXd G = guess ? Eigen::MatrixXd(*guess) : Eigen::MatrixXd();
+      Eigen::VectorXd z = whole_->solve(rhs, guess ? &G : nullptr);
       note(*whole_);
       return z;
     }
@@ -298,10 +309,14 @@ private:
     if (sys_.identical && zamg_) {
       Eigen::VectorXcd b(nx);
       for (int i = 0; i < nx; ++i) b[i] = {rhs[sys_.xs[i]], rhs[sys_.ys[i]]};
-      Eigen::MatrixXcd X;
+      Eigen::MatrixXcd X, X0;
+      if (guess) {
+        X0.resize(nx, 1);
+        for (int i = 0; i < nx; ++i) X0(i, 0) = {(*guess)[sys_.xs[i]], (*guess)[sys_.ys[i]]};
+      }
       CgOptions o;
       o.tolerance = cfg_.cg_tol;
-      report(zamg_->solve(b, X, o));
+      report(zamg_->solve(b, X, o, guess ? &X0 : nullptr));
       for (int i = 0; i < nx; ++i) { z[sys_.xs[i]] = X(i, 0).real(); z[sys_.ys[i]] = X(i, 0).imag(); }
       return z;
     }
@@ -317,8 +332,15 @@ private:
     for (int i = 0; i < nx; ++i) bx[i] = rhs[sys_.xs[i]];
     for (int i = 0; i < ny; ++i) by[i] = rhs[sys_.ys[i]];
     Eigen::VectorXd zx, zy;
-    if (nx) { zx = sx_->solve(bx); note(*sx_); }
-    if (ny) { zy = sy_->solve(by); note(*sy_); }
+    Eigen::MatrixXd gx, gy;
+    if (guess) {
+      gx.resize(nx, 1);
+      gy.resize(ny, 1);
+      for (int i = 0; i < nx; ++i) gx(i, 0) = (*guess)[sys_.xs[i]];
+      for (int i = 0; i < ny; ++i) gy(i, 0) = (*guess)[sys_.ys[i]];
+    }
+    if (nx) { zx = sx_->solve(bx, guess ? &gx : nullptr); note(*sx_); }
+    if (ny) { zy = sy_->solve(by, guess ? &gy : nullptr); note(*sy_); }
     for (int i = 0; i < nx; ++i) z[sys_.xs[i]] = zx[i];
     for (int i = 0; i < ny; ++i) z[sys_.ys[i]] = zy[i];
     return z;
@@ -330,6 +352,7 @@ private:
   Config cfg_;
   LinearSolver kind_ = LinearSolver::Cholmod;
   bool auto_amg_ = false, fallback_ = false;
+  std::string fallback_why_;
   double predicted_bytes_ = 0;
   int iterations_ = 0;
   double residual_ = 0;
@@ -360,6 +383,9 @@ struct OrbifoldSolver::Impl {
   std::vector<Eigen::Vector2d> q;
   int n = 0;
   System sys;
+  // The last solve's reference positions and shape (warm start of the next solve).
+  std::vector<Eigen::Vector2d> last_uref;
+  Eigen::Matrix2d last_D = Eigen::Matrix2d::Identity();
   Factorization solver;
   std::vector<int> axis;  // per unknown: 0 along x, 1 along y, -1 mixed
   std::vector<int> corner_cut;  // 3*#F: cut vertex of original corner (f,k)
@@ -888,6 +914,45 @@ struct OrbifoldSolver::Impl {
     return L;
   }
 
+  /// Solve for shape D (warm-started for the iterative paths), reconstruct, shape fix, measure.
+  void solve_and_measure(EmbedResult& r, const Eigen::Matrix2d& D, const Eigen::VectorXd& rhs, bool allow_fix,
+                         double t_frames) {
+    auto t0 = Clock::now();
+    // Warm start for the iterative paths: a linear map commuting with the group takes the
+    // harmonic map for one tile to the one for the mapped tile, so D D_last^-1 applied to the
+    // last reference positions, read in the new frames, is the new solution up to rounding.
+    Eigen::VectorXd guess;
+    if (!last_uref.empty() && n > 0) {
+      const Eigen::Matrix2d M = D * last_D.inverse();
+      guess.resize(n);
+      for (size_t v = 0; v < k.size(); ++v)
+        for (int i = 0; i < k[v]; ++i) guess[offset[v] + i] = P[v].col(i).dot(M * last_uref[v] - q[v]);
+    }
+    const Eigen::VectorXd z = n > 0 ? solver.solve(rhs, guess.size() ? &guess : nullptr) : Eigen::VectorXd();
+    r.solver = solver.description();
+    r.solver_iterations = solver.iterations();
+    r.solver_residual = solver.residual();
+    r.uv = reconstruct(z, D);
+    last_D = D;
+    last_uref.assign(k.size(), Eigen::Vector2d::Zero());
+    for (size_t v = 0; v < k.size(); ++v)
+      if (oc.reference_copy[v] >= 0) last_uref[v] = r.uv.row(oc.reference_copy[v]).transpose();
+    r.times.solve = t_frames + seconds_since(t0);
+    r.shape_map = D;
+    if (allow_fix && opt.shape_fix && group.shape_fix != ShapeFix::None) {
+      t0 = Clock::now();
+      const Eigen::Matrix2d L = shape_fix_map(r.uv, &r.lscm_before, &r.lscm_after);
+      r.uv = (r.uv * L.transpose()).eval();
+      r.shape_map = L * D;
+      r.times.shape_fix = seconds_since(t0);
+    }
+    r.tile = mapped_tile(r.shape_map);
+    r.cut = oc;
+    t0 = Clock::now();
+    measure(r, r.shape_map);
+    r.times.measure = seconds_since(t0);
+  }
+
   EmbedResult run(const Eigen::Matrix2d& D, bool allow_fix) {
     EmbedResult r;
     r.times = setup;
@@ -915,25 +980,22 @@ struct OrbifoldSolver::Impl {
       }
     }
     const Eigen::VectorXd rhs = assemble_rhs(D);
-    const Eigen::VectorXd z = n > 0 ? solver.solve(rhs) : Eigen::VectorXd();
-    r.solver = solver.description();
-    r.solver_iterations = solver.iterations();
-    r.solver_residual = solver.residual();
-    r.uv = reconstruct(z, D);
-    r.times.solve = seconds_since(t0);
-    r.shape_map = D;
-    if (allow_fix && opt.shape_fix && group.shape_fix != ShapeFix::None) {
-      t0 = Clock::now();
-      const Eigen::Matrix2d L = shape_fix_map(r.uv, &r.lscm_before, &r.lscm_after);
-      r.uv = (r.uv * L.transpose()).eval();
-      r.shape_map = L * D;
-      r.times.shape_fix = seconds_since(t0);
+    const double t_frames = seconds_since(t0);
+    const EmbedResult fresh = r;  // measure() accumulates: a retry starts from here
+    solve_and_measure(r, D, rhs, allow_fix, t_frames);
+    // Auto's multigrid solves to a residual target; a face whose image is smaller than what that
+    // target leaves (meshes with faces collapsed near precision) can come out flipped where the
+    // direct solve keeps it. Then auto re-solves with CHOLMOD and keeps that result.
+    if (solver.can_fall_back() && (r.flipped_faces > 0 || r.residuals.harmonic > opt.max_residual)) {
+      std::ostringstream why;
+      why << "the AMG-CG result had " << r.flipped_faces << " flipped faces";
+      solver.use_direct(&setup.analyze, &setup.factorize, why.str());
+      r = fresh;
+      r.times.analyze = setup.analyze;
+      r.times.factorize = setup.factorize;
+      last_uref.clear();
+      solve_and_measure(r, D, rhs, allow_fix, t_frames);
     }
-    r.tile = mapped_tile(r.shape_map);
-    r.cut = oc;
-    t0 = Clock::now();
-    measure(r, r.shape_map);
-    r.times.measure = seconds_since(t0);
     r.times.total = r.times.validate + r.times.cut + r.times.weights + r.times.assemble + r.times.analyze +
                     r.times.factorize + r.times.solve + r.times.shape_fix + r.times.measure;
     const double twin_tol = 1e-9 * std::sqrt(r.tile.area());

@@ -122,6 +122,35 @@ TEST(FastPaths, AutoPicksMultigridAboveTheThresholdAndFallsBackWhenItFails) {
   }
 }
 
+TEST(FastPaths, MultigridReSolveWithANewShapeStartsFromTheMappedSolution) {
+  struct Case { const char* group; Eigen::Matrix2d D; };
+  Eigen::Matrix2d sim, gen, diag;
+  sim << 1.5, -0.5, 0.5, 1.5;   // commutes with quarter turns
+  gen << 1.2, 0.4, -0.1, 0.9;   // any map, for 2222
+  diag << 1.5, 0, 0, 0.75;      // rectangular groups
+  for (const Case& c : {Case{"442", sim}, Case{"2222", gen}, Case{"*2222", diag}}) {
+    const WallpaperGroup& g = find_group(c.group);
+    const TriMesh m = mesh_of(g.topology);
+    const auto marks = suggest_marks(m, g);
+    EmbedOptions amg;
+    amg.solver = LinearSolver::AmgCG;
+    amg.amg.coarse_size = 20;
+    amg.cg_tolerance = 1e-13;
+    OrbifoldSolver s(m, g, marks, amg);
+    const EmbedResult first = s.solve();
+    const EmbedResult again = s.solve_with_shape(c.D);
+    EmbedOptions direct;
+    direct.solver = LinearSolver::EigenLDLT;
+    direct.decouple = false;
+    const EmbedResult ref = OrbifoldSolver(m, g, marks, direct).solve_with_shape(c.D);
+    EXPECT_LT((again.uv - ref.uv).cwiseAbs().maxCoeff(), 1e-9) << c.group;
+    EXPECT_EQ(again.status, EmbedStatus::Ok) << again.message;
+    EXPECT_GT(first.solver_iterations, 5) << c.group;
+    EXPECT_LE(again.solver_iterations, 3) << c.group << ": the warm start is the solution up to rounding";
+    EXPECT_LE(again.solver_residual, 1e-12) << c.group;
+  }
+}
+
 }  // namespace
 
 namespace {

@@ -8,7 +8,8 @@
 // (glibc.malloc.hugetlb=1), large blocks from the heap (mmap_threshold) and freed memory kept
 // (trim_threshold). Call it first thing in main(). It does nothing when the variable already holds
 // those settings, when ORB_NO_ALLOCATOR_TUNING is set, or off Linux; if the re-exec fails the
-// program simply goes on with the defaults.
+// program simply goes on with the defaults. Under valgrind, set ORB_NO_ALLOCATOR_TUNING=1 (or use
+// --trace-children=yes): the re-executed program would otherwise run outside the tool.
 namespace orb {
 
 /// argv as main() got it. Returns only if no re-exec happened (or it failed).

@@ -44,8 +44,9 @@ public:
   /// Numeric factorization; same pattern as analyze(). Throws SolverError (not SPD, singular).
   void factorize(const SpMat& A);
   void compute(const SpMat& A) { analyze(A); factorize(A); }
-  /// B: n by k. Throws SolverError if not factorized or the solve fails.
-  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
+  /// B: n by k. Throws SolverError if not factorized or the solve fails. X0 (n by k): a starting
+  /// point for the iterative kinds (ignored by the direct ones).
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B, const Eigen::MatrixXd* X0 = nullptr) const;
   /// Iterative kinds: iterations and relative residual of the last solve() (0 for direct ones).
   int last_iterations() const;
   double last_relative_residual() const;

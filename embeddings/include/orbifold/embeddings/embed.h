@@ -26,7 +26,7 @@ struct EmbedOptions {
   /// Solver auto: symmetric systems with at least this many unknowns use CG with the AMG
   /// preconditioner (falling back to CHOLMOD if it does not converge); smaller ones CHOLMOD.
   /// 0 = never AMG. (A complex system counts its complex unknowns.)
-  int amg_min_unknowns = 40000;
+  int amg_min_unknowns = 8000;
   AmgOptions amg;               ///< multigrid settings of the amg path
   /// Split interior edges joining two boundary vertices first (they would lie on a mirror line
   /// and flatten their faces). Adds vertices at the end; mark ids stay valid.
