@@ -386,6 +386,7 @@ struct OrbifoldSolver::Impl {
   // The last solve's reference positions and shape (warm start of the next solve).
   std::vector<Eigen::Vector2d> last_uref;
   Eigen::Matrix2d last_D = Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d frames_D = Eigen::Matrix2d::Constant(std::numeric_limits<double>::quiet_NaN());  // shape the frames were built for
   Factorization solver;
   std::vector<int> axis;  // per unknown: 0 along x, 1 along y, -1 mixed
   std::vector<int> corner_cut;  // 3*#F: cut vertex of original corner (f,k)
@@ -470,6 +471,7 @@ struct OrbifoldSolver::Impl {
   }
 
   void build_frames(const Eigen::Matrix2d& D) {
+    frames_D = D;
     const int nv = mesh.num_vertices();
     k.assign(nv, 0);
     offset.assign(nv, -1);
@@ -969,14 +971,16 @@ struct OrbifoldSolver::Impl {
     {
       // Frames (line offsets, pins) follow the shape; the matrix depends only on the frame
       // directions, which a shape map commuting with the point group keeps.
-      const std::vector<Eigen::Matrix2d> P_before = P;
-      const std::vector<int> k_before = k;
-      build_frames(D);
-      bool same = k == k_before;
-      for (size_t v = 0; same && v < P.size(); ++v) same = (P[v] - P_before[v]).norm() < 1e-12;
-      if (!same) {
-        assemble_matrix();
-        factor();
+      if (D != frames_D) {
+        const std::vector<Eigen::Matrix2d> P_before = P;
+        const std::vector<int> k_before = k;
+        build_frames(D);
+        bool same = k == k_before;
+        for (size_t v = 0; same && v < P.size(); ++v) same = (P[v] - P_before[v]).norm() < 1e-12;
+        if (!same) {
+          assemble_matrix();
+          factor();
+        }
       }
     }
     const Eigen::VectorXd rhs = assemble_rhs(D);
