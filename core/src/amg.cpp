@@ -159,6 +159,22 @@ void spmv(const Csr<S>& M, const T* x, T* y, bool add) {
   }
 }
 
+/// The raw arrays of a split matrix, as the kernels walk them.
+template <class R>
+struct SplitView {
+  const int *p, *c, *ip, *ic, *dpos;
+  const R *v, *iv;
+  explicit SplitView(const SplitCsr<R>& M)
+      : p(M.re.ptr.data()), c(M.re.col.data()), ip(M.im.ptr.data()), ic(M.im.col.data()), dpos(M.dpos.data()),
+        v(M.re.val.data()), iv(M.im.val.data()) {}
+};
+
+/// Rows [lo, hi) of block blk when n rows are cut into nb contiguous blocks.
+inline void block_range(int n, int nb, int blk, int& lo, int& hi) {
+  lo = static_cast<int>(static_cast<long>(n) * blk / nb);
+  hi = static_cast<int>(static_cast<long>(n) * (blk + 1) / nb);
+}
+
 /// sum over i of f(i), in 16 fixed chunks added in order: parallel, and the same result whatever
 /// the number of threads. f may also update entry i (each i is visited once).
 template <class F>
@@ -167,8 +183,8 @@ double chunked_sum(int n, F&& f) {
   double part[kChunks] = {};
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
   for (int c = 0; c < kChunks; ++c) {
-    const int lo = static_cast<int>(static_cast<long>(n) * c / kChunks);
-    const int hi = static_cast<int>(static_cast<long>(n) * (c + 1) / kChunks);
+    int lo, hi;
+    block_range(n, kChunks, c, lo, hi);
     double s = 0;
     for (int i = lo; i < hi; ++i) s += f(i);
     part[c] = s;
@@ -181,12 +197,9 @@ double chunked_sum(int n, F&& f) {
 /// y = M x for a split matrix.
 template <class R, class T>
 void spmv(const SplitCsr<R>& M, const T* x, T* y) {
-  const int* p = M.re.ptr.data();
-  const int* c = M.re.col.data();
-  const R* v = M.re.val.data();
-  const int* ip = M.im.ptr.data();
-  const int* ic = M.im.col.data();
-  const R* iv = M.im.val.data();
+  const SplitView<R> w(M);
+  const int *p = w.p, *c = w.c, *ip = w.ip, *ic = w.ic;
+  const R *v = w.v, *iv = w.iv;
   const int n = M.rows();
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
   for (int i = 0; i < n; ++i) {
@@ -224,12 +237,9 @@ struct AmgSolver<T>::Impl {
   /// symmetric; the result depends on the block count, never on the thread count.
   void gauss_seidel(const Level& L, const T* b, T* x, bool forward, bool zero_start) const {
     const int n = L.rows();
-    const int* p = L.S.re.ptr.data();
-    const int* c = L.S.re.col.data();
-    const float* v = L.S.re.val.data();
-    const int* ip = L.S.im.ptr.data();
-    const int* ic = L.S.im.col.data();
-    const float* iv = L.S.im.val.data();
+    const SplitView<float> w(L.S);
+    const int *p = w.p, *c = w.c, *ip = w.ip, *ic = w.ic;
+    const float *v = w.v, *iv = w.iv;
     const double* dinv = L.dinv.data();
     const int nb = n >= kParallelRows ? opt.smoother_blocks : 1;
     if (zero_start) std::fill(x, x + n, T(0));
@@ -237,8 +247,8 @@ struct AmgSolver<T>::Impl {
     if (nb > 1 && !zero_start) std::copy(x, x + n, xold);
 #pragma omp parallel for schedule(static, 1) if (nb > 1)
     for (int blk = 0; blk < nb; ++blk) {
-      const int lo = static_cast<int>(static_cast<long>(n) * blk / nb);
-      const int hi = static_cast<int>(static_cast<long>(n) * (blk + 1) / nb);
+      int lo, hi;
+      block_range(n, nb, blk, lo, hi);
       // Inside the block the newest values; outside it the values from before the sweep (0 from a zero start).
       auto value = [&](int j) -> T { return (j >= lo && j < hi) ? x[j] : (zero_start ? T(0) : xold[j]); };
       auto row = [&](int i) {
@@ -260,18 +270,14 @@ struct AmgSolver<T>::Impl {
   /// its block: about half the matrix.
   void residual_after_forward(const Level& L, const T* x, T* r) const {
     const int n = L.rows();
-    const int* p = L.S.re.ptr.data();
-    const int* c = L.S.re.col.data();
-    const float* v = L.S.re.val.data();
-    const int* ip = L.S.im.ptr.data();
-    const int* ic = L.S.im.col.data();
-    const float* iv = L.S.im.val.data();
-    const int* dpos = L.S.dpos.data();
+    const SplitView<float> w(L.S);
+    const int *p = w.p, *c = w.c, *ip = w.ip, *ic = w.ic, *dpos = w.dpos;
+    const float *v = w.v, *iv = w.iv;
     const int nb = n >= kParallelRows ? opt.smoother_blocks : 1;
 #pragma omp parallel for schedule(static, 1) if (nb > 1)
     for (int blk = 0; blk < nb; ++blk) {
-      const int lo = static_cast<int>(static_cast<long>(n) * blk / nb);
-      const int hi = static_cast<int>(static_cast<long>(n) * (blk + 1) / nb);
+      int lo, hi;
+      block_range(n, nb, blk, lo, hi);
       for (int i = lo; i < hi; ++i) {
         T s(0);
         for (int k = p[i]; k < p[i + 1] && c[k] < lo; ++k) s += static_cast<double>(v[k]) * x[c[k]];

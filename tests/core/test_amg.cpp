@@ -53,6 +53,14 @@ Eigen::SparseMatrix<Cplx> rotated(const Eigen::SparseMatrix<double>& L, std::vec
   return H;
 }
 
+Eigen::VectorXcd random_complex(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> nd;
+  Eigen::VectorXcd v(n);
+  for (int i = 0; i < n; ++i) v[i] = {nd(rng), nd(rng)};
+  return v;
+}
+
 AmgOptions small_coarse() {
   AmgOptions o;
   o.coarse_size = 40;  // several levels even on test-sized matrices
@@ -91,11 +99,8 @@ TEST(Amg, ComplexRotatedSystemMatchesTheGaugedRealSolve) {
   AmgSolver<Cplx> amg(small_coarse());
   amg.setup(H);
   EXPECT_GE(amg.levels(), 2);
-  std::mt19937 rng(9);
-  std::normal_distribution<double> nd;
   const int n = static_cast<int>(H.rows());
-  Eigen::VectorXcd b(n);
-  for (int i = 0; i < n; ++i) b[i] = {nd(rng), nd(rng)};
+  const Eigen::VectorXcd b = random_complex(n, 9);
   Eigen::MatrixXcd X;
   const CgReport r = amg.solve(b, X, CgOptions{});
   ASSERT_TRUE(r.converged) << r.relative_residual;
@@ -120,12 +125,10 @@ TEST(Amg, VCycleIsSymmetricAndPositive) {
   const auto H = rotated(L, phase);
   AmgSolver<Cplx> amg(small_coarse());
   amg.setup(H);
-  std::mt19937 rng(2);
-  std::normal_distribution<double> nd;
   const int n = static_cast<int>(H.rows());
-  for (int trial = 0; trial < 3; ++trial) {
-    Eigen::VectorXcd r1(n), r2(n), z1, z2;
-    for (int i = 0; i < n; ++i) { r1[i] = {nd(rng), nd(rng)}; r2[i] = {nd(rng), nd(rng)}; }
+  for (unsigned trial = 0; trial < 3; ++trial) {
+    const Eigen::VectorXcd r1 = random_complex(n, 2 + 2 * trial), r2 = random_complex(n, 3 + 2 * trial);
+    Eigen::VectorXcd z1, z2;
     amg.apply(r1, z1);
     amg.apply(r2, z2);
     const Cplx a = r2.dot(z1), b = z2.dot(r1);  // <r2, M r1> and <M r2, r1>
