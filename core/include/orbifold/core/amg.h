@@ -43,7 +43,8 @@ struct CgReport {
   bool converged = false;
 };
 
-/// T: double or std::complex<double>.
+/// T: double or std::complex<double>. solve() and apply() use the hierarchy's work vectors: one
+/// solve at a time per object (they are not reentrant).
 template <class T>
 class AmgSolver {
 public:
