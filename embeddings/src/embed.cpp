@@ -992,7 +992,9 @@ struct OrbifoldSolver::Impl {
     // direct solve keeps it. Then auto re-solves with CHOLMOD and keeps that result.
     if (solver.can_fall_back() && (r.flipped_faces > 0 || r.residuals.harmonic > opt.max_residual)) {
       std::ostringstream why;
-      why << "the AMG-CG result had " << r.flipped_faces << " flipped faces";
+      why << "the AMG-CG result had ";
+      if (r.flipped_faces > 0) why << r.flipped_faces << " flipped faces";
+      else why << "a harmonic residual of " << r.residuals.harmonic << " (max_residual " << opt.max_residual << ")";
       solver.use_direct(&setup.analyze, &setup.factorize, why.str());
       r = fresh;
       r.times.analyze = setup.analyze;

@@ -115,6 +115,14 @@ TEST(FastPaths, AutoPicksMultigridAboveTheThresholdAndFallsBackWhenItFails) {
     EXPECT_NE(b.solver.find("fell back to CHOLMOD"), std::string::npos) << b.solver;
     EXPECT_EQ(b.status, EmbedStatus::Ok) << b.message;
     EXPECT_LT((b.uv - direct.uv).cwiseAbs().maxCoeff(), 1e-10) << gn;
+    // A loose target that CG meets but the result does not (harmonic residual above max_residual):
+    // auto re-solves with CHOLMOD and keeps that result.
+    low.cg_tolerance = 1e-4;
+    const EmbedResult c = embed(m, g, marks, low);
+    EXPECT_NE(c.solver.find("the AMG-CG result had"), std::string::npos) << c.solver;
+    EXPECT_EQ(c.status, EmbedStatus::Ok) << c.message;
+    EXPECT_LT((c.uv - direct.uv).cwiseAbs().maxCoeff(), 1e-10) << gn;
+    low.cg_tolerance = 1e-30;
     // Asked for explicitly, the same failure is an error, not a silent switch.
     EmbedOptions forced = low;
     forced.solver = LinearSolver::AmgCG;
