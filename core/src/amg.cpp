@@ -159,6 +159,63 @@ void spmv(const Csr<S>& M, const T* x, T* y, bool add) {
   }
 }
 
+/// Cuthill-McKee order of a square matrix's graph: breadth-first from a far vertex of each
+/// component (the last vertex of a first sweep), neighbours in increasing degree.
+template <class S>
+std::vector<int> bfs_order(const Csr<S>& A) {
+  const int n = A.rows;
+  std::vector<int> order, seen(n, 0), level(n, -1);
+  order.reserve(n);
+  std::vector<int> nb;
+  auto sweep = [&](int root, std::vector<int>& out, std::vector<int>& mark, int stamp) {
+    size_t head = out.size();
+    out.push_back(root);
+    mark[root] = stamp;
+    while (head < out.size()) {
+      const int v = out[head++];
+      nb.clear();
+      for (int k = A.ptr[v]; k < A.ptr[v + 1]; ++k)
+        if (mark[A.col[k]] != stamp) { mark[A.col[k]] = stamp; nb.push_back(A.col[k]); }
+      std::sort(nb.begin(), nb.end(), [&](int a, int b) {
+        const int da = A.ptr[a + 1] - A.ptr[a], db = A.ptr[b + 1] - A.ptr[b];
+        return da != db ? da < db : a < b;
+      });
+      out.insert(out.end(), nb.begin(), nb.end());
+    }
+  };
+  std::vector<int> probe;
+  for (int r = 0; r < n; ++r) {
+    if (seen[r]) continue;
+    probe.clear();
+    sweep(r, probe, level, r + 1);  // first sweep: find a far vertex of this component
+    sweep(probe.back(), order, seen, 1);
+  }
+  return order;
+}
+
+/// P A P^T for the order perm (new row i = old row perm[i]); columns sorted in each row.
+template <class S>
+Csr<S> permuted(const Csr<S>& A, const std::vector<int>& perm) {
+  const int n = A.rows;
+  std::vector<int> inv(n);
+  for (int i = 0; i < n; ++i) inv[perm[i]] = i;
+  Csr<S> B;
+  B.rows = B.cols = n;
+  B.ptr.assign(n + 1, 0);
+  B.col.resize(A.col.size());
+  B.val.resize(A.val.size());
+  std::vector<std::pair<int, S>> row;
+  for (int i = 0, q = 0; i < n; ++i) {
+    const int o = perm[i];
+    row.clear();
+    for (int k = A.ptr[o]; k < A.ptr[o + 1]; ++k) row.emplace_back(inv[A.col[k]], A.val[k]);
+    std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& e : row) { B.col[q] = e.first; B.val[q] = e.second; ++q; }
+    B.ptr[i + 1] = q;
+  }
+  return B;
+}
+
 /// The raw arrays of a split matrix, as the kernels walk them.
 template <class R>
 struct SplitView {
@@ -229,7 +286,8 @@ struct AmgSolver<T>::Impl {
   int coarse_sweeps = 0;  // > 0: the coarsest level is smoothed, not solved
   static constexpr int kDenseLimit = 3000;
   long fine_nnz = 0;
-  SplitCsr<double> fine;       // the fine matrix for CG
+  SplitCsr<double> fine;       // the fine matrix for CG (in the locality order below)
+  std::vector<int> perm;       // locality order: internal row i is the caller's row perm[i]
 
   /// One Gauss-Seidel sweep (forward or backward). Large levels split their rows into
   /// opt.smoother_blocks contiguous blocks swept side by side: Gauss-Seidel inside a block, the
@@ -480,6 +538,11 @@ void AmgSolver<T>::setup(const Mat& A) {
         c.val[k] = conj_(it.value());
       }
   }
+  // Breadth-first (Cuthill-McKee) order: neighbours get nearby indices, so the kernels' gathers
+  // hit the cache whatever order the mesh came in, and the smoother's row blocks are two compact
+  // regions with a short interface.
+  s.perm = bfs_order(L0.A);
+  L0.A = permuted(L0.A, s.perm);
   s.levels.push_back(std::move(L0));
   s.fine_nnz = s.levels[0].A.nnz();
   bool stalled = false;
@@ -546,8 +609,12 @@ void AmgSolver<T>::apply(const Vec& r, Vec& z) const {
   const Impl& s = *impl_;
   ORB_ASSERT(!s.levels.empty(), "amg: setup() first");
   ORB_ASSERT(r.size() == s.levels[0].rows(), "amg: vector size");
-  z.resize(r.size());
-  s.vcycle(0, r.data(), z.data());
+  const int n = static_cast<int>(r.size());
+  Vec rp(n), zp(n);
+  for (int i = 0; i < n; ++i) rp[i] = r[s.perm[i]];
+  s.vcycle(0, rp.data(), zp.data());
+  z.resize(n);
+  for (int i = 0; i < n; ++i) z[s.perm[i]] = zp[i];
 }
 
 template <class T>
@@ -560,10 +627,13 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
   X.resize(n, B.cols());
   CgReport worst;
   worst.converged = true;
-  Vec r(n), z(n), p(n), q(n);
+  Vec r(n), z(n), p(n), q(n), b(n), x(n);
+  const std::vector<int>& perm = s.perm;
   for (int col = 0; col < B.cols(); ++col) {
-    Eigen::Map<const Vec> b(B.col(col).data(), n);
-    Vec x = X0 ? Vec(X0->col(col)) : Vec::Zero(n);
+    // Work in the internal order; the caller's order on the way in and out.
+    for (int i = 0; i < n; ++i) b[i] = B(perm[i], col);
+    if (X0) for (int i = 0; i < n; ++i) x[i] = (*X0)(perm[i], col);
+    else x.setZero();
     const double bnorm = b.norm();
     CgReport rep;
     if (bnorm == 0) {
@@ -576,7 +646,7 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
       double rnorm = r.norm();
       int it = 0;
       if (rnorm > target) {
-        apply(r, z);
+        s.vcycle(0, r.data(), z.data());
         p = z;
         double rz = re(r.dot(z));
         for (; it < cg.max_iterations; ++it) {
@@ -592,7 +662,7 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
           });
           rnorm = std::sqrt(rr);
           if (rnorm <= target) { ++it; break; }
-          apply(r, z);
+          s.vcycle(0, r.data(), z.data());
           const double rz2 = chunked_sum(n, [&](int i) { return re(conj_(r[i]) * z[i]); });
           const double beta = rz2 / rz;
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
@@ -606,7 +676,7 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
       // The recurrence can drift below the true residual; allow the true one a factor of 10.
       rep.converged = std::isfinite(rep.relative_residual) && rep.relative_residual <= 10 * cg.tolerance;
     }
-    X.col(col) = x;
+    for (int i = 0; i < n; ++i) X(perm[i], col) = x[i];
     worst.iterations = std::max(worst.iterations, rep.iterations);
     worst.relative_residual = std::max(worst.relative_residual, rep.relative_residual);
     worst.converged = worst.converged && rep.converged;
