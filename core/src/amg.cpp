@@ -161,9 +161,11 @@ void spmv(const Csr<S>& M, const T* x, T* y, bool add) {
 
 /// Cuthill-McKee order of a square matrix's graph: breadth-first from a far vertex of each
 /// component (the last vertex of a first sweep), neighbours in increasing degree.
-template <class S>
-std::vector<int> bfs_order(const Csr<S>& A) {
-  const int n = A.rows;
+inline std::vector<int> bfs_order(int n, const int* ptr, const int* col) {
+  struct {
+    const int* ptr;
+    const int* col;
+  } A{ptr, col};
   std::vector<int> order, seen(n, 0), level(n, -1);
   order.reserve(n);
   std::vector<int> nb;
@@ -191,29 +193,6 @@ std::vector<int> bfs_order(const Csr<S>& A) {
     sweep(probe.back(), order, seen, 1);
   }
   return order;
-}
-
-/// P A P^T for the order perm (new row i = old row perm[i]); columns sorted in each row.
-template <class S>
-Csr<S> permuted(const Csr<S>& A, const std::vector<int>& perm) {
-  const int n = A.rows;
-  std::vector<int> inv(n);
-  for (int i = 0; i < n; ++i) inv[perm[i]] = i;
-  Csr<S> B;
-  B.rows = B.cols = n;
-  B.ptr.assign(n + 1, 0);
-  B.col.resize(A.col.size());
-  B.val.resize(A.val.size());
-  std::vector<std::pair<int, S>> row;
-  for (int i = 0, q = 0; i < n; ++i) {
-    const int o = perm[i];
-    row.clear();
-    for (int k = A.ptr[o]; k < A.ptr[o + 1]; ++k) row.emplace_back(inv[A.col[k]], A.val[k]);
-    std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& e : row) { B.col[q] = e.first; B.val[q] = e.second; ++q; }
-    B.ptr[i + 1] = q;
-  }
-  return B;
 }
 
 /// The raw arrays of a split matrix, as the kernels walk them.
@@ -522,27 +501,45 @@ void AmgSolver<T>::setup(const Mat& A) {
   if (A.rows() != A.cols()) throw InputError("amg: the matrix must be square");
   s.levels.clear();
   const int n0 = static_cast<int>(A.rows());
-  // Column-major storage of a Hermitian A read as rows is conj(A): copy and conjugate.
+  Mat compressed;
+  const Mat* Ap = &A;
+  if (!A.isCompressed()) {
+    compressed = A;
+    compressed.makeCompressed();
+    Ap = &compressed;
+  }
+  const int* outer = Ap->outerIndexPtr();
+  const int* inner = Ap->innerIndexPtr();
+  const T* vals = Ap->valuePtr();
+  // Breadth-first (Cuthill-McKee) order: neighbours get nearby indices, so the kernels' gathers
+  // hit the cache whatever order the mesh came in, and the smoother's row blocks are two compact
+  // regions with a short interface. (The pattern of a Hermitian matrix is symmetric: its columns
+  // are its rows.)
+  s.perm = bfs_order(n0, outer, inner);
+  std::vector<int> inv(n0);
+  for (int i = 0; i < n0; ++i) inv[s.perm[i]] = i;
+  // Row i of the reordered matrix is column perm[i] of A, conjugated (A is Hermitian), with the
+  // columns renumbered and sorted.
   typename Impl::Level L0;
   {
     Csr<T>& c = L0.A;
     c.rows = c.cols = n0;
-    c.ptr.resize(n0 + 1);
-    c.ptr[0] = 0;
-    for (int j = 0; j < n0; ++j) c.ptr[j + 1] = c.ptr[j] + (A.isCompressed() ? A.outerIndexPtr()[j + 1] - A.outerIndexPtr()[j] : A.innerNonZeroPtr()[j]);
+    c.ptr.assign(n0 + 1, 0);
+    for (int i = 0; i < n0; ++i) c.ptr[i + 1] = c.ptr[i] + (outer[s.perm[i] + 1] - outer[s.perm[i]]);
     c.col.resize(c.ptr.back());
     c.val.resize(c.ptr.back());
-    for (int j = 0, k = 0; j < n0; ++j)
-      for (typename Mat::InnerIterator it(A, j); it; ++it, ++k) {
-        c.col[k] = static_cast<int>(it.row());
-        c.val[k] = conj_(it.value());
+    std::vector<std::pair<int, T>> row;
+    for (int i = 0; i < n0; ++i) {
+      const int j = s.perm[i];
+      row.clear();
+      for (int k = outer[j]; k < outer[j + 1]; ++k) row.emplace_back(inv[inner[k]], conj_(vals[k]));
+      std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (size_t q = 0; q < row.size(); ++q) {
+        c.col[c.ptr[i] + q] = row[q].first;
+        c.val[c.ptr[i] + q] = row[q].second;
       }
+    }
   }
-  // Breadth-first (Cuthill-McKee) order: neighbours get nearby indices, so the kernels' gathers
-  // hit the cache whatever order the mesh came in, and the smoother's row blocks are two compact
-  // regions with a short interface.
-  s.perm = bfs_order(L0.A);
-  L0.A = permuted(L0.A, s.perm);
   s.levels.push_back(std::move(L0));
   s.fine_nnz = s.levels[0].A.nnz();
   bool stalled = false;
@@ -574,6 +571,9 @@ void AmgSolver<T>::setup(const Mat& A) {
     // in-sheet coupling counts.
     if (na > 0.9 * n && s.opt.strength > 0) na = s.aggregate(L.A, d, 0.0, sptr, scol, sval, agg);
     if (na >= n || na == 0) break;  // nothing to coarsen (no in-sheet couplings)
+    // Poor coarsening on a level small enough to factor densely: factor it instead (a badly
+    // aggregated last level costs more iterations than the dense solve costs time).
+    if (na > n / 2 && n <= Impl::kDenseLimit) break;
     L.P = s.prolongator(n, na, sptr, scol, sval, agg);
     // Galerkin coarse operator R A P with R = P^T (P real, so P^T = P^H).
     L.R = transpose(L.P);
