@@ -140,7 +140,8 @@ int cmd_groups(bool as_json, bool verify) {
 struct EmbedArgs {
   std::string mesh, group = "442", group_file, cones = "auto", weights = "cotan", negative = "clamp",
                     solver = "auto", out, tile_shape, ordering = "auto";
-  double memory_budget_mb = 0;
+  double memory_budget_mb = 0, cg_tolerance = EmbedOptions{}.cg_tolerance;
+  int amg_min_unknowns = EmbedOptions{}.amg_min_unknowns;
   bool no_shape_fix = false, tiling = false, repair = false, keep_largest = false;
   int width = 1200;
 };
@@ -153,6 +154,8 @@ int cmd_embed(const EmbedArgs& a) {
   eo.shape_fix = !a.no_shape_fix;
   eo.ordering = ordering_from_string(a.ordering);
   eo.memory_budget_mb = a.memory_budget_mb;
+  eo.cg_tolerance = a.cg_tolerance;
+  eo.amg_min_unknowns = a.amg_min_unknowns;
   if (!a.tile_shape.empty()) {
     // "s" = diag(1, s) (aspect ratio), or "a,b,c,d" = [[a, b], [c, d]].
     std::vector<double> v;
@@ -255,7 +258,10 @@ int main(int argc, char** argv) {
   emb->add_option("--cones,--marks,-c", ea.cones, "marked vertex ids (0-based, Conway order), or auto");
   emb->add_option("--weights,-w", ea.weights, "cotan | mvc | uniform");
   emb->add_option("--negative-weights", ea.negative, "negative cotan weights: clamp | keep | mvc");
-  emb->add_option("--solver", ea.solver, "auto | cholmod | ldlt | umfpack | eigen-lu | cg");
+  emb->add_option("--solver", ea.solver, "auto | cholmod | ldlt | umfpack | eigen-lu | cg | amg");
+  emb->add_option("--cg-tolerance", ea.cg_tolerance, "relative residual target of the iterative solvers (default 1e-12)");
+  emb->add_option("--amg-min-unknowns", ea.amg_min_unknowns,
+                  "solver auto: multigrid-preconditioned CG from this many unknowns, CHOLMOD below (0 = never)");
   emb->add_flag("--no-shape-fix", ea.no_shape_fix, "skip the affine/diagonal LSCM tile-shape fix");
   emb->add_option("--tile-shape", ea.tile_shape,
                   "tile shape for groups with moduli: s (= diag(1,s)) or a,b,c,d (= [[a,b],[c,d]])");

@@ -292,6 +292,9 @@ TEST(CliBadMeshes, BadMarksTopologyAndOptionValuesExitWith2) {
       {"bad negative policy", {ico, "--negative-weights", "drop"}, {"drop", "clamp"}},
       {"bad solver", {ico, "--solver", "magic"}, {"magic", "cholmod"}},
       {"mvc with cholmod", {ico, "--weights", "mvc", "--solver", "cholmod"}, {"symmetric"}},
+      {"mvc with amg", {ico, "--weights", "mvc", "--solver", "amg"}, {"symmetric"}},
+      {"cg tolerance of 2", {ico, "--cg-tolerance", "2"}, {"cg_tolerance"}},
+      {"negative amg threshold", {ico, "--amg-min-unknowns", "-3"}, {"amg_min_unknowns"}},
       {"bad width", {ico, "--width", "-5"}, {"width"}},
       {"missing group file", {ico, "--group-file", (s / "none.json").string()}, {"none.json"}},
   };
