@@ -174,18 +174,6 @@ Options parse_args(int argc, char** argv) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Process memory
-
-/// A "VmXXX:" field of /proc/self/status in kB, or -1.
-long proc_status_kb(const char* field) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const size_t n = std::strlen(field);
-  while (std::getline(in, line))
-    if (line.compare(0, n, field) == 0 && line.size() > n && line[n] == ':') return std::atol(line.c_str() + n + 1);
-  return -1;
-}
-// ---------------------------------------------------------------------------------------------
 // CHOLMOD with a chosen ordering, for the floor study (Eigen's wrapper exposes cholmod_common).
 
 const char* ordering_name(int o) {
@@ -517,7 +505,7 @@ Eigen::Matrix2d resolve_shape(const orb::WallpaperGroup& g) {
 json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) {
   json out;
   out["label"] = mc.label();
-  out["rss_start_kb"] = proc_status_kb("VmRSS");
+  out["rss_start_kb"] = orb::process_status_kb("VmRSS");
   const orb::WallpaperGroup& group = orb::find_group(o.group);
 
   auto t0 = Clock::now();
@@ -557,10 +545,10 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
   for (int rep = 0; rep < o.repeat; ++rep) {
     const double cpu0 = process_cpu();
     t0 = Clock::now();
-    if (rep == 0) out["rss_before_setup_kb"] = proc_status_kb("VmRSS");
+    if (rep == 0) out["rss_before_setup_kb"] = orb::process_status_kb("VmRSS");
     auto solver = std::make_unique<orb::OrbifoldSolver>(mesh, group, marks, eo);
     const double wall_setup = since(t0);
-    if (rep == 0) out["peak_after_setup_kb"] = proc_status_kb("VmHWM");
+    if (rep == 0) out["peak_after_setup_kb"] = orb::process_status_kb("VmHWM");
     t0 = Clock::now();
     orb::EmbedResult r = solver->solve();
     const double wall_solve = since(t0);
@@ -580,7 +568,7 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
     std::remove(obj_path.c_str());
     if (rep == 0) {
       // Peak of the whole pipeline: generate/load, marks, setup, solve, result, write.
-      out["peak_rss_kb"] = proc_status_kb("VmHWM");
+      out["peak_rss_kb"] = orb::process_status_kb("VmHWM");
       out["obj_bytes"] = obj_bytes;
       if (o.cgal != "off") {
         // The cut edges, for the CGAL peer's fallback when its own shortest paths overlap.
@@ -659,9 +647,9 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
 /// The floor, in its own process on the same mesh (so that its peak memory is its own).
 json run_floor_child(const Options& o, const MeshCase& mc) {
   json out;
-  out["rss_start_kb"] = proc_status_kb("VmRSS");
+  out["rss_start_kb"] = orb::process_status_kb("VmRSS");
   orb::TriMesh mesh = mc.file.empty() ? orb::make_icosphere_near(mc.target, o.noise, o.seed) : orb::read_mesh(mc.file);
-  out["rss_mesh_kb"] = proc_status_kb("VmRSS");
+  out["rss_mesh_kb"] = orb::process_status_kb("VmRSS");
   const orb::WeightType fw = orb::is_symmetric(o.weights) ? o.weights : orb::WeightType::Cotan;
   json floor_best;
   double floor_best_total = std::numeric_limits<double>::infinity();
@@ -698,7 +686,7 @@ json run_floor_child(const Options& o, const MeshCase& mc) {
                     {"weight_type", orb::to_string(fw)}, {"cpu", cpu}};
     }
   }
-  floor_best["peak_rss_kb"] = proc_status_kb("VmHWM");
+  floor_best["peak_rss_kb"] = orb::process_status_kb("VmHWM");
   floor_best["rss_start_kb"] = out["rss_start_kb"];
   floor_best["rss_mesh_kb"] = out["rss_mesh_kb"];
   return floor_best;

@@ -111,15 +111,6 @@ struct Timed_solver_traits : public CGAL::Eigen_solver_traits<LU> {
   }
 };
 
-long proc_status_kb(const char* field) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const size_t n = std::strlen(field);
-  while (std::getline(in, line))
-    if (line.compare(0, n, field) == 0 && line.size() > n && line[n] == ':') return std::atol(line.c_str() + n + 1);
-  return -1;
-}
-
 [[noreturn]] void usage(const std::string& err) {
   std::fprintf(stderr, "orbifold_cgal_peer: %s\n", err.c_str());
   std::fprintf(stderr,
@@ -305,7 +296,7 @@ int main(int argc, char** argv) {
     out["nonfinite_faces"] = nonfinite;
     out["total"] = out["convert"].get<double>() + out["seams"].get<double>() + out["seam_mesh"].get<double>() +
                    t_param + out["uv_out"].get<double>();
-    out["peak_rss_kb"] = proc_status_kb("VmHWM");
+    out["peak_rss_kb"] = orb::process_status_kb("VmHWM");
   } catch (const std::exception& e) {
     out["error"] = e.what();
   }

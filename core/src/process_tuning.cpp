@@ -1,6 +1,7 @@
 #include "orbifold/core/process_tuning.h"
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <string>
 #if defined(__linux__) && defined(__GLIBC__)
 #include <unistd.h>
@@ -26,6 +27,15 @@ void tune_allocator(char** argv) {
 #else
   (void)argv;
 #endif
+}
+
+long process_status_kb(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const size_t n = std::strlen(field);
+  while (std::getline(in, line))
+    if (line.compare(0, n, field) == 0 && line.size() > n && line[n] == ':') return std::atol(line.c_str() + n + 1);
+  return -1;
 }
 
 }  // namespace orb

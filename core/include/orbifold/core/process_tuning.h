@@ -15,4 +15,8 @@ namespace orb {
 /// argv as main() got it. Returns only if no re-exec happened (or it failed).
 void tune_allocator(char** argv);
 
+/// A "VmXXX" field of /proc/self/status in kB (e.g. "VmHWM", the peak resident set), or -1 where
+/// there is no such file or field.
+long process_status_kb(const char* field);
+
 }  // namespace orb
