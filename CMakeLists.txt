@@ -7,6 +7,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# ccache, when installed, makes rebuilds in several checkouts cheap; the build never needs it.
+find_program(ORB_CCACHE ccache)
+if(ORB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ORB_CCACHE})
+endif()
 
 option(ORB_BUILD_TESTS "Build the unit tests" ON)
 option(ORB_BUILD_BENCH "Build the benchmark executables" ON)

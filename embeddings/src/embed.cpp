@@ -421,7 +421,7 @@ struct OrbifoldSolver::Impl {
       // that pins remove. With non-symmetric weights the pinned vertex's equation is not implied
       // by the others, and a harmonic map with a non-degenerate lattice does not exist in general
       // (the left null vector of the Laplacian constrains the periods). Use (w_ij + w_ji) / 2.
-      for (int f = 0; f < m.num_faces(); ++f)
+      for (int f = 0; f < mesh.num_faces(); ++f)
         for (int s = 0; s < 3; ++s) {
           const double avg = 0.5 * (W(f, 2 * s) + W(f, 2 * s + 1));
           W(f, 2 * s) = W(f, 2 * s + 1) = avg;
