@@ -33,10 +33,13 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
+#include "orbifold/core/linear_solver.h"
 #include "orbifold/core/sparse_solve.h"
 #include "orbifold/core/weights.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
+#include "orbifold/embeddings/frames.h"
+#include "orbifold/embeddings/glued_system.h"
 #include "orbifold/experiments/version.h"
 
 using nlohmann::json;
@@ -255,10 +258,10 @@ orb::SpMat floor_laplacian(const orb::TriMesh& m, const orb::FaceWeights& W) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Solver study: the glued system rebuilt from the public OrbifoldCut, for groups whose vertices
-// are all free or fixed (no mirrors, no pins): the sphere groups 2222, 333, 442, 632.
-// Row block of free vertex u: sum over its corners' contributions w (u_b - u_a) in the frame of
-// the reference copy: K_uu = sum w I, K_uv = -w A_a^T A_b (one rotation per original edge).
+// Solver study: the library's glued system, assembled again through its public parts (frames,
+// glued assembly: real, split and complex forms) and factored by CHOLMOD with several orderings
+// (Eigen's wrapper, to read fill and flops back), next to the library's solver strategy and the
+// floor. The solutions are checked against the library's UVs.
 
 struct Study {
   bool applicable = false;
@@ -266,232 +269,107 @@ struct Study {
   json out = json::object();
 };
 
-using CMat = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
-
 Study run_study(const orb::TriMesh& mesh, const orb::OrbifoldSolver& solver, const orb::EmbedResult& res,
                 const orb::EmbedOptions& eo, const orb::SpMat& floorL, const Eigen::MatrixXd& floorB) {
   Study st;
   const orb::OrbifoldCut& oc = solver.cut();
-  const int nv = mesh.num_vertices(), nf = mesh.num_faces();
-  if (!oc.mirrors.empty() || !oc.tile.pins.empty()) {
-    st.why_not = "group has mirrors or pinned translations (frames not replicated by the study)";
-    return st;
-  }
-  for (int v = 0; v < nv; ++v)
-    if (oc.kind[v] == orb::VertexKind::Sliding) { st.why_not = "sliding vertices"; return st; }
   if (!orb::is_symmetric(eo.weights)) { st.why_not = "non-symmetric weights"; return st; }
-  st.applicable = true;
-  json& J = st.out;
-
   orb::EdgeTopology topo(mesh);
   orb::WeightStats ws;
   const orb::FaceWeights W = orb::compute_face_weights(mesh, topo, eo.weights, eo.negative_weights, &ws);
-  if (ws.fell_back_to_mvc) { st.applicable = false; st.why_not = "weights fell back to mvc"; return st; }
-  std::vector<int> corner_cut(3 * static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f)
-    for (int c = 0; c < 3; ++c) {
-      const int cc = oc.cut.flipped[f] ? (c == 0 ? 0 : 3 - c) : c;
-      corner_cut[3 * f + c] = oc.cut.F(f, cc);
-    }
-  std::vector<int> fi(nv, -1);  // free index
-  int m = 0;
-  for (int v = 0; v < nv; ++v)
-    if (oc.reference_copy[v] >= 0 && oc.kind[v] != orb::VertexKind::Fixed) fi[v] = m++;
-  const int n = 2 * m;
-  const int nvc = oc.cut.num_vertices();
-  J["unknowns"] = n;
+  if (ws.fell_back_to_mvc) { st.why_not = "weights fell back to mvc"; return st; }
+  st.applicable = true;
+  json& J = st.out;
 
-  // (1) 2x2 blocks as triplets, explicit zeros kept, setFromTriplets (the library's original assembly).
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
   auto t0 = Clock::now();
-  orb::SpMat Kz(n, n);
-  {
-    std::vector<Eigen::Triplet<double>> trip;
-    trip.reserve(static_cast<size_t>(nf) * 6 * 8);
-    for (int f = 0; f < nf; ++f)
-      for (int s = 0; s < 3; ++s) {
-        const int ca = corner_cut[3 * f + s], cb = corner_cut[3 * f + (s + 1) % 3];
-        for (int dir = 0; dir < 2; ++dir) {
-          const int a = dir == 0 ? ca : cb, b = dir == 0 ? cb : ca;
-          const double w = W(f, 2 * s + dir);
-          const int ia = fi[oc.cut.orig[a]], ib = fi[oc.cut.orig[b]];
-          if (ia < 0) continue;
-          for (int i = 0; i < 2; ++i)
-            for (int j = 0; j < 2; ++j) trip.emplace_back(2 * ia + i, 2 * ia + j, i == j ? w : 0.0);
-          if (ib < 0) continue;
-          const Eigen::Matrix2d R = oc.copy_map[a].A.transpose() * oc.copy_map[b].A;
-          for (int i = 0; i < 2; ++i)
-            for (int j = 0; j < 2; ++j) trip.emplace_back(2 * ia + i, 2 * ib + j, -w * R(i, j));
-        }
-      }
-    Kz.setFromTriplets(trip.begin(), trip.end());
-    Kz.makeCompressed();
-  }
-  J["assemble_triplets"] = since(t0);
-  J["nnz_with_zeros"] = static_cast<double>(Kz.nonZeros());
-
-  // (2) direct CSC assembly from the edge list: one weight and one rotation per original edge,
-  // columns filled in order, exact zeros (|r| < 1e-15) dropped. Also the complex Hermitian form
-  // (rotation by phi = multiplication by e^{i phi}) when every copy map preserves orientation.
-  bool rotations_only = true;
-  for (int c = 0; c < nvc; ++c)
-    if (oc.copy_map[c].A.determinant() < 0) rotations_only = false;
+  const orb::ConstraintFrames fr = orb::orbifold_frames(oc, mesh.num_vertices(), I);
+  const orb::CopyMaps copies = orb::orbifold_copy_maps(oc, fr, I);
+  const std::vector<int> corners = orb::cut_corner_copies(oc.cut, mesh);
+  J["frames"] = since(t0);
+  J["unknowns"] = fr.n;
+  const orb::GluedEquations eq{topo, W, corners};
+  using Form = orb::LinearSystem::Form;
   t0 = Clock::now();
-  const int ne = topo.num_edges();
-  std::vector<double> ew(ne, 0.0);            // weight in the row of edge_v[e][0]
-  std::vector<Eigen::Matrix2d> eR(ne);        // block (edge_v[e][0], edge_v[e][1]) = -ew * eR
-  std::vector<double> diag(m, 0.0);
-  std::vector<char> eset(ne, 0);
-  for (int f = 0; f < nf; ++f)
-    for (int s = 0; s < 3; ++s) {
-      const int e = topo.face_edge[3 * f + s];
-      const int ca = corner_cut[3 * f + s], cb = corner_cut[3 * f + (s + 1) % 3];
-      const int va = oc.cut.orig[ca], vb = oc.cut.orig[cb];
-      if (fi[va] >= 0) diag[fi[va]] += W(f, 2 * s);
-      if (fi[vb] >= 0) diag[fi[vb]] += W(f, 2 * s + 1);
-      const bool fwd = topo.edge_v[e][0] == va;
-      ew[e] += W(f, 2 * s);  // symmetric weights: same value in both rows
-      if (!eset[e]) {
-        const Eigen::Matrix2d R = oc.copy_map[ca].A.transpose() * oc.copy_map[cb].A;
-        eR[e] = fwd ? R : Eigen::Matrix2d(R.transpose());
-        eset[e] = 1;
-      }
-    }
-  auto build_real = [&](orb::SpMat& K) {
-    K.resize(n, n);
-    std::vector<int> colptr(n + 1, 0);
-    std::vector<std::pair<int, int>> nb;  // (free index, edge)
-    std::vector<int> rows;
-    std::vector<double> vals;
-    rows.reserve(static_cast<size_t>(n) * 10);
-    vals.reserve(static_cast<size_t>(n) * 10);
-    for (int v = 0; v < nv; ++v) {
-      const int iv = fi[v];
-      if (iv < 0) continue;
-      nb.clear();
-      nb.emplace_back(iv, -1);
-      for (int k = topo.vert_edge_start[v]; k < topo.vert_edge_start[v + 1]; ++k) {
-        const int e = topo.vert_edge[k];
-        const int u = topo.edge_v[e][0] == v ? topo.edge_v[e][1] : topo.edge_v[e][0];
-        if (fi[u] >= 0) nb.emplace_back(fi[u], e);
-      }
-      std::sort(nb.begin(), nb.end());
-      for (int j = 0; j < 2; ++j) {  // column 2 iv + j
-        for (const auto& [iu, e] : nb) {
-          Eigen::Matrix2d blk;  // block (row iu, column iv)
-          if (e < 0) blk = diag[iv] * Eigen::Matrix2d::Identity();
-          else {
-            const bool v_first = topo.edge_v[e][0] == v;
-            // stored: block(edge_v0, edge_v1) = -ew R; block(row u, col v) = -ew R^T if v first
-            blk = -ew[e] * (v_first ? Eigen::Matrix2d(eR[e].transpose()) : eR[e]);
-          }
-          for (int i = 0; i < 2; ++i)
-            if (std::abs(blk(i, j)) > 1e-15 * std::abs(e < 0 ? diag[iv] : ew[e]) || (e < 0 && i == j)) {
-              rows.push_back(2 * iu + i);
-              vals.push_back(blk(i, j));
-            }
-        }
-        colptr[2 * iv + j + 1] = static_cast<int>(rows.size());
-      }
-    }
-    K.resizeNonZeros(static_cast<Eigen::Index>(rows.size()));
-    std::copy(colptr.begin(), colptr.end(), K.outerIndexPtr());
-    std::copy(rows.begin(), rows.end(), K.innerIndexPtr());
-    std::copy(vals.begin(), vals.end(), K.valuePtr());
-  };
-  orb::SpMat Kp;
-  build_real(Kp);
-  J["assemble_direct_pruned"] = since(t0);
-  J["nnz_pruned"] = static_cast<double>(Kp.nonZeros());
-  J["assembly_matches"] = (Kz - Kp).norm() <= 1e-12 * Kz.norm();
-
-  CMat H;
-  if (rotations_only) {
+  const orb::LinearSystem whole = orb::assemble_glued_matrix(eq, fr, copies, Form::Whole);
+  J["assemble_whole"] = since(t0);
+  J["nnz_whole"] = static_cast<double>(whole.K.nonZeros());
+  const bool can_complex = orb::choose_glued_form(fr, copies, true, true) == Form::Complex;
+  const bool can_split = orb::choose_glued_form(fr, copies, true, false) == Form::Split;
+  orb::LinearSystem cplx, split;
+  if (can_complex) {
     t0 = Clock::now();
-    std::vector<Eigen::Triplet<std::complex<double>>> trip;  // small: one per edge direction
-    trip.reserve(static_cast<size_t>(ne) * 2 + m);
-    for (int i = 0; i < m; ++i) trip.emplace_back(i, i, diag[i]);
-    for (int e = 0; e < ne; ++e) {
-      const int u = fi[topo.edge_v[e][0]], v = fi[topo.edge_v[e][1]];
-      if (u < 0 || v < 0) continue;
-      const std::complex<double> c(eR[e](0, 0), eR[e](1, 0));  // rotation -> e^{i phi}
-      trip.emplace_back(u, v, -ew[e] * c);
-      trip.emplace_back(v, u, -ew[e] * std::conj(c));
-    }
-    H.resize(m, m);
-    H.setFromTriplets(trip.begin(), trip.end());
-    H.makeCompressed();
+    cplx = orb::assemble_glued_matrix(eq, fr, copies, Form::Complex);
     J["assemble_complex"] = since(t0);
   }
-
-  // Right-hand side of the library (tile with D = identity) and its solution for validation.
-  std::vector<Eigen::Vector2d> bb(nvc);
-  for (int c = 0; c < nvc; ++c) {
-    const int v = oc.cut.orig[c];
-    bb[c] = oc.kind[v] == orb::VertexKind::Fixed ? oc.tile.vertices[oc.tile_vertex[c]].pos : oc.copy_map[c].t;
+  if (can_split) {
+    t0 = Clock::now();
+    split = orb::assemble_glued_matrix(eq, fr, copies, Form::Split);
+    J["assemble_split"] = since(t0);
   }
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 1);
-  for (int f = 0; f < nf; ++f)
-    for (int s = 0; s < 3; ++s) {
-      const int ca = corner_cut[3 * f + s], cb = corner_cut[3 * f + (s + 1) % 3];
-      for (int dir = 0; dir < 2; ++dir) {
-        const int a = dir == 0 ? ca : cb, b = dir == 0 ? cb : ca;
-        const int ia = fi[oc.cut.orig[a]];
-        if (ia < 0) continue;
-        const Eigen::Vector2d r = W(f, 2 * s + dir) * (oc.copy_map[a].A.transpose() * (bb[b] - bb[a]));
-        rhs(2 * ia) += r.x();
-        rhs(2 * ia + 1) += r.y();
-      }
-    }
+  t0 = Clock::now();
+  const Eigen::VectorXd rhs = orb::assemble_glued_rhs(eq, fr, copies);
+  J["assemble_rhs"] = since(t0);
+
   auto uv_error = [&](const Eigen::VectorXd& z) {
     // library uv before its shape map: uv_raw = uv * shape_map^{-T}
     const Eigen::Matrix2d Si = res.shape_map.transpose().inverse();
+    const orb::RowMat2d uv = orb::reconstruct_copies(fr, copies, z);
     double err = 0, scale = 0;
-    for (int c = 0; c < nvc; ++c) {
-      const int v = oc.cut.orig[c];
-      Eigen::Vector2d u = bb[c];
-      if (fi[v] >= 0) u = oc.copy_map[c].A * Eigen::Vector2d(z(2 * fi[v]), z(2 * fi[v] + 1)) + oc.copy_map[c].t;
+    for (int c = 0; c < uv.rows(); ++c) {
       const Eigen::Vector2d lib = (Eigen::RowVector2d(res.uv.row(c)) * Si).transpose();
-      err = std::max(err, (u - lib).norm());
+      err = std::max(err, (Eigen::Vector2d(uv.row(c)) - lib).norm());
       scale = std::max(scale, lib.norm());
     }
     return err / std::max(scale, 1e-300);
   };
 
   json fac = json::object();
+  const Eigen::MatrixXd B = rhs;
   Eigen::MatrixXd X;
-  fac["with_zeros/default"] = cholmod_run<double>(Kz, rhs, -1, &X).to_json();
-  J["uv_error_vs_library"] = uv_error(X.col(0));
-  fac["pruned/default"] = cholmod_run<double>(Kp, rhs, -1, &X).to_json();
-  J["uv_error_pruned"] = uv_error(X.col(0));
-  fac["pruned/amd"] = cholmod_run<double>(Kp, rhs, CHOLMOD_AMD).to_json();
-  fac["pruned/metis"] = cholmod_run<double>(Kp, rhs, CHOLMOD_METIS).to_json();
-  fac["with_zeros/metis"] = cholmod_run<double>(Kz, rhs, CHOLMOD_METIS).to_json();
-  if (rotations_only) {
+  fac["whole/default"] = cholmod_run<double>(whole.K, B, -1, &X).to_json();
+  J["uv_error_whole"] = uv_error(X.col(0));
+  fac["whole/amd"] = cholmod_run<double>(whole.K, B, CHOLMOD_AMD).to_json();
+  fac["whole/metis"] = cholmod_run<double>(whole.K, B, CHOLMOD_METIS).to_json();
+  if (can_complex) {
+    const int m = static_cast<int>(cplx.H.rows());
     Eigen::MatrixXcd bc(m, 1), Xc;
     for (int i = 0; i < m; ++i) bc(i) = std::complex<double>(rhs(2 * i), rhs(2 * i + 1));
-    fac["complex/default"] = cholmod_run<std::complex<double>>(H, bc, -1, &Xc).to_json();
-    Eigen::VectorXd z(n);
+    fac["complex/default"] = cholmod_run<std::complex<double>>(cplx.H, bc, -1, &Xc).to_json();
+    Eigen::VectorXd z(fr.n);
     for (int i = 0; i < m; ++i) { z(2 * i) = Xc(i).real(); z(2 * i + 1) = Xc(i).imag(); }
     J["uv_error_complex"] = uv_error(z);
-    fac["complex/metis"] = cholmod_run<std::complex<double>>(H, bc, CHOLMOD_METIS).to_json();
+    fac["complex/metis"] = cholmod_run<std::complex<double>>(cplx.H, bc, CHOLMOD_METIS).to_json();
   }
+  // The library's solver strategy on each form (CHOLMOD), as the pipeline runs it.
+  json strat = json::object();
+  auto strategy = [&](const char* name, orb::LinearSystem sys) {
+    orb::LinearSystemSolverOptions so;
+    so.kind = orb::LinearSolver::Cholmod;
+    so.ordering = eo.ordering;
+    double ta = 0, tf = 0;
+    orb::LinearSystemSolver ls;
+    ls.setup(std::move(sys), so, &ta, &tf);
+    const auto t1 = Clock::now();
+    const Eigen::VectorXd z = ls.solve(rhs);
+    const double ts = since(t1);
+    strat[name] = {{"analyze", ta}, {"factorize", tf}, {"solve", ts}, {"total", ta + tf + ts},
+                   {"uv_error", uv_error(z)}, {"path", ls.description()}};
+  };
+  strategy("whole", whole);
+  if (can_complex) strategy("complex", std::move(cplx));
+  if (can_split) strategy("split", std::move(split));
+  J["strategy"] = strat;
   fac["floor/default"] = cholmod_run<double>(floorL, floorB, -1).to_json();
   fac["floor/amd"] = cholmod_run<double>(floorL, floorB, CHOLMOD_AMD).to_json();
   fac["floor/metis"] = cholmod_run<double>(floorL, floorB, CHOLMOD_METIS).to_json();
   J["factor"] = fac;
-  J["rotations_only"] = rotations_only;
   return st;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Child: one case.
 
-json stage_json(const orb::StageTimes& t) {
-  return {{"validate", t.validate}, {"cut", t.cut},       {"weights", t.weights},
-          {"assemble", t.assemble}, {"analyze", t.analyze}, {"factorize", t.factorize},
-          {"solve", t.solve},       {"shape_fix", t.shape_fix}, {"measure", t.measure},
-          {"total", t.total}};
-}
 
 /// A shape map that commutes with the group's point group, to exercise solve_with_shape.
 Eigen::Matrix2d resolve_shape(const orb::WallpaperGroup& g) {
@@ -590,7 +468,7 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
     const double total = r.times.total;
     if (total < best_total) {
       best_total = total;
-      best = stage_json(r.times);
+      best = r.times.to_json();
       best["load"] = t_load;
       best["marks"] = t_marks;
       best["write"] = t_write;
@@ -618,6 +496,7 @@ json run_child(const Options& o, const MeshCase& mc, const std::string& tmpdir) 
       out["residual_harmonic"] = r.residuals.harmonic;
       out["residual_twin"] = r.residuals.twin;
       out["distortion_mean"] = r.distortion_mean;
+      out["result"] = r.to_json();  // the library's own record of the run (summary.json format)
     }
     if (rep + 1 == o.repeat && o.study && mesh.num_vertices() > o.study_max_vertices) {
       out["study"] = json{{"skipped", "more than --study-max-vertices"}};
@@ -820,8 +699,7 @@ void print_tables(const json& cases) {
   if (any_study) {
     std::printf("\n### Solver study (CHOLMOD supernodal via Eigen; seconds analyze / factorize / solve, "
                 "factor nnz in millions)\n\n");
-    std::printf("with_zeros = the real 2n x 2n system with dense 2x2 blocks (explicit zeros kept, as the library's "
-                "real coupled path stores it); pruned = same matrix, exact zeros dropped; complex = the n x n "
+    std::printf("whole = the real n x n glued system (the library's assembly, form Whole); complex = the n/2 x n/2 "
                 "Hermitian form (rotation groups); floor = plain Laplacian\n\n");
     print_header({"case", "variant", "ordering", "analyze", "factorize", "solve", "a+f+s", "nnz(L) M", "GFlop",
                   "vs floor"});
@@ -836,14 +714,18 @@ void print_tables(const json& cases) {
                    fmt(num(v, "flops") / 1e9, 2), fmt(num(v, "total") / fl, 2)});
       }
       const json& st = c["study"];
-      std::printf("\n%s: assembly by triplets %s s, direct CSC pruned %s s%s; nnz %s -> %s; "
-                  "uv error vs library %s (pruned %s%s)\n\n",
-                  c.value("label", "?").c_str(), fmt(num(st, "assemble_triplets")).c_str(),
-                  fmt(num(st, "assemble_direct_pruned")).c_str(),
+      std::printf("\n%s: assembly whole %s s%s%s; uv error vs library %s%s\n",
+                  c.value("label", "?").c_str(), fmt(num(st, "assemble_whole")).c_str(),
                   st.contains("assemble_complex") ? (", complex " + fmt(num(st, "assemble_complex")) + " s").c_str() : "",
-                  fmt(num(st, "nnz_with_zeros"), 0).c_str(), fmt(num(st, "nnz_pruned"), 0).c_str(),
-                  fmt(num(st, "uv_error_vs_library")).c_str(), fmt(num(st, "uv_error_pruned")).c_str(),
+                  st.contains("assemble_split") ? (", split " + fmt(num(st, "assemble_split")) + " s").c_str() : "",
+                  fmt(num(st, "uv_error_whole")).c_str(),
                   st.contains("uv_error_complex") ? (", complex " + fmt(num(st, "uv_error_complex"))).c_str() : "");
+      if (st.contains("strategy"))
+        for (auto it = st["strategy"].begin(); it != st["strategy"].end(); ++it)
+          std::printf("  library strategy, form %s: a+f+s %s s, uv error %s (%s)\n", it.key().c_str(),
+                      fmt(num(it.value(), "total")).c_str(), fmt(num(it.value(), "uv_error")).c_str(),
+                      it.value().value("path", "?").c_str());
+      std::printf("\n");
     }
   }
   bool any_cgal = false;

@@ -20,58 +20,8 @@ bool OutputOptions::valid(std::string* why) const {
   return true;
 }
 
-namespace {
-nlohmann::json mat2(const Eigen::Matrix2d& m) { return {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}}; }
-double finite_or(double x, double alt) { return std::isfinite(x) ? x : alt; }
-}  // namespace
-
-nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, const EmbedOptions& o) {
-  nlohmann::json j;
-  j["status"] = to_string(r.status);
-  j["usable"] = r.usable();
-  j["message"] = r.message;
-  j["group"] = {{"conway", g.conway}, {"iuc", g.iuc}, {"paper_type", g.paper_type}};
-  j["tile"] = {{"name", r.cut.tile.name}, {"mirrored", r.cut.mirrored}, {"area", r.tile.area()}};
-  nlohmann::json verts = nlohmann::json::array();
-  for (const auto& v : r.tile.vertices) verts.push_back({{"role", v.role}, {"pos", {v.pos.x(), v.pos.y()}}});
-  j["tile"]["vertices"] = verts;
-  nlohmann::json roles = nlohmann::json::object();
-  for (const auto& [name, v] : r.cut.role_vertex) roles[name] = v;
-  j["roles"] = roles;
-  j["weights"] = to_string(o.weights);
-  j["negative_weight_policy"] = to_string(o.negative_weights);
-  j["negative_cotan_edges"] = r.weight_stats.negative_edges;
-  j["clamped_edges"] = r.weight_stats.clamped_edges;
-  j["fell_back_to_mvc"] = r.weight_stats.fell_back_to_mvc;
-  j["weights_symmetrized"] = r.weights_symmetrized;
-  j["solver"] = r.solver;
-  j["solver_iterations"] = r.solver_iterations;
-  j["solver_residual"] = r.solver_residual;
-  j["predicted_factor_mb"] = r.predicted_factor_mb;
-  j["unknowns"] = r.unknowns;
-  j["added_vertices"] = r.added_vertices;
-  j["cut_vertices"] = r.cut.cut.num_vertices();
-  j["faces"] = r.cut.cut.F.rows();
-  int seam_pairs = 0;
-  for (const auto& s : r.cut.seams) seam_pairs += static_cast<int>(s.a.size());
-  j["seam_vertex_pairs"] = seam_pairs;
-  j["residuals"] = {{"twin", r.residuals.twin},       {"fixed", r.residuals.fixed},
-                    {"mirror", r.residuals.mirror},   {"harmonic", r.residuals.harmonic},
-                    {"area", r.residuals.area}};
-  j["flipped_faces"] = r.flipped_faces;
-  j["degenerate_faces"] = r.degenerate_faces;
-  j["distortion"] = {{"area_weighted_mean", r.distortion_mean}, {"max", finite_or(r.distortion_max, -1)}};
-  j["shape_fix"] = {{"applied", o.shape_fix && g.shape_fix != ShapeFix::None},
-                    {"kind", to_string(g.shape_fix)},
-                    {"map", mat2(r.shape_map)},
-                    {"lscm_before", r.lscm_before},
-                    {"lscm_after", r.lscm_after}};
-  const auto& t = r.times;
-  j["timings_s"] = {{"validate", t.validate}, {"cut", t.cut},         {"weights", t.weights},
-                    {"assemble", t.assemble}, {"analyze", t.analyze}, {"factorize", t.factorize},
-                    {"solve", t.solve},       {"shape_fix", t.shape_fix}, {"measure", t.measure},
-                    {"total", t.total}};
-  return j;
+nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup&, const EmbedOptions&) {
+  return r.to_json();  // the group and the options are recorded in the result
 }
 
 void write_embedding_outputs(const std::string& dir, const TriMesh& input, const WallpaperGroup& g,

@@ -12,7 +12,9 @@
 #include "orbifold/core/report.h"
 #include "orbifold/core/sparse_solve.h"
 #include "orbifold/core/weights.h"
+#include "orbifold/embeddings/measure.h"
 #include "orbifold/embeddings/orbifold_cut.h"
+#include "orbifold/embeddings/parameterization.h"
 
 namespace orb {
 
@@ -46,52 +48,39 @@ struct EmbedOptions {
   bool valid(std::string* why) const;
 };
 
-enum class EmbedStatus { Ok, InaccurateSolve, FlippedFaces };
-const char* to_string(EmbedStatus s);  ///< "ok", "inaccurate-solve", "flipped-faces"
+/// The status of an embedding (the status of every parameterization method).
+using EmbedStatus = MapStatus;
 const std::vector<EmbedStatus>& all_embed_statuses();
 
-/// Max-norm residuals of every equation family, measured on the returned UVs.
-struct Residuals {
-  double twin = 0;       ///< max |u(b) - g(u(a))| over seam pairs (9b)
-  double fixed = 0;      ///< max distance of cone/corner copies from their tile point (8)
-  double mirror = 0;     ///< max distance of mirror-side copies from their line
-  double harmonic = 0;   ///< max |glued convex-combination residual| / (sum of weights * tile diameter) (7, 9a)
-  double area = 0;       ///< |sum of signed face areas - tile area| / tile area
-};
+/// The options as JSON (key -> value; enums by their to_string names, tile_shape as 2x2 rows).
+nlohmann::json to_json(const EmbedOptions& o);
 
-struct StageTimes {
-  double validate = 0, cut = 0, weights = 0, assemble = 0, analyze = 0, factorize = 0, solve = 0,
-         shape_fix = 0, measure = 0, total = 0;  ///< seconds
-};
-
-struct EmbedResult {
-  EmbedStatus status = EmbedStatus::Ok;
-  std::string message;            ///< why the status is not ok
+/// The orbifold-Tutte result: the common ParameterizationResult (method "orbifold-tutte"; uv is
+/// #Vc by 2, one UV per cut vertex, uv_faces = cut.cut.F: corner (f,k) has uv(cut.cut.F(f,k));
+/// harmonic_residual = residuals.harmonic) plus the cut, the tile and the orbifold's residuals.
+struct EmbedResult : ParameterizationResult {
+  std::string group_conway, group_iuc;  ///< the group embedded into
+  int group_paper_type = 0;
   OrbifoldCut cut;                ///< cut mesh, seams, mirrors, tile used
-  RowMat2d uv;                    ///< #Vc by 2, one UV per cut vertex; corner (f,k) has uv(cut.cut.F(f,k))
   Eigen::Matrix2d shape_map = Eigen::Matrix2d::Identity();  ///< linear map applied by the shape fix
   Tile tile;                      ///< tile of the result (the matched tile mapped by shape_map)
   Residuals residuals;
-  int flipped_faces = 0, degenerate_faces = 0;
-  Eigen::VectorXd distortion;     ///< #F conformal distortion sigma_max / sigma_min (inf if degenerate)
-  double distortion_mean = 0;     ///< area-weighted mean (3D areas)
-  double distortion_max = 0;
+  ShapeFix shape_fix_kind = ShapeFix::None;  ///< the group's shape fix
+  bool shape_fix_applied = false; ///< options.shape_fix and the group has one
   double lscm_before = 0, lscm_after = 0;  ///< normalized LSCM energy before / after the shape fix
   WeightStats weight_stats;
   /// Non-symmetric (mean-value) weights were replaced by (w_ij + w_ji)/2: groups with pinned
   /// translations (o, **, xx, *x) have no non-degenerate harmonic map for non-symmetric weights.
   bool weights_symmetrized = false;
-  int unknowns = 0;
   int added_vertices = 0;         ///< vertices added by split_boundary_chords
   TriMesh refined_mesh;           ///< the mesh actually embedded, if vertices were added (else empty)
   /// The mesh the result refers to: the refined mesh if any vertices were added, else `input`.
   const TriMesh& mesh(const TriMesh& input) const { return added_vertices > 0 ? refined_mesh : input; }
-  std::string solver;             ///< which linear-solver path ran
-  int solver_iterations = 0;      ///< iterative paths: CG iterations (worst coordinate); 0 for direct ones
-  double solver_residual = 0;     ///< iterative paths: relative residual ||b - Kz|| / ||b|| reached
   double predicted_factor_mb = 0; ///< factor memory predicted by the symbolic analysis
-  StageTimes times;
-  bool usable() const { return status == EmbedStatus::Ok; }
+  std::string brief_report() const override;
+  /// The summary.json record: the common keys plus group, tile, roles, weights, residuals of every
+  /// equation family, shape fix, seams.
+  nlohmann::json to_json() const override;
 };
 
 /// One-off embedding. mesh: as read (its topology must be the group's); marks: vertex ids in the

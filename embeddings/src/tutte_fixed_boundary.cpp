@@ -1,0 +1,191 @@
+#include "orbifold/embeddings/tutte_fixed_boundary.h"
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include "orbifold/core/errors.h"
+#include "orbifold/core/linear_solver.h"
+#include "orbifold/core/report.h"
+#include "orbifold/embeddings/frames.h"
+#include "orbifold/embeddings/glued_system.h"
+#include "orbifold/embeddings/measure.h"
+
+namespace orb {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+struct ShapeName { BoundaryShape b; const char* name; };
+const ShapeName kShapeNames[] = {{BoundaryShape::Circle, "circle"}, {BoundaryShape::Square, "square"}};
+constexpr double kPi = 3.14159265358979323846;
+
+/// Point at arc-length fraction t in [0, 1) of the boundary curve (CCW, starting at angle 0 /
+/// at the square's corner (1, -1)... see below).
+Eigen::Vector2d boundary_point(BoundaryShape b, double t) {
+  if (b == BoundaryShape::Circle) return {std::cos(2 * kPi * t), std::sin(2 * kPi * t)};
+  // Square [-1, 1]^2 CCW from the corner (-1, -1): bottom, right, top, left side.
+  const double s = 4 * t;
+  const int side = std::min(3, static_cast<int>(std::floor(s)));
+  const double u = 2 * (s - side) - 1;  // -1 .. 1 along the side
+  switch (side) {
+    case 0: return {u, -1};
+    case 1: return {1, u};
+    case 2: return {-u, 1};
+    default: return {-1, -u};
+  }
+}
+}  // namespace
+
+const char* to_string(BoundaryShape b) {
+  for (const auto& e : kShapeNames) if (e.b == b) return e.name;
+  ORB_ASSERT(false, "boundary shape missing from table");
+}
+BoundaryShape boundary_shape_from_string(const std::string& s) {
+  std::string names;
+  for (const auto& e : kShapeNames) {
+    if (s == e.name) return e.b;
+    names += names.empty() ? e.name : std::string(", ") + e.name;
+  }
+  throw InputError("unknown boundary shape '" + s + "' (valid: " + names + ")");
+}
+const std::vector<BoundaryShape>& all_boundary_shapes() {
+  static const std::vector<BoundaryShape> v = [] {
+    std::vector<BoundaryShape> r;
+    for (const auto& e : kShapeNames) r.push_back(e.b);
+    return r;
+  }();
+  return v;
+}
+
+bool TutteOptions::valid(std::string* why) const {
+  auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
+  if (!(max_residual > 0) || !std::isfinite(max_residual)) return fail("max_residual must be a positive number");
+  if (weights == WeightType::MeanValue && needs_symmetric(solver))
+    return fail(std::string("mean-value weights give a non-symmetric system; solver '") + to_string(solver) +
+                "' needs a symmetric one (use umfpack, eigen-lu or auto)");
+  LinearSystemSolverOptions s;
+  s.cg_tolerance = cg_tolerance;
+  s.amg_min_unknowns = amg_min_unknowns;
+  s.amg = amg;
+  s.memory_budget_mb = memory_budget_mb;
+  return s.valid(why);
+}
+
+nlohmann::json to_json(const TutteOptions& o) {
+  return {{"weights", to_string(o.weights)},         {"negative_weights", to_string(o.negative_weights)},
+          {"boundary", to_string(o.boundary)},       {"solver", to_string(o.solver)},
+          {"cg_tolerance", o.cg_tolerance},          {"amg_min_unknowns", o.amg_min_unknowns},
+          {"ordering", to_string(o.ordering)},       {"memory_budget_mb", o.memory_budget_mb},
+          {"max_residual", o.max_residual}};
+}
+
+std::vector<int> disk_boundary_loop(const TriMesh& mesh) {
+  const MeshReport rep = make_report(mesh);
+  require_clean(rep, "mesh");
+  if (rep.surface != SurfaceType::Disk)
+    throw MeshError("fixed-boundary Tutte needs a disk, but this mesh is " + rep.topology_string());
+  const EdgeTopology topo(mesh);
+  // next[a] = b for every boundary side a -> b in its face's order (interior on the left).
+  std::vector<int> next(mesh.num_vertices(), -1);
+  int start = -1, count = 0;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int s = 0; s < 3; ++s) {
+      if (!topo.is_boundary(topo.face_edge[3 * f + s])) continue;
+      const int a = mesh.F(f, s), b = mesh.F(f, (s + 1) % 3);
+      ORB_ASSERT(next[a] < 0, "boundary vertex with two outgoing boundary sides on a clean disk");
+      next[a] = b;
+      if (start < 0) start = a;
+      ++count;
+    }
+  std::vector<int> loop;
+  for (int v = start; loop.empty() || v != start; v = next[v]) {
+    ORB_ASSERT(v >= 0 && static_cast<int>(loop.size()) < count, "boundary loop does not close");
+    loop.push_back(v);
+  }
+  ORB_ASSERT(static_cast<int>(loop.size()) == count, "a clean disk has one boundary loop");
+  return loop;
+}
+
+ParameterizationResult tutte_fixed_boundary(const TriMesh& mesh, const TutteOptions& opt) {
+  std::string why;
+  if (!opt.valid(&why)) throw InputError("invalid Tutte options: " + why);
+  ParameterizationResult r;
+  r.method = "tutte-fixed-boundary";
+  r.options = to_json(opt);
+  auto t0 = Clock::now();
+  const std::vector<int> loop = disk_boundary_loop(mesh);
+  const EdgeTopology topo(mesh);
+  r.times.validate = seconds_since(t0);
+
+  // Boundary by arc length of the 3D loop.
+  t0 = Clock::now();
+  const int nv = mesh.num_vertices();
+  std::vector<char> pinned(nv, 0);
+  RowMat2d pos = RowMat2d::Zero(nv, 2);
+  std::vector<double> s(loop.size() + 1, 0.0);
+  for (size_t i = 0; i < loop.size(); ++i)
+    s[i + 1] = s[i] + (mesh.V.row(loop[(i + 1) % loop.size()]) - mesh.V.row(loop[i])).norm();
+  for (size_t i = 0; i < loop.size(); ++i) {
+    pinned[loop[i]] = 1;
+    pos.row(loop[i]) = boundary_point(opt.boundary, s[i] / s.back()).transpose();
+  }
+  const ConstraintFrames fr = pinned_frames(pinned, pos);
+  const CopyMaps copies = identity_copy_maps(fr);
+  const std::vector<int> corners = identity_corner_copies(mesh);
+  WeightStats ws;
+  const FaceWeights W = compute_face_weights(mesh, topo, opt.weights, opt.negative_weights, &ws);
+  const bool symmetric = is_symmetric(opt.weights) && !ws.fell_back_to_mvc;
+  r.times.weights = seconds_since(t0);
+
+  t0 = Clock::now();
+  const GluedEquations eq{topo, W, corners};
+  LinearSystem sys = assemble_glued_matrix(eq, fr, copies, choose_glued_form(fr, copies, true, false));
+  const Eigen::VectorXd rhs = assemble_glued_rhs(eq, fr, copies);
+  r.times.assemble = seconds_since(t0);
+  LinearSystemSolverOptions so;
+  so.kind = opt.solver;
+  so.symmetric = symmetric;
+  so.cg_tolerance = opt.cg_tolerance;
+  so.memory_budget_mb = opt.memory_budget_mb;
+  so.ordering = opt.ordering;
+  so.amg_min_unknowns = opt.amg_min_unknowns;
+  so.amg = opt.amg;
+  LinearSystemSolver solver;
+  solver.setup(std::move(sys), so, &r.times.analyze, &r.times.factorize);
+  t0 = Clock::now();
+  const Eigen::VectorXd z = solver.solve(rhs);
+  r.uv = reconstruct_copies(fr, copies, z);
+  r.times.solve = seconds_since(t0);
+  r.unknowns = fr.n;
+  r.solver = solver.description();
+  r.solver_iterations = solver.iterations();
+  r.solver_residual = solver.residual();
+
+  t0 = Clock::now();
+  r.uv_faces = mesh.F;
+  const double diam = 2.0 * (opt.boundary == BoundaryShape::Square ? std::sqrt(2.0) : 1.0);
+  r.harmonic_residual = glued_harmonic_residual(eq, fr, copies.A, copies.vertex, r.uv, diam);
+  const FaceOrientation o = face_orientation(mesh.F, r.uv, diam);
+  r.flipped_faces = o.flipped;
+  r.degenerate_faces = o.degenerate;
+  const FaceDistortion d = face_conformal_distortion(mesh.V, mesh.F, r.uv, mesh.F);
+  r.distortion = d.per_face;
+  r.distortion_mean = d.mean;
+  r.distortion_max = d.max;
+  r.times.measure = seconds_since(t0);
+  r.times.total = r.times.sum();
+
+  std::ostringstream msg;
+  if (!(r.harmonic_residual <= opt.max_residual) || !r.uv.allFinite()) {
+    r.status = MapStatus::InaccurateSolve;
+    msg << "residual too large (harmonic " << r.harmonic_residual << "): the result is not usable";
+  } else if (r.flipped_faces + r.degenerate_faces > 0) {
+    r.status = MapStatus::FlippedFaces;
+    msg << r.flipped_faces << " flipped and " << r.degenerate_faces << " degenerate faces: not a bijective map"
+        << (ws.negative_edges > 0 && opt.negative_weights == NegativeWeightPolicy::Keep
+                ? " (negative cotan weights were kept)" : "");
+  }
+  r.message = msg.str();
+  return r;
+}
+
+}  // namespace orb
