@@ -1,4 +1,5 @@
 #include "orbifold/analysis/distortion_measures.h"
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,0 +1,115 @@
+// Per-face distortion measures against hand-computed values, and their statistics.
+#include <gtest/gtest.h>
+#include <cmath>
+#include "orbifold/analysis/distortion_measures.h"
+#include "orbifold/core/errors.h"
+#include "orbifold/core/generators.h"
+
+using namespace orb;
+
+namespace {
+
+/// A planar mesh (z = 0) and its image under the linear map M.
+struct Mapped {
+  RowMat3d V;
+  RowMat3i F;
+  RowMat2d uv;
+};
+Mapped affine_image(const Eigen::Matrix2d& M) {
+  Mapped m;
+  const TriMesh d = make_disk(4, 0.2, 0.0, 3);
+  m.V = d.V;
+  m.V.col(2).setZero();
+  m.F = d.F;
+  m.uv = (d.V.leftCols(2) * M.transpose()).eval();
+  return m;
+}
+
+TEST(DistortionMeasures, TableNamesEveryMeasure) {
+  for (FaceMeasure k : all_face_measures()) EXPECT_EQ(face_measure_from_string(to_string(k)), k);
+  EXPECT_EQ(all_face_measures().size(), 5u);
+  EXPECT_THROW(face_measure_from_string("stretch"), InputError);
+}
+
+TEST(DistortionMeasures, IsometryIsUndistorted) {
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;
+  const Mapped m = affine_image(R);
+  const FaceMeasures fm = face_measures(m.V, m.F, m.uv, m.F);
+  for (int f = 0; f < m.F.rows(); ++f) {
+    EXPECT_NEAR(fm.conformal[f], 1.0, 1e-9);
+    EXPECT_NEAR(fm.area_log[f], 0.0, 1e-12);
+    EXPECT_NEAR(fm.dirichlet[f], 2.0, 1e-12);
+    EXPECT_NEAR(fm.lscm[f], 0.0, 1e-12);
+    EXPECT_NEAR(fm.symmetric_dirichlet[f], 4.0, 1e-12);
+  }
+}
+
+TEST(DistortionMeasures, KnownAffineMapGivesItsSingularValues) {
+  // M = R(0.3) diag(3, 0.5) R(-1.1): singular values 3 and 0.5, det 1.5.
+  auto rot = [](double a) { Eigen::Matrix2d R; R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a); return R; };
+  const Eigen::Matrix2d M = rot(0.3) * Eigen::Vector2d(3.0, 0.5).asDiagonal() * rot(-1.1);
+  const Mapped m = affine_image(M);
+  const FaceMeasures fm = face_measures(m.V, m.F, m.uv, m.F);
+  for (int f = 0; f < m.F.rows(); ++f) {
+    EXPECT_NEAR(fm.conformal[f], 6.0, 1e-9);
+    // Every face is scaled by det = 1.5, so after normalizing the totals: no area distortion.
+    EXPECT_NEAR(fm.area_log[f], 0.0, 1e-12);
+    EXPECT_NEAR(fm.dirichlet[f], 9.25, 1e-9);
+    EXPECT_NEAR(fm.lscm[f], (3.0 - 0.5) * (3.0 - 0.5), 1e-9);
+    EXPECT_NEAR(fm.symmetric_dirichlet[f], 9.25 + 1.0 / 9 + 4.0, 1e-9);
+  }
+}
+
+TEST(DistortionMeasures, AreaDistortionOfTwoFacesScaledDifferently) {
+  // Two unit right triangles in 3D; in the plane one keeps its size, the other is 4x larger.
+  RowMat3d V(4, 3);
+  V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0;
+  RowMat3i F(2, 3);
+  F << 0, 1, 2, 1, 3, 2;
+  RowMat2d uv(6, 2);
+  uv << 0, 0, 1, 0, 0, 1, 10, 0, 12, 2, 10, 2;  // second face: (1,0)->(10,0), scaled by 2 (area x4)
+  RowMat3i Fuv(2, 3);
+  Fuv << 0, 1, 2, 3, 4, 5;
+  const FaceMeasures fm = face_measures(V, F, uv, Fuv);
+  // Totals: 3D 1, plane 0.5 + 2 = 2.5; normalized shares 0.5/2.5 vs 0.5, 2/2.5 vs 0.5.
+  EXPECT_NEAR(fm.area_log[0], std::log(0.2 / 0.5), 1e-12);
+  EXPECT_NEAR(fm.area_log[1], std::log(0.8 / 0.5), 1e-12);
+  // A flipped face: NaN area distortion, infinite conformal and symmetric Dirichlet.
+  uv.row(1).swap(uv.row(2));
+  const FaceMeasures flip = face_measures(V, F, uv, Fuv);
+  EXPECT_TRUE(std::isnan(flip.area_log[0]));
+  EXPECT_TRUE(std::isinf(flip.symmetric_dirichlet[0]));
+  EXPECT_THROW(face_measures(V, F, uv, RowMat3i(Fuv.topRows(1))), InputError);
+}
+
+TEST(DistortionMeasures, StatisticsByHand) {
+  Eigen::VectorXd v(6);
+  v << 5, 1, 3, std::numeric_limits<double>::infinity(), 2, 4;
+  Eigen::VectorXd w(6);
+  w << 1, 1, 1, 1, 1, 5;
+  const MeasureStats s = measure_stats(v, w);
+  EXPECT_EQ(s.count, 5);
+  EXPECT_EQ(s.nonfinite, 1);
+  EXPECT_DOUBLE_EQ(s.mean, 3.0);
+  EXPECT_DOUBLE_EQ(s.weighted_mean, (5 + 1 + 3 + 2 + 20) / 9.0);
+  EXPECT_DOUBLE_EQ(s.median, 3.0);
+  EXPECT_DOUBLE_EQ(s.p95, 5.0);
+  EXPECT_DOUBLE_EQ(s.min, 1.0);
+  EXPECT_DOUBLE_EQ(s.max, 5.0);
+  // 100 values 1..100: nearest-rank p95 = 95, p99 = 99, median 50.
+  Eigen::VectorXd h(100);
+  for (int i = 0; i < 100; ++i) h[i] = 100 - i;
+  const MeasureStats t = measure_stats(h);
+  EXPECT_DOUBLE_EQ(t.median, 50);
+  EXPECT_DOUBLE_EQ(t.p95, 95);
+  EXPECT_DOUBLE_EQ(t.p99, 99);
+  EXPECT_DOUBLE_EQ(t.weighted_mean, 50.5);
+  EXPECT_EQ(measure_stats(Eigen::VectorXd()).count, 0);
+  EXPECT_THROW(measure_stats(v, Eigen::VectorXd::Ones(2)), InputError);
+  const nlohmann::json j = measure_stats(v, w).to_json();
+  EXPECT_DOUBLE_EQ(j["p95"].get<double>(), 5.0);
+}
+
+}  // namespace

@@ -1,0 +1,178 @@
+// The linear-system solver strategy: every form and path solves K z = b; fall-backs and the
+// memory budget behave as documented.
+#include <gtest/gtest.h>
+#include <Eigen/Dense>
+#include <complex>
+#include <string>
+#include "orbifold/core/errors.h"
+#include "orbifold/core/linear_solver.h"
+
+using namespace orb;
+
+namespace {
+
+/// SPD path-graph Laplacian plus a diagonal shift: tridiagonal, n by n.
+SpMat laplacian_1d(int n, double shift) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, 2.0 + shift + 0.01 * i);
+    if (i + 1 < n) { t.emplace_back(i, i + 1, -1.0); t.emplace_back(i + 1, i, -1.0); }
+  }
+  SpMat A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+Eigen::VectorXd rhs_of(int n) {
+  Eigen::VectorXd b(n);
+  for (int i = 0; i < n; ++i) b[i] = std::sin(0.3 * i) + 0.1 * i;
+  return b;
+}
+
+double rel_residual(const LinearSystem& s, const Eigen::VectorXd& z, const Eigen::VectorXd& b) {
+  return (s.multiply(z) - b).norm() / b.norm();
+}
+
+TEST(LinearSystemSolver, FormTableNamesEveryForm) {
+  std::vector<std::string> names;
+  for (LinearSystem::Form f : all_system_forms()) names.push_back(to_string(f));
+  EXPECT_EQ(names, (std::vector<std::string>{"whole", "split", "complex"}));
+}
+
+TEST(LinearSystemSolver, WholeFormEveryKindSolves) {
+  const int n = 200;
+  const Eigen::VectorXd b = rhs_of(n);
+  for (LinearSolver k : all_linear_solvers()) {
+    LinearSystem s;
+    s.K = laplacian_1d(n, 0.5);
+    const LinearSystem copy = s;
+    LinearSystemSolverOptions o;
+    o.kind = k;
+    LinearSystemSolver ls;
+    ls.setup(std::move(s), o);
+    const Eigen::VectorXd z = ls.solve(b);
+    EXPECT_LT(rel_residual(copy, z, b), 1e-9) << to_string(k) << ": " << ls.description();
+    EXPECT_EQ(ls.unknowns(), n);
+  }
+}
+
+TEST(LinearSystemSolver, SplitFormSolvesBothBlocksWithAndWithoutSharedMatrix) {
+  const int m = 150;
+  // Interleaved unknowns: x at even ids, y at odd ids.
+  LinearSystem s;
+  s.form = LinearSystem::Form::Split;
+  for (int i = 0; i < m; ++i) { s.xs.push_back(2 * i); s.ys.push_back(2 * i + 1); }
+  s.Kx = laplacian_1d(m, 0.3);
+  s.Ky = laplacian_1d(m, 0.7);
+  const Eigen::VectorXd b = rhs_of(2 * m);
+  for (bool identical : {false, true}) {
+    LinearSystem t = s;
+    if (identical) { t.identical = true; t.Ky = SpMat(); }
+    const LinearSystem copy = t;
+    for (LinearSolver k : {LinearSolver::Cholmod, LinearSolver::AmgCG, LinearSolver::UmfpackLU}) {
+      LinearSystemSolverOptions o;
+      o.kind = k;
+      LinearSystemSolver ls;
+      ls.setup(LinearSystem(t), o);
+      EXPECT_LT(rel_residual(copy, ls.solve(b), b), 1e-9) << identical << " " << ls.description();
+      EXPECT_NE(ls.description().find("decoupled"), std::string::npos);
+    }
+  }
+}
+
+TEST(LinearSystemSolver, ComplexFormMatchesADenseHermitianSolve) {
+  const int m = 120;
+  std::vector<Eigen::Triplet<std::complex<double>>> t;
+  for (int i = 0; i < m; ++i) {
+    t.emplace_back(i, i, 2.5);
+    if (i + 1 < m) {
+      const std::complex<double> r = std::polar(1.0, 0.1 * i);  // a rotation on each coupling
+      t.emplace_back(i, i + 1, -r);
+      t.emplace_back(i + 1, i, -std::conj(r));
+    }
+  }
+  LinearSystem s;
+  s.form = LinearSystem::Form::Complex;
+  s.H.resize(m, m);
+  s.H.setFromTriplets(t.begin(), t.end());
+  const Eigen::VectorXd b = rhs_of(2 * m);
+  const Eigen::MatrixXcd Hd = Eigen::MatrixXcd(s.H);
+  Eigen::VectorXcd bc(m);
+  for (int i = 0; i < m; ++i) bc[i] = {b[2 * i], b[2 * i + 1]};
+  const Eigen::VectorXcd x = Hd.ldlt().solve(bc);
+  for (LinearSolver k : {LinearSolver::Cholmod, LinearSolver::AmgCG}) {
+    LinearSystemSolverOptions o;
+    o.kind = k;
+    LinearSystemSolver ls;
+    ls.setup(LinearSystem(s), o);
+    const Eigen::VectorXd z = ls.solve(b);
+    double err = 0;
+    for (int i = 0; i < m; ++i) err = std::max(err, std::abs(std::complex<double>(z[2 * i], z[2 * i + 1]) - x[i]));
+    EXPECT_LT(err, 1e-9 * x.cwiseAbs().maxCoeff()) << ls.description();
+    EXPECT_NE(ls.description().find("complex Hermitian"), std::string::npos);
+  }
+  // A direct solver without a complex path is refused with a named error.
+  LinearSystemSolverOptions o;
+  o.kind = LinearSolver::UmfpackLU;
+  LinearSystemSolver ls;
+  EXPECT_THROW(ls.setup(LinearSystem(s), o), InputError);
+}
+
+TEST(LinearSystemSolver, AutoChoosesByTheSizeThresholdAndCanFallBack) {
+  const int n = 300;
+  const Eigen::VectorXd b = rhs_of(n);
+  LinearSystemSolverOptions o;
+  o.amg_min_unknowns = 100;
+  LinearSystemSolver ls;
+  ls.setup(laplacian_1d(n, 0.2), o);
+  ASSERT_TRUE(ls.can_fall_back()) << ls.description();
+  EXPECT_NE(ls.description().find("SA-AMG"), std::string::npos) << ls.description();
+  const Eigen::VectorXd z1 = ls.solve(b);
+  EXPECT_GT(ls.iterations(), 0);
+  double ta = 0, tf = 0;
+  ls.use_direct(&ta, &tf, "test asked");
+  EXPECT_FALSE(ls.can_fall_back());
+  EXPECT_NE(ls.description().find("test asked; fell back to CHOLMOD"), std::string::npos) << ls.description();
+  const Eigen::VectorXd z2 = ls.solve(b);
+  EXPECT_EQ(ls.iterations(), 0);
+  EXPECT_LT((z1 - z2).norm() / z2.norm(), 1e-9);
+  // Below the threshold auto is CHOLMOD with no fall-back; non-symmetric systems UMFPACK.
+  LinearSystemSolver small;
+  o.amg_min_unknowns = 1000;
+  small.setup(laplacian_1d(n, 0.2), o);
+  EXPECT_FALSE(small.can_fall_back());
+  EXPECT_NE(small.description().find("CHOLMOD"), std::string::npos) << small.description();
+  LinearSystemSolver lu;
+  o.symmetric = false;
+  lu.setup(laplacian_1d(n, 0.2), o);
+  EXPECT_NE(lu.description().find("UMFPACK"), std::string::npos) << lu.description();
+}
+
+TEST(LinearSystemSolver, MemoryBudgetAndBadInputAreNamedErrors) {
+  LinearSystemSolverOptions o;
+  o.kind = LinearSolver::Cholmod;
+  o.memory_budget_mb = 1e-6;
+  LinearSystemSolver ls;
+  try {
+    ls.setup(laplacian_1d(2000, 0.1), o);
+    ADD_FAILURE() << "no exception";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("memory budget"), std::string::npos) << e.what();
+  }
+  LinearSystemSolverOptions bad;
+  bad.cg_tolerance = 2;
+  std::string why;
+  EXPECT_FALSE(bad.valid(&why));
+  EXPECT_NE(why.find("cg_tolerance"), std::string::npos);
+  EXPECT_THROW(ls.setup(laplacian_1d(10, 0.1), bad), InputError);
+  LinearSystemSolver ok;
+  ok.setup(laplacian_1d(10, 0.1), LinearSystemSolverOptions{});
+  EXPECT_THROW(ok.solve(Eigen::VectorXd::Ones(9)), InputError);
+  // Not positive definite: a SolverError, not a crash.
+  LinearSystemSolver neg;
+  LinearSystemSolverOptions chol;
+  chol.kind = LinearSolver::Cholmod;
+  EXPECT_THROW(neg.setup(SpMat(-laplacian_1d(10, 0.1)), chol), SolverError);
+}
+
+}  // namespace
