@@ -1,4 +1,4 @@
-# analysis: distortion measures, affine/diagonal shape fix, convergence studies, pictures.
+# analysis: distortion measures and statistics, point location modulo the group, pictures.
 file(GLOB ORB_AN_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(orb_analysis STATIC ${ORB_AN_SRC})
 target_include_directories(orb_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,4 +1,5 @@
-# embeddings: cut graph for a group, tile matching, the generic orbifold-Tutte solver.
+# embeddings: cut graph for a group, tile matching, the solver parts (frames, glued assembly,
+# measurement, shape fix), the orbifold-Tutte and fixed-boundary Tutte methods.
 file(GLOB ORB_EMB_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(orb_embeddings STATIC ${ORB_EMB_SRC})
 target_include_directories(orb_embeddings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

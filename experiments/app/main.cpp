@@ -204,11 +204,7 @@ int cmd_embed(const EmbedArgs& a) {
   if (a.repair) extra["repairs"] = repair_log.actions;  // marks are ids of the repaired mesh then
   write_embedding_outputs(stage.path(), m, g, r, eo, oo, extra);
   stage.commit();
-  std::printf("%s -> %s: %s, group %s, tile %s%s, %d faces, distortion mean %.4f max %.3f, flips %d, "
-              "harmonic residual %.2e, twin %.2e, total %.3f s\n",
-              a.mesh.c_str(), a.out.c_str(), to_string(r.status), g.conway.c_str(), r.cut.tile.name.c_str(),
-              r.cut.mirrored ? " (mirrored)" : "", static_cast<int>(r.cut.cut.F.rows()), r.distortion_mean,
-              r.distortion_max, r.flipped_faces, r.residuals.harmonic, r.residuals.twin, r.times.total);
+  std::printf("%s -> %s: %s\n", a.mesh.c_str(), a.out.c_str(), r.brief_report().c_str());
   if (!r.usable()) {
     std::fprintf(stderr, "orbifold: result not usable: %s\n", r.message.c_str());
     return 4;
