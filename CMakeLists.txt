@@ -50,8 +50,9 @@ if(NOT OpenMP_CXX_FOUND)
   message(STATUS "orbifold: OpenMP not found, the multigrid kernels run single-threaded")
 endif()
 
-# Git revision, recorded in every experiment output folder.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+# Git revision, recorded in every experiment output folder (of this project's checkout, also when
+# orbifold is a subfolder of another project: PROJECT_SOURCE_DIR, not CMAKE_SOURCE_DIR).
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
   OUTPUT_VARIABLE ORB_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT ORB_GIT_REV)
   set(ORB_GIT_REV "unknown")

@@ -1,5 +1,6 @@
 #pragma once
 // Access to the shared real meshes (../shared/meshes and its MANIFEST.tsv) for every test layer.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -9,7 +10,11 @@
 
 namespace orb::test {
 
-inline std::string shared_dir() { return ORB_SHARED_DIR; }
+/// $ORB_SHARED_DIR when set (as the README says), else the CMake setting ORB_SHARED_DIR.
+inline std::string shared_dir() {
+  const char* env = std::getenv("ORB_SHARED_DIR");
+  return env && *env ? std::string(env) : std::string(ORB_SHARED_DIR);
+}
 inline bool have_shared_meshes() { return std::filesystem::exists(shared_dir() + "/meshes/MANIFEST.tsv"); }
 
 /// Rows of shared/meshes/MANIFEST.tsv as column -> value maps.

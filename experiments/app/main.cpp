@@ -15,6 +15,8 @@
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
 #include "orbifold/experiments/experiment.h"
+#include "orbifold/experiments/option_table.h"
+#include "orbifold/experiments/output_folder.h"
 #include "orbifold/experiments/outputs.h"
 #include "orbifold/experiments/version.h"
 #include "orbifold/groups/group_json.h"
@@ -138,48 +140,67 @@ int cmd_groups(bool as_json, bool verify) {
 }
 
 struct EmbedArgs {
-  std::string mesh, group = "442", group_file, cones = "auto", weights = "cotan", negative = "clamp",
-                    solver = "auto", out, tile_shape, ordering = "auto";
-  double memory_budget_mb = 0, cg_tolerance = EmbedOptions{}.cg_tolerance;
-  int amg_min_unknowns = EmbedOptions{}.amg_min_unknowns;
-  bool no_shape_fix = false, tiling = false, repair = false, keep_largest = false;
-  int width = 1200;
+  std::string mesh, group = "442", group_file, cones = "auto", out;
+  bool repair = false, keep_largest = false, force = false;
 };
 
-int cmd_embed(const EmbedArgs& a) {
-  EmbedOptions eo;
-  eo.weights = weight_type_from_string(a.weights);
-  eo.negative_weights = negative_policy_from_string(a.negative);
-  eo.solver = linear_solver_from_string(a.solver);
-  eo.shape_fix = !a.no_shape_fix;
-  eo.ordering = ordering_from_string(a.ordering);
-  eo.memory_budget_mb = a.memory_budget_mb;
-  eo.cg_tolerance = a.cg_tolerance;
-  eo.amg_min_unknowns = a.amg_min_unknowns;
-  if (!a.tile_shape.empty()) {
-    // "s" = diag(1, s) (aspect ratio), or "a,b,c,d" = [[a, b], [c, d]].
-    std::vector<double> v;
-    std::stringstream ss(a.tile_shape);
-    std::string tok;
-    while (std::getline(ss, tok, ',')) {
-      try {
-        size_t pos = 0;
-        v.push_back(std::stod(tok, &pos));
-        if (pos != tok.size()) throw std::invalid_argument(tok);
-      } catch (...) {
-        throw InputError("--tile-shape: '" + tok + "' is not a number (expected s or a,b,c,d)");
+/// CLI flags made from an option table: a text value per option, a count per bool flag.
+template <class T>
+struct TableFlags {
+  const std::vector<OptionSpec<T>>* table = nullptr;
+  std::vector<std::string> text;
+  std::vector<bool> set;
+
+  void add_to(CLI::App* app, const std::vector<OptionSpec<T>>& t, const std::string& json_prefix = "") {
+    table = &t;
+    text.assign(t.size(), "");
+    set.assign(t.size(), false);
+    for (size_t i = 0; i < t.size(); ++i) {
+      const auto& s = t[i];
+      const bool off = s.flag.rfind("--no-", 0) == 0;
+      const std::string help = (off ? "turn off: " : "") + s.help + " [" + s.type + "; JSON " + json_prefix + s.key +
+                               ", default " + default_text(s) + "]";
+      if (s.is_flag()) {
+        app->add_flag_callback(s.flag, [this, i] { set[i] = true; }, help);
+      } else {
+        auto* opt = app->add_option(s.flag, text[i], help)->each([this, i](const std::string&) { set[i] = true; });
+        // A mistyped number is a command-line error (exit 1), like CLI11's own typed options.
+        if (s.type == "number" || s.type == "integer")
+          opt->check([&s](const std::string& v) {
+            try {
+              s.parse_text(v);
+            } catch (const InputError& e) {
+              return std::string(e.what());
+            }
+            return std::string();
+          });
       }
     }
-    if (v.size() == 1) eo.tile_shape << 1, 0, 0, v[0];
-    else if (v.size() == 4) eo.tile_shape << v[0], v[1], v[2], v[3];
-    else throw InputError("--tile-shape: expected one number (aspect) or four (a,b,c,d), got " + std::to_string(v.size()));
   }
+  /// The given flags applied over `o` (bad values: InputError naming the flag and the JSON key).
+  void apply(T& o) const {
+    for (size_t i = 0; i < table->size(); ++i) {
+      if (!set[i]) continue;
+      const auto& s = (*table)[i];
+      try {
+        const nlohmann::json v = s.is_flag() ? nlohmann::json(s.first_flag().rfind("--no-", 0) != 0) : s.parse_text(text[i]);
+        s.read(v, o);
+      } catch (const InputError& e) {
+        throw InputError(s.first_flag() + " (" + s.key + "): " + e.what());
+      }
+    }
+  }
+};
+
+int cmd_embed(const EmbedArgs& a, const TableFlags<EmbedOptions>& run_flags, const TableFlags<OutputOptions>& out_flags) {
+  EmbedOptions eo;
+  run_flags.apply(eo);
   std::string why;
   if (!eo.valid(&why)) throw InputError(why);
   OutputOptions oo;
-  oo.tiling = a.tiling;
-  oo.image_width = a.width;
+  out_flags.apply(oo);
   if (!oo.valid(&why)) throw InputError(why);
+  OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
   PolyMesh p = read_poly_mesh(a.mesh);
   std::vector<int> marks = parse_marks(a.cones);
@@ -199,11 +220,12 @@ int cmd_embed(const EmbedArgs& a) {
     marks = suggest_marks(m, g);
   }
   const EmbedResult r = embed(m, g, marks, eo);
-  StagedDir stage(a.out);
-  nlohmann::json extra = {{"mesh", a.mesh}, {"marks", marks}};
+  nlohmann::json extra = {{"mesh", a.mesh}, {"marks", marks},
+                          {"options", write_options(run_option_table(), eo)}};
   if (a.repair) extra["repairs"] = repair_log.actions;  // marks are ids of the repaired mesh then
-  write_embedding_outputs(stage.path(), m, g, r, eo, oo, extra);
-  stage.commit();
+  write_embedding_outputs(folder.path(), m, g, r, eo, oo, extra);
+  if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
+  folder.commit();
   std::printf("%s -> %s: %s\n", a.mesh.c_str(), a.out.c_str(), r.brief_report().c_str());
   if (!r.usable()) {
     std::fprintf(stderr, "orbifold: result not usable: %s\n", r.message.c_str());
@@ -212,13 +234,39 @@ int cmd_embed(const EmbedArgs& a) {
   return 0;
 }
 
-int cmd_run(const std::string& file, std::string out) {
-  const ExperimentConfig c = load_experiment(file);
-  if (out.empty()) out = "results/" + c.name;
-  const ExperimentSummary s = run_experiment(c, out);
-  std::printf("experiment %s: %d runs, %d usable, results in %s\n", c.name.c_str(), s.runs, s.usable_runs,
+int cmd_run(const std::string& file, std::string out, const std::vector<std::string>& sets, bool force) {
+  const auto e = load_experiment(file, sets);
+  if (out.empty()) out = "results/" + e->name();
+  RunExperimentOptions ro;
+  ro.force = force;
+  const ExperimentSummary s = run_experiment(*e, out, ro);
+  std::printf("experiment %s: %zu runs, %d usable, results in %s\n", e->name().c_str(), s.runs.size(), s.usable_runs(),
               s.out_dir.c_str());
-  return s.usable_runs == s.runs ? 0 : 4;
+  const auto failed = s.failed_runs();
+  if (!failed.empty()) {
+    std::string names;
+    for (const auto& r : s.runs)
+      if (r.exit_code != 0) names += (names.empty() ? "" : ", ") + r.name + " (" + r.status + ")";
+    std::fprintf(stderr, "orbifold: %zu of %zu runs failed: %s; see their summary.json\n", failed.size(), s.runs.size(),
+                 names.c_str());
+  }
+  return s.exit_code();
+}
+
+/// The option tables as the README's markdown list (`orbifold options`).
+int cmd_options() {
+  std::printf("| JSON key | `embed` flag | type | default | what |\n|---|---|---|---|---|\n");
+  auto cell = [](std::string t) {
+    for (size_t i = 0; (i = t.find('|', i)) != std::string::npos; i += 2) t.insert(i, "\\");
+    return t;
+  };
+  auto row = [&](const std::string& key, const auto& s) {
+    std::printf("| `%s` | `%s` | %s | `%s` | %s |\n", key.c_str(), s.first_flag().c_str(), cell(s.type).c_str(),
+                default_text(s).c_str(), cell(s.help).c_str());
+  };
+  for (const auto& s : run_option_table()) row(s.key, s);
+  for (const auto& s : output_option_table()) row("outputs." + s.key, s);
+  return 0;
 }
 
 }  // namespace
@@ -252,30 +300,30 @@ int main(int argc, char** argv) {
   emb->add_option("--group,-g", ea.group, "group: Conway (442, *442), IUC (p4) or paper type (type1..type4)");
   emb->add_option("--group-file", ea.group_file, "a group JSON file instead of a built-in group");
   emb->add_option("--cones,--marks,-c", ea.cones, "marked vertex ids (0-based, Conway order), or auto");
-  emb->add_option("--weights,-w", ea.weights, "cotan | mvc | uniform");
-  emb->add_option("--negative-weights", ea.negative, "negative cotan weights: clamp | keep | mvc");
-  emb->add_option("--solver", ea.solver, "auto | cholmod | ldlt | umfpack | eigen-lu | cg | amg");
-  emb->add_option("--cg-tolerance", ea.cg_tolerance, "relative residual target of the iterative solvers (default 1e-12)");
-  emb->add_option("--amg-min-unknowns", ea.amg_min_unknowns,
-                  "solver auto: multigrid-preconditioned CG from this many unknowns, CHOLMOD below (0 = never)");
-  emb->add_flag("--no-shape-fix", ea.no_shape_fix, "skip the affine/diagonal LSCM tile-shape fix");
-  emb->add_option("--tile-shape", ea.tile_shape,
-                  "tile shape for groups with moduli: s (= diag(1,s)) or a,b,c,d (= [[a,b],[c,d]])");
-  emb->add_option("--ordering", ea.ordering, "fill-reducing ordering: auto | amd | metis | cholmod-default");
-  emb->add_option("--memory-budget", ea.memory_budget_mb, "refuse factorizations predicted above this many MB (0 = no limit)");
-  emb->add_flag("--tiling", ea.tiling, "also draw the tiling picture");
+  TableFlags<EmbedOptions> run_flags;
+  run_flags.add_to(emb, run_option_table());
+  TableFlags<OutputOptions> out_flags;
+  out_flags.add_to(emb, output_option_table(), "outputs.");
   auto* emb_rep = emb->add_flag("--repair", ea.repair,
                                 "repair first (weld duplicates, drop unreferenced vertices, triangulate, orient); "
                                 "each repair is printed on stderr");
   emb->add_flag("--keep-largest-component", ea.keep_largest, "with --repair: also keep only the largest component")
       ->needs(emb_rep);
-  emb->add_option("--width", ea.width, "picture width in pixels");
   emb->add_option("--out,-o", ea.out, "output folder")->required();
+  emb->add_flag("--force", ea.force,
+                "write into a non-empty folder orbifold did not write (its other files are never touched)");
 
   std::string run_file, run_out;
+  std::vector<std::string> run_sets;
+  bool run_force = false;
   auto* run = app.add_subcommand("run", "Run a JSON experiment file");
   run->add_option("file", run_file, "experiment JSON")->required();
   run->add_option("--out,-o", run_out, "output folder (default results/<name>)");
+  run->add_option("--set", run_sets, "override a key of the file by its path, e.g. runs.0.weights=mvc (repeatable)");
+  run->add_flag("--force", run_force,
+                "write into a non-empty folder orbifold did not write (its other files are never touched)");
+
+  auto* opts = app.add_subcommand("options", "Print every run and output option (JSON key, flag, type, default) as markdown");
 
   std::string gen_name, gen_out;
   std::vector<std::string> gen_params;
@@ -292,8 +340,9 @@ int main(int argc, char** argv) {
   try {
     if (*info) return cmd_info(info_mesh, info_json, info_repair, info_largest);
     if (*groups) return cmd_groups(groups_json, groups_verify);
-    if (*emb) return cmd_embed(ea);
-    if (*run) return cmd_run(run_file, run_out);
+    if (*emb) return cmd_embed(ea, run_flags, out_flags);
+    if (*run) return cmd_run(run_file, run_out, run_sets, run_force);
+    if (*opts) return cmd_options();
     if (*gen) {
       std::map<std::string, double> params;
       for (const auto& kv : gen_params) {

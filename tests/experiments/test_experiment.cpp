@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include "orbifold/core/errors.h"
-#include "orbifold/experiments/experiment.h"
+#include "orbifold/experiments/embed_experiment.h"
 #include "orbifold/experiments/version.h"
 
 using namespace orb;
@@ -14,7 +14,7 @@ namespace {
 
 std::string config_error(const json& j) {
   try {
-    parse_experiment(j, "test.json", "");
+    parse_embed_experiment(j, {"test.json", ""});
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -22,7 +22,7 @@ std::string config_error(const json& j) {
 }
 
 TEST(Experiment, DefaultsAreValidAndComplete) {
-  const ExperimentConfig c = parse_experiment(json::object(), "x.json", "");
+  const ExperimentConfig c = parse_embed_experiment(json::object(), {"x.json", ""});
   ASSERT_EQ(c.runs.size(), 1u);
   EXPECT_EQ(c.runs[0].group, "442");
   EXPECT_EQ(c.name, "x");
@@ -31,7 +31,7 @@ TEST(Experiment, DefaultsAreValidAndComplete) {
   EXPECT_TRUE(c.outputs.valid(&why)) << why;
   // The resolved config parses back to itself.
   const json r = resolved_json(c);
-  EXPECT_EQ(resolved_json(parse_experiment(r, "x.json", "")), r);
+  EXPECT_EQ(resolved_json(parse_embed_experiment(r, {"x.json", ""})), r);
 }
 
 TEST(Experiment, UnknownKeysAndWrongTypesNameTheKeyPath) {
@@ -57,10 +57,11 @@ TEST(Experiment, RunWritesResolvedConfigRevisionAndTimings) {
                   {"mesh", {{"generator", "icosphere"}, {"params", {{"subdivisions", 2}}}}},
                   {"outputs", {{"svg", false}, {"image_width", 200}}},
                   {"runs", {{{"name", "a"}, {"group", "442"}}, {{"name", "b"}, {"group", "2222"}, {"weights", "mvc"}}}}};
-  const ExperimentConfig c = parse_experiment(j, "t.json", "");
-  const ExperimentSummary s = run_experiment(c, dir.string());
-  EXPECT_EQ(s.runs, 2);
-  EXPECT_EQ(s.usable_runs, 2);
+  const ExperimentConfig c = parse_embed_experiment(j, {"t.json", ""});
+  const ExperimentSummary s = run_experiment(*make_embed_experiment(c), dir.string(), {false, false});
+  EXPECT_EQ(s.runs.size(), 2u);
+  EXPECT_EQ(s.usable_runs(), 2);
+  EXPECT_EQ(s.exit_code(), 0);
   for (const char* f : {"config.resolved.json", "meta.json", "a/summary.json", "a/tile.png", "a/embedding.obj", "b/summary.json"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   json meta = json::parse(std::ifstream(dir / "meta.json"));
@@ -76,16 +77,16 @@ TEST(Experiment, RunWritesResolvedConfigRevisionAndTimings) {
   fs::remove_all(dir);
 }
 
-TEST(Experiment, FailedRunLeavesNoOutputFolder) {
+TEST(Experiment, AnUnreadableMeshLeavesNoOutputFolder) {
+  // Nothing can run without the mesh: the experiment throws and nothing is left under the name.
   const fs::path dir = fs::temp_directory_path() / ("orb_fail_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const json j = {{"mesh", {{"generator", "icosphere"}, {"params", {{"subdivisions", 1}}}}},
-                  {"runs", {{{"name", "ok"}}, {{"name", "bad"}, {"marks", {1, 2, 99999}}}}}};
-  const ExperimentConfig c = parse_experiment(j, "f.json", "");
-  EXPECT_THROW(run_experiment(c, dir.string()), InputError);
+  const json j = {{"mesh", {{"file", "no_such_mesh.obj"}}}, {"runs", {{{"name", "ok"}}}}};
+  auto e = parse_experiment(j, {"f.json", fs::temp_directory_path().string()});
+  EXPECT_THROW(run_experiment(*e, dir.string(), {false, false}), IOError);
   EXPECT_FALSE(fs::exists(dir));
-  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
-    EXPECT_EQ(e.path().filename().string().find("orb_fail_" + std::to_string(::getpid()) + ".partial"), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path()))
+    EXPECT_EQ(entry.path().filename().string().find("orb_fail_" + std::to_string(::getpid()) + ".partial"), std::string::npos);
 }
 
 TEST(Experiment, ShippedConfigsParse) {

@@ -1,56 +1,93 @@
 #pragma once
-// Experiments are JSON files (README "Experiments"). Defaults live in code (ExperimentConfig's
-// member initializers); unknown keys and wrong types are ConfigError naming the key path.
-// Every output folder records the resolved config, the git revision and the timings.
-#include <map>
+// Experiments: one JSON file, `"kind"` picks what it does (default "embed"; the kinds are listed
+// by experiment_kinds(), src/kinds/registry.cpp). The common layer here reads the file, applies
+// `--set key=value` overrides, dispatches on the kind, and runs it into an OutputFolder that it
+// completes with config.resolved.json and meta.json. Every run of an experiment is attempted; a
+// failed run leaves status "error" and its message in its own summary.json.
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
-#include "orbifold/embeddings/embed.h"
-#include "orbifold/experiments/outputs.h"
 
 namespace orb {
 
-struct MeshSource {
-  std::string file;                       ///< a mesh file (OBJ/OFF/PLY), or
-  std::string generator = "bumpy_blob";   ///< a generator name (core/generators.h)
-  std::map<std::string, double> params;   ///< generator parameters
-  bool repair = false;                    ///< triangulate polygons / drop unreferenced vertices
-};
-
-struct RunConfig {
+/// What happened to one run (one output subfolder).
+struct RunRecord {
   std::string name;
-  std::string group = "442";
-  std::string group_file;      ///< a user group JSON instead of a built-in group
-  std::vector<int> marks;      ///< empty = choose automatically
-  EmbedOptions embed;
+  std::string status;     ///< the result's status ("ok", "flipped-faces", ...) or "error"
+  std::string message;    ///< why the status is not ok
+  int exit_code = 0;      ///< README exit codes: 0 ok, 2 bad input, 3 solver, 4 not usable, 5 bug
+  double seconds = 0;
+  nlohmann::json extra = nlohmann::json::object();  ///< kind-specific numbers for meta.json
 };
 
-struct ExperimentConfig {
-  std::string name = "experiment";
-  std::string description;
-  MeshSource mesh;
-  std::vector<RunConfig> runs;  ///< at least one (the top-level settings when "runs" is absent)
-  OutputOptions outputs;
-  std::string source_dir;       ///< folder of the JSON file (relative paths resolve against it)
+/// Runs fn(); an exception becomes a record with status "error", the message and the exit code
+/// the CLI would give (2 input/mesh/config/IO, 3 solver or out of memory, 5 internal).
+RunRecord run_guarded(const std::string& name, const std::function<RunRecord()>& fn);
+
+/// Called once per finished run: index (0-based), number of runs, the record.
+using ProgressFn = std::function<void(int, int, const RunRecord&)>;
+
+/// Where the experiment JSON came from (messages name `file`; relative paths resolve against `dir`).
+struct ExperimentSource {
+  std::string file = "experiment.json";
+  std::string dir;
 };
 
-/// Parses and validates; `source` names the file for messages. Throws ConfigError.
-ExperimentConfig parse_experiment(const nlohmann::json& j, const std::string& source, const std::string& source_dir);
-ExperimentConfig load_experiment(const std::string& path);
-/// The config with every default filled in (what gets saved as config.resolved.json).
-nlohmann::json resolved_json(const ExperimentConfig& c);
+/// A parsed and validated experiment of one kind.
+class Experiment {
+public:
+  virtual ~Experiment() = default;
+  virtual std::string kind() const = 0;
+  virtual std::string name() const = 0;
+  /// Every key with its value (defaults filled in, automatic choices as made once run);
+  /// parses back to the same experiment.
+  virtual nlohmann::json resolved_json() const = 0;
+  /// Attempts every run, writing into `dir` (the staging folder); adds kind-specific numbers to
+  /// `meta`. Throws only when nothing can be run at all (e.g. the mesh cannot be read).
+  virtual std::vector<RunRecord> run(const std::string& dir, nlohmann::json& meta, const ProgressFn& progress) = 0;
+};
 
-/// Resolves a mesh path: "shared:<rel>" means <shared>/<rel> with <shared> = $ORB_SHARED_DIR or
-/// the folder `shared` beside the repository; relative paths resolve against base_dir.
-std::string resolve_path(const std::string& p, const std::string& base_dir);
-TriMesh load_mesh_source(const MeshSource& s, const std::string& base_dir);
+struct ExperimentKind {
+  std::string name;
+  std::string description;  ///< one line
+  /// Parses and validates (throws ConfigError naming the key path).
+  std::function<std::unique_ptr<Experiment>(const nlohmann::json&, const ExperimentSource&)> parse;
+};
+
+/// Every kind, in registry order (src/kinds/registry.cpp).
+const std::vector<ExperimentKind>& experiment_kinds();
+/// Throws ConfigError listing the known kinds.
+const ExperimentKind& find_experiment_kind(const std::string& name);
+
+/// Reads the JSON of an experiment file. Throws IOError / ConfigError.
+nlohmann::json read_experiment_json(const std::string& path);
+/// Applies one override "a.b.0.c=value" (path through objects and list indices). The value is
+/// JSON (true, 3, 1e-9, [1,2,3], "x") or else a plain string; keys whose current value or
+/// known type is a string always take the text as a string (so group=442 stays "442").
+/// Throws ConfigError naming the key (bad syntax, an index out of range, a step into a non-object).
+void apply_override(nlohmann::json& j, const std::string& assignment);
+/// Dispatches on "kind" (default "embed").
+std::unique_ptr<Experiment> parse_experiment(const nlohmann::json& j, const ExperimentSource& src);
+/// read_experiment_json + apply_override for each + parse_experiment.
+std::unique_ptr<Experiment> load_experiment(const std::string& path, const std::vector<std::string>& overrides = {});
 
 struct ExperimentSummary {
   std::string out_dir;
-  int runs = 0, usable_runs = 0;
+  std::vector<RunRecord> runs;
+  int usable_runs() const;
+  std::vector<std::string> failed_runs() const;  ///< names of runs with exit_code != 0
+  int exit_code() const;                         ///< the largest exit code of the runs (0 if all ok)
 };
-/// Runs every run, writing <out_dir>/ (staged: nothing is left under that name on failure).
-ExperimentSummary run_experiment(const ExperimentConfig& c, const std::string& out_dir);
+
+struct RunExperimentOptions {
+  bool force = false;        ///< write into a non-empty folder orbifold did not write (OutputFolder)
+  bool progress = true;      ///< one line per run on stderr
+};
+
+/// Runs `e` into `out_dir` (an OutputFolder: staged, manifest, never touches other files) and
+/// writes config.resolved.json and meta.json beside the runs. Throws when nothing could be run.
+ExperimentSummary run_experiment(Experiment& e, const std::string& out_dir, const RunExperimentOptions& o = {});
 
 }  // namespace orb

@@ -12,29 +12,28 @@ struct OutputOptions {
   bool png = true, svg = true;
   bool tiling = false;  ///< also tiling.png / tiling.svg (images under nearby group elements)
   int image_width = 1200;
-  bool valid(std::string* why) const;
+  /// An SVG is written only if it draws at most this many triangles (faces x copies): SVG
+  /// size grows with the faces (about 100 bytes each), PNG does not. Else summary.json says why.
+  int svg_face_budget = 100000;
+  bool valid(std::string* why) const;  ///< defined with the table (output_options.cpp)
 };
 
 /// The result struct as JSON (everything but the per-vertex arrays).
 nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, const EmbedOptions& o);
 
-/// Writes the outputs into `dir` (created if missing). Throws IOError.
+/// Writes the outputs into `dir` (created if missing): embedding.obj (cut mesh; one `v` per cut
+/// vertex with the exact input position, `vt` i = UV of cut vertex i), cut_vertices.csv (each
+/// cut vertex's mesh vertex and whether refinement added it), summary.json, pictures. Throws IOError.
 void write_embedding_outputs(const std::string& dir, const TriMesh& mesh, const WallpaperGroup& g,
                              const EmbedResult& r, const EmbedOptions& eo, const OutputOptions& oo,
                              const nlohmann::json& extra = nlohmann::json::object());
 
-/// A folder filled under a temporary name and moved to its final name on commit(); if the
-/// object dies without commit() the temporary folder is removed, so a failed run leaves nothing
-/// under the output name. An existing final folder is replaced only on commit.
-class StagedDir {
-public:
-  explicit StagedDir(const std::string& final_dir);
-  ~StagedDir();
-  const std::string& path() const { return tmp_; }
-  void commit();
-private:
-  std::string final_, tmp_;
-  bool committed_ = false;
-};
+
+/// summary.json of a run that failed: status "error", the message and the exit code it stands for.
+void write_error_summary(const std::string& dir, const std::string& run, const std::string& message, int exit_code,
+                         const nlohmann::json& extra = nlohmann::json::object());
+
+/// Whether an SVG drawing `faces_drawn` triangles fits the budget; else `*note` says why not.
+bool svg_within_budget(long long faces_drawn, const OutputOptions& oo, std::string* note);
 
 }  // namespace orb

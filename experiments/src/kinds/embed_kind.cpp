@@ -1,0 +1,144 @@
+// Kind "embed" (the default): one mesh x runs, each an orbifold embedding with its own outputs
+// folder. To add a kind, copy this file to kinds/<name>_kind.cpp, rename the factory and add it
+// to kinds/registry.cpp (README "Adding an experiment kind").
+#include <chrono>
+#include <filesystem>
+#include <set>
+#include "../json_checks.h"
+#include "orbifold/core/errors.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/experiments/embed_experiment.h"
+#include "orbifold/experiments/option_table.h"
+#include "orbifold/groups/group_json.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace orb {
+
+ExperimentConfig parse_embed_experiment(const json& j, const ExperimentSource& src) {
+  using namespace detail;
+  ExperimentConfig c;
+  c.source_dir = src.dir;
+  c.name = fs::path(src.file).stem().string();
+  try {
+    expect_object(j, "");
+    std::vector<std::string> top = {"kind", "description", "mesh", "outputs", "runs"};
+    for (const auto& k : run_config_keys()) top.push_back(k);
+    check_known_keys(run_option_table(), j, "", top);
+    read_string(j, "", "name", c.name);
+    read_string(j, "", "description", c.description);
+    if (j.contains("mesh")) c.mesh = parse_mesh_source(j.at("mesh"), "mesh");
+    if (j.contains("outputs")) {
+      const json& o = j.at("outputs");
+      expect_object(o, "outputs");
+      check_known_keys(output_option_table(), o, "outputs", {});
+      read_options(output_option_table(), o, "outputs", c.outputs);
+      std::string why;
+      if (!c.outputs.valid(&why)) throw ConfigError("outputs: " + why);
+    }
+    RunConfig base;
+    base.name = "run";
+    read_run_config(j, "", base);  // a single-run experiment's run is named after it
+    if (j.contains("runs")) {
+      const json& rs = j.at("runs");
+      if (!rs.is_array() || rs.empty()) throw ConfigError("runs: expected a non-empty list of run objects");
+      std::set<std::string> names;
+      for (size_t i = 0; i < rs.size(); ++i) {
+        const std::string path = "runs[" + std::to_string(i) + "]";
+        RunConfig r = base;
+        r.name = "run" + std::to_string(i);
+        expect_object(rs[i], path);
+        check_known_keys(run_option_table(), rs[i], path, run_config_keys());
+        read_run_config(rs[i], path, r);
+        if (r.name.empty() || r.name.find('/') != std::string::npos || r.name == "." || r.name == "..")
+          throw ConfigError(path + ".name: '" + r.name + "' cannot name a folder");
+        if (!names.insert(r.name).second) throw ConfigError(path + ".name: duplicate run name '" + r.name + "'");
+        c.runs.push_back(r);
+      }
+    } else {
+      c.runs.push_back(base);
+    }
+  } catch (const ConfigError& e) {
+    throw ConfigError(src.file + ": " + e.what());
+  } catch (const json::exception& e) {
+    throw ConfigError(src.file + ": " + e.what());
+  }
+  return c;
+}
+
+json resolved_json(const ExperimentConfig& c) {
+  json j;
+  j["kind"] = "embed";
+  j["name"] = c.name;
+  j["description"] = c.description;
+  j["mesh"] = mesh_source_json(c.mesh);
+  j["outputs"] = write_options(output_option_table(), c.outputs);
+  json runs = json::array();
+  for (const auto& r : c.runs) runs.push_back(run_config_json(r));
+  j["runs"] = runs;
+  return j;
+}
+
+namespace {
+
+class EmbedExperiment : public Experiment {
+public:
+  explicit EmbedExperiment(ExperimentConfig c) : c_(std::move(c)), resolved_(c_) {}
+  std::string kind() const override { return "embed"; }
+  std::string name() const override { return c_.name; }
+  json resolved_json() const override { return orb::resolved_json(resolved_); }
+
+  std::vector<RunRecord> run(const std::string& dir, json& meta, const ProgressFn& progress) override {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const TriMesh mesh = load_mesh_source(c_.mesh, c_.source_dir);
+    meta["mesh"] = {{"vertices", mesh.num_vertices()}, {"faces", mesh.num_faces()}};
+    meta["load_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::vector<RunRecord> records;
+    const int n = static_cast<int>(c_.runs.size());
+    for (int i = 0; i < n; ++i) {
+      const RunConfig& r = c_.runs[static_cast<size_t>(i)];
+      const std::string run_dir = dir + "/" + r.name;
+      std::vector<int> marks = r.marks;
+      RunRecord rec = run_guarded(r.name, [&] {
+        const WallpaperGroup g =
+            r.group_file.empty() ? find_group(r.group) : load_group_file(resolve_path(r.group_file, c_.source_dir));
+        if (marks.empty() && !g.marks().empty()) {
+          check_topology(mesh, g);
+          marks = suggest_marks(mesh, g);
+        }
+        resolved_.runs[static_cast<size_t>(i)].marks = marks;
+        const EmbedResult res = embed(mesh, g, marks, r.embed);
+        write_embedding_outputs(run_dir, mesh, g, res, r.embed, c_.outputs, {{"run", r.name}, {"marks", marks}});
+        RunRecord ok;
+        ok.status = to_string(res.status);
+        ok.message = res.message;
+        ok.exit_code = res.usable() ? 0 : 4;
+        ok.extra = {{"distortion_mean", res.distortion_mean}, {"flipped_faces", res.flipped_faces}};
+        return ok;
+      });
+      if (rec.status == "error") write_error_summary(run_dir, rec.name, rec.message, rec.exit_code, {{"marks", marks}});
+      records.push_back(rec);
+      if (progress) progress(i, n, rec);
+    }
+    return records;
+  }
+
+private:
+  ExperimentConfig c_;
+  ExperimentConfig resolved_;  ///< with the automatic marks as chosen
+};
+
+}  // namespace
+
+std::unique_ptr<Experiment> make_embed_experiment(ExperimentConfig c) {
+  return std::make_unique<EmbedExperiment>(std::move(c));
+}
+
+ExperimentKind embed_kind() {
+  return {"embed", "one mesh x runs: an orbifold embedding per run (group, marks, run options)",
+          [](const json& j, const ExperimentSource& src) { return make_embed_experiment(parse_embed_experiment(j, src)); }};
+}
+
+}  // namespace orb

@@ -1,0 +1,16 @@
+// The experiment kinds, keyed by the JSON "kind". Adding a kind: one file kinds/<name>_kind.cpp
+// (copy embed_kind.cpp) defining `ExperimentKind <name>_kind()`, plus its line in each list below.
+#include "orbifold/experiments/experiment.h"
+
+namespace orb {
+
+ExperimentKind embed_kind();
+
+const std::vector<ExperimentKind>& experiment_kinds() {
+  static const std::vector<ExperimentKind> kinds = {
+      embed_kind(),
+  };
+  return kinds;
+}
+
+}  // namespace orb

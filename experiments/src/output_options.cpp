@@ -1,0 +1,36 @@
+// The output-option table: one line per OutputOptions field (see option_table.h).
+#include "option_builders.h"
+
+namespace orb {
+
+bool OutputOptions::valid(std::string* why) const {
+  if (image_width < 16 || image_width > 20000) {
+    if (why) *why = "image_width must be in [16, 20000]";
+    return false;
+  }
+  if (svg_face_budget < 0) {
+    if (why) *why = "svg_face_budget must be >= 0";
+    return false;
+  }
+  return true;
+}
+
+const std::vector<OptionSpec<OutputOptions>>& output_option_table() {
+  using O = OutputOptions;
+  using namespace detail;
+  static const std::vector<OptionSpec<O>> table = {
+      bool_option<O>("obj", "--no-obj", "embedding.obj and cut_vertices.csv", [](O& o) -> auto& { return o.obj; }),
+      bool_option<O>("summary", "--no-summary", "summary.json", [](O& o) -> auto& { return o.summary; }),
+      bool_option<O>("png", "--no-png", "PNG pictures", [](O& o) -> auto& { return o.png; }),
+      bool_option<O>("svg", "--no-svg", "SVG pictures (within svg_face_budget)", [](O& o) -> auto& { return o.svg; }),
+      bool_option<O>("tiling", "--tiling", "also the tiling picture (the embedding and its images under the group)",
+                     [](O& o) -> auto& { return o.tiling; }),
+      integer_option<O>("image_width", "--width", "picture width in pixels", [](O& o) -> auto& { return o.image_width; }),
+      integer_option<O>("svg_face_budget", "--svg-face-budget",
+                        "an SVG is written only if it draws at most this many triangles (copies x faces); else a note in summary.json",
+                        [](O& o) -> auto& { return o.svg_face_budget; }),
+  };
+  return table;
+}
+
+}  // namespace orb
