@@ -220,8 +220,7 @@ int cmd_embed(const EmbedArgs& a, const TableFlags<EmbedOptions>& run_flags, con
     marks = suggest_marks(m, g);
   }
   const EmbedResult r = embed(m, g, marks, eo);
-  nlohmann::json extra = {{"mesh", a.mesh}, {"marks", marks},
-                          {"options", write_options(run_option_table(), eo)}};
+  nlohmann::json extra = {{"mesh", a.mesh}, {"marks", marks}};  // the options are in the result's record
   if (a.repair) extra["repairs"] = repair_log.actions;  // marks are ids of the repaired mesh then
   write_embedding_outputs(folder.path(), m, g, r, eo, oo, extra);
   if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
