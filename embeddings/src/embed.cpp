@@ -1,4 +1,5 @@
 #include "orbifold/embeddings/embed.h"
+#include "orbifold/embeddings/option_table.h"
 #include <Eigen/Dense>
 #include <complex>
 #include <algorithm>
@@ -27,25 +28,7 @@ double seconds_since(Clock::time_point t0) {
 
 const std::vector<EmbedStatus>& all_embed_statuses() { return all_map_statuses(); }
 
-nlohmann::json to_json(const EmbedOptions& o) {
-  const Eigen::Matrix2d& D = o.tile_shape;
-  return {{"weights", to_string(o.weights)},
-          {"negative_weights", to_string(o.negative_weights)},
-          {"solver", to_string(o.solver)},
-          {"shape_fix", o.shape_fix},
-          {"max_residual", o.max_residual},
-          {"cg_tolerance", o.cg_tolerance},
-          {"amg_min_unknowns", o.amg_min_unknowns},
-          {"amg", {{"strength", o.amg.strength}, {"coarse_size", o.amg.coarse_size}, {"max_levels", o.amg.max_levels},
-                   {"jacobi_omega", o.amg.jacobi_omega}, {"sweeps", o.amg.sweeps},
-                   {"smoother_blocks", o.amg.smoother_blocks}}},
-          {"split_boundary_chords", o.split_boundary_chords},
-          {"decouple", o.decouple},
-          {"ordering", to_string(o.ordering)},
-          {"memory_budget_mb", o.memory_budget_mb},
-          {"cut_seed", o.cut_seed},
-          {"tile_shape", {{D(0, 0), D(0, 1)}, {D(1, 0), D(1, 1)}}}};
-}
+nlohmann::json to_json(const EmbedOptions& o) { return write_options(run_option_table(), o); }
 
 namespace {
 double finite_or(double x, double alt) { return std::isfinite(x) ? x : alt; }

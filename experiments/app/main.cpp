@@ -15,7 +15,7 @@
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
 #include "orbifold/experiments/experiment.h"
-#include "orbifold/experiments/option_table.h"
+#include "orbifold/embeddings/option_table.h"
 #include "orbifold/experiments/output_folder.h"
 #include "orbifold/experiments/outputs.h"
 #include "orbifold/experiments/version.h"

@@ -9,7 +9,7 @@
 #include <thread>
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
-#include "orbifold/experiments/option_table.h"
+#include "orbifold/embeddings/option_table.h"
 #include "orbifold/experiments/output_folder.h"
 #include "orbifold/experiments/version.h"
 

@@ -1,5 +1,6 @@
 // The output-option table: one line per OutputOptions field (see option_table.h).
-#include "option_builders.h"
+#include "orbifold/embeddings/option_builders.h"
+#include "orbifold/experiments/outputs.h"
 
 namespace orb {
 

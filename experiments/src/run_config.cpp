@@ -1,7 +1,7 @@
 // One run of an embed experiment: group, marks and the run options of run_option_table().
 #include "json_checks.h"
 #include "orbifold/experiments/embed_experiment.h"
-#include "orbifold/experiments/option_table.h"
+#include "orbifold/embeddings/option_table.h"
 
 using nlohmann::json;
 

@@ -5,7 +5,7 @@
 #include <sstream>
 #include "orbifold/core/errors.h"
 #include "orbifold/experiments/embed_experiment.h"
-#include "orbifold/experiments/option_table.h"
+#include "orbifold/embeddings/option_table.h"
 
 using namespace orb;
 using nlohmann::json;
@@ -181,15 +181,3 @@ TEST(OptionTable, ReadmeListsEveryOption) {
 
 }  // namespace
 
-namespace {
-TEST(OptionTable, ResultOptionsRecordIsTheTablesJson) {
-  // EmbedResult::options (embeddings' to_json(EmbedOptions)) must say what the table says.
-  EXPECT_EQ(to_json(EmbedOptions{}), write_options(run_option_table(), EmbedOptions{}));
-  for (const auto& s : run_option_table())
-    for (const json& v : sample_values(s)) {
-      EmbedOptions o;
-      s.read(v, o);
-      EXPECT_EQ(to_json(o), write_options(run_option_table(), o)) << s.key << " = " << v.dump();
-    }
-}
-}  // namespace

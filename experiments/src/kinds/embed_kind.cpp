@@ -8,7 +8,7 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/experiments/embed_experiment.h"
-#include "orbifold/experiments/option_table.h"
+#include "orbifold/embeddings/option_table.h"
 #include "orbifold/groups/group_json.h"
 
 namespace fs = std::filesystem;

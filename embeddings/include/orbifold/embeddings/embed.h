@@ -52,7 +52,7 @@ struct EmbedOptions {
 using EmbedStatus = MapStatus;
 const std::vector<EmbedStatus>& all_embed_statuses();
 
-/// The options as JSON (key -> value; enums by their to_string names, tile_shape as 2x2 rows).
+/// The options as JSON: every key of run_option_table() (option_table.h) with its value.
 nlohmann::json to_json(const EmbedOptions& o);
 
 /// The orbifold-Tutte result: the common ParameterizationResult (method "orbifold-tutte"; uv is

@@ -3,6 +3,7 @@
 #include <string>
 #include <nlohmann/json.hpp>
 #include "orbifold/embeddings/embed.h"
+#include "orbifold/embeddings/option_table.h"
 
 namespace orb {
 
@@ -17,6 +18,9 @@ struct OutputOptions {
   int svg_face_budget = 100000;
   bool valid(std::string* why) const;  ///< defined with the table (output_options.cpp)
 };
+
+/// Every OutputOptions field (option_table.h; the table is in src/output_options.cpp).
+const std::vector<OptionSpec<OutputOptions>>& output_option_table();
 
 /// The result struct as JSON (everything but the per-vertex arrays).
 nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, const EmbedOptions& o);

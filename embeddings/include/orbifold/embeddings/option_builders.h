@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 #include "orbifold/core/errors.h"
-#include "orbifold/experiments/option_table.h"
+#include "orbifold/embeddings/option_table.h"
 
 namespace orb::detail {
 

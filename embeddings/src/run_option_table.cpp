@@ -1,7 +1,7 @@
 // The run-option table: one line per EmbedOptions field (see option_table.h). Adding a run
 // option = a field in EmbedOptions (with its default and its check in valid()) + one line here.
 #include <sstream>
-#include "option_builders.h"
+#include "orbifold/embeddings/option_builders.h"
 
 namespace orb {
 

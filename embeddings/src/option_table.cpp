@@ -1,7 +1,5 @@
-// Generic reading, writing and key checking over an option table (option_table.h).
-#include "orbifold/experiments/option_table.h"
-#include <set>
-#include "orbifold/core/errors.h"
+// The non-template parts of option_table.h: dotted keys in JSON objects, unknown-key checks.
+#include "orbifold/embeddings/option_table.h"
 
 using nlohmann::json;
 
@@ -43,31 +41,7 @@ void json_set_key(json& obj, const std::string& dotted_key, json value) {
   (*cur)[parts.back()] = std::move(value);
 }
 
-template <class T>
-void read_options(const std::vector<OptionSpec<T>>& table, const json& obj, const std::string& path, T& out) {
-  for (const auto& s : table) {
-    const json* v = json_at_key(obj, s.key);
-    if (!v) continue;
-    try {
-      s.read(*v, out);
-    } catch (const InputError& e) {
-      throw ConfigError(joined(path, s.key) + ": " + e.what());
-    }
-  }
-}
-
-template <class T>
-json write_options(const std::vector<OptionSpec<T>>& table, const T& o) {
-  json j = json::object();
-  for (const auto& s : table) json_set_key(j, s.key, s.write(o));
-  return j;
-}
-
-template <class T>
-void check_known_keys(const std::vector<OptionSpec<T>>& table, const json& obj, const std::string& path,
-                      const std::vector<std::string>& extra_keys) {
-  std::set<std::string> keys(extra_keys.begin(), extra_keys.end());
-  for (const auto& s : table) keys.insert(s.key);
+void check_keys_in(const std::set<std::string>& keys, const json& obj, const std::string& path) {
   // Walks obj; `prefix` is the dotted key of the sub-object being checked ("" at the top).
   auto walk = [&](const auto& self, const json& o, const std::string& prefix) -> void {
     for (auto it = o.begin(); it != o.end(); ++it) {
@@ -88,14 +62,5 @@ void check_known_keys(const std::vector<OptionSpec<T>>& table, const json& obj, 
   };
   walk(walk, obj, "");
 }
-
-template void read_options(const std::vector<OptionSpec<EmbedOptions>>&, const json&, const std::string&, EmbedOptions&);
-template void read_options(const std::vector<OptionSpec<OutputOptions>>&, const json&, const std::string&, OutputOptions&);
-template json write_options(const std::vector<OptionSpec<EmbedOptions>>&, const EmbedOptions&);
-template json write_options(const std::vector<OptionSpec<OutputOptions>>&, const OutputOptions&);
-template void check_known_keys(const std::vector<OptionSpec<EmbedOptions>>&, const json&, const std::string&,
-                               const std::vector<std::string>&);
-template void check_known_keys(const std::vector<OptionSpec<OutputOptions>>&, const json&, const std::string&,
-                               const std::vector<std::string>&);
 
 }  // namespace orb

@@ -1,14 +1,17 @@
 #pragma once
 // One declarative table per options struct: each entry is one option (JSON key, CLI flag, type,
 // help, JSON read/write, CLI text form). JSON parsing, validation messages, defaults,
-// config.resolved.json, the CLI flags of `orbifold embed` and the README's option list all come
-// from these tables. Adding a run option = one line in run_option_table() (src/run_options.cpp).
+// config.resolved.json, EmbedResult's options record, the CLI flags of `orbifold embed` and the
+// README's option list all come from these tables. Adding a run option = one line in
+// run_option_table() (embeddings/src/run_option_table.cpp). The output options' table is in
+// experiments (outputs.h).
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
+#include "orbifold/core/errors.h"
 #include "orbifold/embeddings/embed.h"
-#include "orbifold/experiments/outputs.h"
 
 namespace orb {
 
@@ -29,8 +32,6 @@ struct OptionSpec {
 
 /// Every EmbedOptions field, in README order.
 const std::vector<OptionSpec<EmbedOptions>>& run_option_table();
-/// Every OutputOptions field.
-const std::vector<OptionSpec<OutputOptions>>& output_option_table();
 
 /// The entry with this key, or nullptr.
 template <class T>
@@ -48,15 +49,38 @@ void json_set_key(nlohmann::json& obj, const std::string& dotted_key, nlohmann::
 /// Reads every table key present in `obj` into `out` (others untouched). `path` prefixes the
 /// key in messages ("runs[0]"). Throws ConfigError "<path>.<key>: <what is wrong>".
 template <class T>
-void read_options(const std::vector<OptionSpec<T>>& table, const nlohmann::json& obj, const std::string& path, T& out);
+void read_options(const std::vector<OptionSpec<T>>& table, const nlohmann::json& obj, const std::string& path, T& out) {
+  for (const auto& s : table) {
+    const nlohmann::json* v = json_at_key(obj, s.key);
+    if (!v) continue;
+    try {
+      s.read(*v, out);
+    } catch (const InputError& e) {
+      throw ConfigError((path.empty() ? s.key : path + "." + s.key) + ": " + e.what());
+    }
+  }
+}
+
 /// Every table key with its value in `o` (nested objects for dotted keys).
 template <class T>
-nlohmann::json write_options(const std::vector<OptionSpec<T>>& table, const T& o);
-/// Throws ConfigError "<path>.<key>: unknown key (expected one of: ...)" for any key of `obj`
-/// that is neither in `extra_keys` nor a table key (dotted keys are looked for in sub-objects).
+nlohmann::json write_options(const std::vector<OptionSpec<T>>& table, const T& o) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& s : table) json_set_key(j, s.key, s.write(o));
+  return j;
+}
+
+/// Throws ConfigError "<path>.<key>: unknown key (expected one of: ...)" for a key of `obj` not in
+/// `keys` (dotted keys "a.b" are looked for in the sub-object "a").
+void check_keys_in(const std::set<std::string>& keys, const nlohmann::json& obj, const std::string& path);
+
+/// check_keys_in over the table's keys and `extra_keys` (dotted keys are looked for in sub-objects).
 template <class T>
 void check_known_keys(const std::vector<OptionSpec<T>>& table, const nlohmann::json& obj, const std::string& path,
-                      const std::vector<std::string>& extra_keys);
+                      const std::vector<std::string>& extra_keys) {
+  std::set<std::string> keys(extra_keys.begin(), extra_keys.end());
+  for (const auto& s : table) keys.insert(s.key);
+  check_keys_in(keys, obj, path);
+}
 
 /// "cotan" / "1e-12" / "true" / "[[1, 0], [0, 1]]": the default of every entry, for help texts.
 template <class T>
