@@ -17,3 +17,7 @@ foreach(layer core groups embeddings analysis experiments)
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+# The git revision is orbifold's own when orbifold is a subfolder of another project (issue 10.9).
+add_test(NAME GitRevisionInOuterProject
+  COMMAND ${CMAKE_COMMAND} -DORB_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/outer_project
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/experiments/git_revision_in_outer_project.cmake)

@@ -45,9 +45,11 @@ bool safe_relative(const std::string& p) {
 }  // namespace
 
 OutputFolder::OutputFolder(const std::string& target, bool force) : force_(force) {
-  fs::path t(target);
-  if (t.empty()) throw InputError("output folder: empty name");
-  if (t.filename().empty()) t = t.parent_path();  // "dir/" -> "dir"
+  if (target.empty()) throw InputError("output folder: empty name");
+  // Absolute and normal, so the staging folder is a sibling also for "." or "dir/".
+  fs::path t = fs::absolute(fs::path(target)).lexically_normal();
+  if (t.filename().empty()) t = t.parent_path();
+  if (t == t.root_path()) throw InputError(target + ": cannot write into the root folder");
   target_ = t.string();
   std::error_code ec;
   const auto st = fs::symlink_status(t, ec);

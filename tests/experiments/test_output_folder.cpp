@@ -342,3 +342,22 @@ TEST(OutputFolderCli, EveryRunOptionFlagReachesTheSolver) {
 }
 
 }  // namespace
+
+namespace {
+TEST(OutputFolderCli, DotAndTrailingSlashStageBesideTheFolder) {
+  const Scratch s;
+  const std::string mesh = (s / "ico.obj").string();
+  write_mesh(mesh, make_icosphere(1));
+  fs::create_directories(s / "here");
+  const CliRun dot = cli(s, {"embed", mesh, "--no-png", "--no-svg", "--out", "."}, s / "here");
+  EXPECT_EQ(dot.rc, 0) << dot.err;
+  EXPECT_TRUE(fs::exists(s / "here" / "summary.json"));
+  EXPECT_TRUE(fs::exists(s / "here" / kManifestName));
+  for (const auto& e : fs::directory_iterator(s / "here"))
+    EXPECT_EQ(e.path().filename().string().find("partial"), std::string::npos) << e.path();
+  const CliRun slash = cli(s, {"embed", mesh, "--no-png", "--no-svg", "--out", (s / "there").string() + "/"});
+  EXPECT_EQ(slash.rc, 0) << slash.err;
+  EXPECT_TRUE(fs::exists(s / "there" / "summary.json"));
+  s.expect_no_staging(s / "there");
+}
+}  // namespace
