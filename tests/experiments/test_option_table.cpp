@@ -6,40 +6,13 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/experiments/embed_experiment.h"
 #include "orbifold/embeddings/option_table.h"
+#include "option_samples.h"
 
 using namespace orb;
 using nlohmann::json;
 
+using namespace orb::test;
 namespace {
-
-std::vector<std::string> split_bar(const std::string& s) {
-  std::vector<std::string> v;
-  std::stringstream ss(s);
-  std::string x;
-  while (std::getline(ss, x, '|')) v.push_back(x);
-  return v;
-}
-
-/// Values other than the default that the entry must accept (every value for enums).
-template <class T>
-std::vector<json> sample_values(const OptionSpec<T>& s) {
-  const json d = s.write(T{});
-  if (s.type == "bool") return {!d.get<bool>()};
-  if (s.type == "integer") return {d.get<long long>() + 1};
-  if (s.type == "number") return {d.get<double>() * 2 + 0.25};
-  if (s.type == "2x2 matrix") return {json{{2.0, 0.0}, {0.0, 0.5}}};
-  std::vector<json> v;
-  for (const auto& x : split_bar(s.type)) v.push_back(x);
-  EXPECT_GE(v.size(), 2u) << s.key << ": type '" << s.type << "' is neither a known type nor an enum";
-  return v;
-}
-
-/// The CLI text giving the same value ("" for a flag).
-std::string text_of(const json& v) {
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_array()) return v[0][0].dump() + "," + v[0][1].dump() + "," + v[1][0].dump() + "," + v[1][1].dump();
-  return v.dump();
-}
 
 /// A value of the wrong type for the entry.
 template <class T>

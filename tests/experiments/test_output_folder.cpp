@@ -10,7 +10,9 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
+#include "orbifold/embeddings/option_table.h"
 #include "orbifold/experiments/output_folder.h"
+#include "option_samples.h"
 
 using namespace orb;
 namespace fs = std::filesystem;
@@ -297,41 +299,20 @@ TEST(OutputFolderCli, EveryRunOptionFlagReachesTheSolver) {
   const Scratch s;
   const std::string mesh = (s / "ico.obj").string();
   write_mesh(mesh, make_icosphere(1));
-  struct Case {
-    std::vector<std::string> args;
-    std::string key;
-    nlohmann::json value;
-  };
-  const std::vector<Case> cases = {
-      {{"--weights", "uniform"}, "weights", "uniform"},
-      {{"--negative-weights", "keep"}, "negative_weights", "keep"},
-      {{"--solver", "ldlt"}, "solver", "ldlt"},
-      {{"--ordering", "amd"}, "ordering", "amd"},
-      {{"--no-shape-fix"}, "shape_fix", false},
-      {{"--tile-shape", "2"}, "tile_shape", nlohmann::json({{1.0, 0.0}, {0.0, 2.0}})},
-      {{"--max-residual", "1e-6"}, "max_residual", 1e-6},
-      {{"--cg-tolerance", "1e-10"}, "cg_tolerance", 1e-10},
-      {{"--amg-min-unknowns", "5"}, "amg_min_unknowns", 5},
-      {{"--amg-strength", "0.1"}, "amg/strength", 0.1},
-      {{"--amg-coarse-size", "50"}, "amg/coarse_size", 50},
-      {{"--amg-max-levels", "4"}, "amg/max_levels", 4},
-      {{"--amg-jacobi-omega", "0.6"}, "amg/jacobi_omega", 0.6},
-      {{"--amg-sweeps", "2"}, "amg/sweeps", 2},
-      {{"--amg-smoother-blocks", "3"}, "amg/smoother_blocks", 3},
-      {{"--no-split-boundary-chords"}, "split_boundary_chords", false},
-      {{"--no-decouple"}, "decouple", false},
-      {{"--memory-budget", "500"}, "memory_budget_mb", 500.0},
-      {{"--cut-seed", "3"}, "cut_seed", 3},
-  };
+  // Every entry of the table, with a value other than its default (flags: their own value).
   int i = 0;
-  for (const auto& c : cases) {
+  for (const auto& spec : run_option_table()) {
+    const nlohmann::json v = orb::test::first_sample(spec);
+    ASSERT_FALSE(v.is_null()) << spec.key;
     std::vector<std::string> args = {"embed", mesh, "--group", "2222", "--no-png", "--no-svg", "--no-obj",
-                                     "--out", (s / ("o" + std::to_string(i++))).string()};
-    args.insert(args.end(), c.args.begin(), c.args.end());
+                                     "--out", (s / ("o" + std::to_string(i++))).string(), spec.first_flag()};
+    if (!spec.is_flag()) args.push_back(orb::test::text_of(v));
     const CliRun r = cli(s, args);
-    ASSERT_EQ(r.rc, 0) << c.args[0] << ": " << r.err;
+    ASSERT_EQ(r.rc, 0) << spec.first_flag() << ": " << r.err;
     const auto sum = nlohmann::json::parse(slurp(s / ("o" + std::to_string(i - 1)) / "summary.json"));
-    EXPECT_EQ(sum.at("options").at(nlohmann::json::json_pointer("/" + c.key)), c.value) << c.args[0];
+    const nlohmann::json* got = json_at_key(sum.at("options"), spec.key);
+    ASSERT_NE(got, nullptr) << spec.key;
+    EXPECT_EQ(*got, v) << spec.first_flag();
   }
   // A bad value exits 2 naming the flag and the key; a mistyped number is a command-line error.
   const CliRun bad = cli(s, {"embed", mesh, "--amg-sweeps", "-4", "--out", (s / "x").string()});
