@@ -1,5 +1,6 @@
+// The orbifold-Tutte method: normalization, checks, boundary-chord refinement, cut, weights, then
+// the shared parts (frames, glued assembly, linear-system solver, measurement, shape fix) and status.
 #include "orbifold/embeddings/embed.h"
-#include "orbifold/embeddings/option_table.h"
 #include <Eigen/Dense>
 #include <complex>
 #include <algorithm>
@@ -28,66 +29,22 @@ double seconds_since(Clock::time_point t0) {
 
 const std::vector<EmbedStatus>& all_embed_statuses() { return all_map_statuses(); }
 
-nlohmann::json to_json(const EmbedOptions& o) { return write_options(run_option_table(), o); }
-
-namespace {
-double finite_or(double x, double alt) { return std::isfinite(x) ? x : alt; }
-}  // namespace
-
-std::string EmbedResult::brief_report() const {
-  std::ostringstream s;
-  s.precision(4);
-  s << method << " " << group_conway << " (" << group_iuc << "): " << to_string(status) << ", " << uv_faces.rows()
-    << " faces, " << flipped_faces << " flipped, " << degenerate_faces << " degenerate; distortion mean "
-    << distortion_mean << " max " << distortion_max << "; residuals harmonic " << residuals.harmonic << " twin "
-    << residuals.twin << "; " << times.total << " s";
-  s << "\n  " << unknowns << " unknowns, solver: " << (solver.empty() ? "none" : solver);
-  if (solver_iterations > 0) s << " (" << solver_iterations << " iterations)";
-  if (!message.empty()) s << "\n  " << message;
-  return s.str();
-}
-
-nlohmann::json EmbedResult::to_json() const {
-  nlohmann::json j = ParameterizationResult::to_json();
-  j["group"] = {{"conway", group_conway}, {"iuc", group_iuc}, {"paper_type", group_paper_type}};
-  j["tile"] = {{"name", cut.tile.name}, {"mirrored", cut.mirrored}, {"area", tile.area()}};
-  nlohmann::json verts = nlohmann::json::array();
-  for (const auto& v : tile.vertices) verts.push_back({{"role", v.role}, {"pos", {v.pos.x(), v.pos.y()}}});
-  j["tile"]["vertices"] = verts;
-  nlohmann::json roles = nlohmann::json::object();
-  for (const auto& [name, v] : cut.role_vertex) roles[name] = v;
-  j["roles"] = roles;
-  j["weights"] = options.value("weights", "");
-  j["negative_weight_policy"] = options.value("negative_weights", "");
-  j["negative_cotan_edges"] = weight_stats.negative_edges;
-  j["clamped_edges"] = weight_stats.clamped_edges;
-  j["fell_back_to_mvc"] = weight_stats.fell_back_to_mvc;
-  j["weights_symmetrized"] = weights_symmetrized;
-  j["predicted_factor_mb"] = predicted_factor_mb;
-  j["added_vertices"] = added_vertices;
-  j["cut_vertices"] = cut.cut.num_vertices();
-  int seam_pairs = 0;
-  for (const auto& s : cut.seams) seam_pairs += static_cast<int>(s.a.size());
-  j["seam_vertex_pairs"] = seam_pairs;
-  j["residuals"] = {{"twin", residuals.twin},         {"fixed", residuals.fixed},
-                    {"mirror", residuals.mirror},     {"harmonic", residuals.harmonic},
-                    {"area", residuals.area}};
-  j["distortion"] = {{"area_weighted_mean", distortion_mean}, {"max", finite_or(distortion_max, -1)}};
-  j["shape_fix"] = {{"applied", shape_fix_applied},
-                    {"kind", orb::to_string(shape_fix_kind)},
-                    {"map", {{shape_map(0, 0), shape_map(0, 1)}, {shape_map(1, 0), shape_map(1, 1)}}},
-                    {"lscm_before", lscm_before},
-                    {"lscm_after", lscm_after}};
-  return j;
+LinearSystemSolverOptions EmbedOptions::linear_solver_options(bool symmetric) const {
+  LinearSystemSolverOptions c;
+  c.kind = solver;
+  c.symmetric = symmetric;
+  c.cg_tolerance = cg_tolerance;
+  c.memory_budget_mb = memory_budget_mb;
+  c.ordering = ordering;
+  c.amg_min_unknowns = amg_min_unknowns;
+  c.amg = amg;
+  return c;
 }
 
 bool EmbedOptions::valid(std::string* why) const {
   auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
   if (!(max_residual > 0) || !std::isfinite(max_residual)) return fail("max_residual must be a positive number");
-  if (!(cg_tolerance > 0) || cg_tolerance >= 1) return fail("cg_tolerance must be in (0, 1)");
-  if (!amg.valid(why)) return false;
-  if (amg_min_unknowns < 0) return fail("amg_min_unknowns must be >= 0 (0 = never use AMG automatically)");
-  if (!(memory_budget_mb >= 0) || !std::isfinite(memory_budget_mb)) return fail("memory_budget_mb must be >= 0 (0 = no limit)");
+  if (!linear_solver_options(true).valid(why)) return false;
   if (!tile_shape.allFinite() || !(tile_shape.determinant() > 1e-12))
     return fail("tile_shape must be a finite 2x2 map with positive determinant");
   if (weights == WeightType::MeanValue &&
@@ -183,16 +140,8 @@ struct OrbifoldSolver::Impl {
   }
 
   void factor() {
-    LinearSystemSolverOptions c;
-    c.kind = opt.solver;
-    c.symmetric = symmetric;
-    c.cg_tolerance = opt.cg_tolerance;
-    c.memory_budget_mb = opt.memory_budget_mb;
-    c.ordering = opt.ordering;
-    c.amg_min_unknowns = opt.amg_min_unknowns;
-    c.amg = opt.amg;
     setup.analyze = setup.factorize = 0;
-    solver.setup(std::move(sys), c, &setup.analyze, &setup.factorize);
+    solver.setup(std::move(sys), opt.linear_solver_options(symmetric), &setup.analyze, &setup.factorize);
     sys = LinearSystem();
   }
 

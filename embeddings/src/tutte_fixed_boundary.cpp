@@ -18,8 +18,8 @@ struct ShapeName { BoundaryShape b; const char* name; };
 const ShapeName kShapeNames[] = {{BoundaryShape::Circle, "circle"}, {BoundaryShape::Square, "square"}};
 constexpr double kPi = 3.14159265358979323846;
 
-/// Point at arc-length fraction t in [0, 1) of the boundary curve (CCW, starting at angle 0 /
-/// at the square's corner (1, -1)... see below).
+/// Point at arc-length fraction t in [0, 1) of the boundary curve, CCW: the unit circle from
+/// angle 0, or the square [-1, 1]^2 from its corner (-1, -1).
 Eigen::Vector2d boundary_point(BoundaryShape b, double t) {
   if (b == BoundaryShape::Circle) return {std::cos(2 * kPi * t), std::sin(2 * kPi * t)};
   // Square [-1, 1]^2 CCW from the corner (-1, -1): bottom, right, top, left side.
@@ -62,12 +62,19 @@ bool TutteOptions::valid(std::string* why) const {
   if (weights == WeightType::MeanValue && needs_symmetric(solver))
     return fail(std::string("mean-value weights give a non-symmetric system; solver '") + to_string(solver) +
                 "' needs a symmetric one (use umfpack, eigen-lu or auto)");
-  LinearSystemSolverOptions s;
-  s.cg_tolerance = cg_tolerance;
-  s.amg_min_unknowns = amg_min_unknowns;
-  s.amg = amg;
-  s.memory_budget_mb = memory_budget_mb;
-  return s.valid(why);
+  return linear_solver_options(true).valid(why);
+}
+
+LinearSystemSolverOptions TutteOptions::linear_solver_options(bool symmetric) const {
+  LinearSystemSolverOptions c;
+  c.kind = solver;
+  c.symmetric = symmetric;
+  c.cg_tolerance = cg_tolerance;
+  c.memory_budget_mb = memory_budget_mb;
+  c.ordering = ordering;
+  c.amg_min_unknowns = amg_min_unknowns;
+  c.amg = amg;
+  return c;
 }
 
 nlohmann::json to_json(const TutteOptions& o) {
@@ -141,16 +148,8 @@ ParameterizationResult tutte_fixed_boundary(const TriMesh& mesh, const TutteOpti
   LinearSystem sys = assemble_glued_matrix(eq, fr, copies, choose_glued_form(fr, copies, true, false));
   const Eigen::VectorXd rhs = assemble_glued_rhs(eq, fr, copies);
   r.times.assemble = seconds_since(t0);
-  LinearSystemSolverOptions so;
-  so.kind = opt.solver;
-  so.symmetric = symmetric;
-  so.cg_tolerance = opt.cg_tolerance;
-  so.memory_budget_mb = opt.memory_budget_mb;
-  so.ordering = opt.ordering;
-  so.amg_min_unknowns = opt.amg_min_unknowns;
-  so.amg = opt.amg;
   LinearSystemSolver solver;
-  solver.setup(std::move(sys), so, &r.times.analyze, &r.times.factorize);
+  solver.setup(std::move(sys), opt.linear_solver_options(symmetric), &r.times.analyze, &r.times.factorize);
   t0 = Clock::now();
   const Eigen::VectorXd z = solver.solve(rhs);
   r.uv = reconstruct_copies(fr, copies, z);

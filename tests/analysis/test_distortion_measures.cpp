@@ -113,3 +113,25 @@ TEST(DistortionMeasures, StatisticsByHand) {
 }
 
 }  // namespace
+
+#include "orbifold/analysis/histogram.h"
+
+namespace {
+
+TEST(Histogram, CountsByHand) {
+  Eigen::VectorXd v(7);
+  v << 1.0, 1.5, 2.0, 2.99, 3.0, -1.0, std::nan("");
+  const orb::Histogram h = orb::histogram(v, 2, 1.0, 3.0);
+  EXPECT_EQ(h.counts, (std::vector<double>{2, 2}));  // [1,2): 1, 1.5; [2,3): 2, 2.99
+  EXPECT_EQ(h.below, 1);
+  EXPECT_EQ(h.above, 1);  // 3.0 is at hi
+  EXPECT_EQ(h.nonfinite, 1);
+  EXPECT_DOUBLE_EQ(h.bin_width(), 1.0);
+  Eigen::VectorXd w = Eigen::VectorXd::Constant(7, 0.5);
+  EXPECT_EQ(orb::histogram(v, 2, 1.0, 3.0, w).counts, (std::vector<double>{1, 1}));
+  EXPECT_THROW(orb::histogram(v, 0, 0, 1), orb::InputError);
+  EXPECT_THROW(orb::histogram(v, 2, 1, 1), orb::InputError);
+  EXPECT_THROW(orb::histogram(v, 2, 0, 1, Eigen::VectorXd::Ones(3)), orb::InputError);
+}
+
+}  // namespace

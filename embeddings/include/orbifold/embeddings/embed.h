@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 #include "orbifold/core/amg.h"
+#include "orbifold/core/linear_solver.h"
 #include "orbifold/core/report.h"
 #include "orbifold/core/sparse_solve.h"
 #include "orbifold/core/weights.h"
@@ -46,6 +47,8 @@ struct EmbedOptions {
   /// rectangular groups, a similarity otherwise). The shape fix, if on, is applied after it.
   Eigen::Matrix2d tile_shape = Eigen::Matrix2d::Identity();
   bool valid(std::string* why) const;
+  /// The linear-solver settings of these options, for a system that is (not) symmetric.
+  LinearSystemSolverOptions linear_solver_options(bool symmetric) const;
 };
 
 /// The status of an embedding (the status of every parameterization method).

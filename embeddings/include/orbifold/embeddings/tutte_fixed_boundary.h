@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 #include "orbifold/core/amg.h"
+#include "orbifold/core/linear_solver.h"
 #include "orbifold/core/mesh.h"
 #include "orbifold/core/sparse_solve.h"
 #include "orbifold/core/weights.h"
@@ -31,6 +32,8 @@ struct TutteOptions {
   double memory_budget_mb = 0;
   double max_residual = 1e-8;   ///< relative harmonic residual above which the result is not usable
   bool valid(std::string* why) const;
+  /// The linear-solver settings of these options, for a system that is (not) symmetric.
+  LinearSystemSolverOptions linear_solver_options(bool symmetric) const;
 };
 
 /// The options as JSON (key -> value, names as in to_string of each enum).
