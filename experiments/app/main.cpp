@@ -15,6 +15,7 @@
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
 #include "orbifold/experiments/experiment.h"
+#include "orbifold/experiments/measure_outputs.h"
 #include "orbifold/embeddings/option_table.h"
 #include "orbifold/experiments/output_folder.h"
 #include "orbifold/experiments/outputs.h"
@@ -252,6 +253,31 @@ int cmd_run(const std::string& file, std::string out, const std::vector<std::str
   return s.exit_code();
 }
 
+/// `orbifold measure [MESH] UV.obj --out DIR`: with one file, its own v lines are the 3D mesh;
+/// with two, the first is the mesh (unless it is the same file as the second).
+int cmd_measure(const std::vector<std::string>& files, const std::string& out, bool force) {
+  if (files.empty() || files.size() > 2) throw InputError("measure: expected [MESH] UV.obj");
+  const std::string& uv_path = files.back();
+  std::error_code ec;
+  const bool own = files.size() == 1 || std::filesystem::equivalent(files.front(), uv_path, ec);
+  OutputFolder folder(out, force);  // refuses a folder of other files before any work
+  const UvObj layout = read_uv_obj(uv_path);
+  TriMesh mesh;
+  if (!own) mesh = read_mesh(files.front());
+  const LayoutMeasurement m = measure_uv_layout(own ? nullptr : &mesh, layout);
+  write_measure_outputs(folder.path(), m, layout,
+                        {{"mesh", own ? uv_path : files.front()}, {"uv", uv_path}, {"geometry_from", own ? "uv_obj" : "mesh"}});
+  if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
+  folder.commit();
+  std::printf("%s -> %s: %d faces, %d flipped; conformal distortion area-weighted mean %.6g, median %.6g, p95 %.6g, max %.6g\n",
+              uv_path.c_str(), out.c_str(), m.conformal.count + m.conformal.nonfinite, m.flipped_faces,
+              m.conformal.weighted_mean, m.conformal.median, m.conformal.p95, m.conformal.max);
+  if (m.flipped_faces > 0)
+    std::fprintf(stderr, "orbifold: the layout has %d flipped faces (status flipped-faces); measures written\n",
+                 m.flipped_faces);
+  return 0;
+}
+
 /// The option tables as the README's markdown list (`orbifold options`).
 int cmd_options() {
   std::printf("| JSON key | `embed` flag | type | default | what |\n|---|---|---|---|---|\n");
@@ -322,6 +348,19 @@ int main(int argc, char** argv) {
   run->add_flag("--force", run_force,
                 "write into a non-empty folder orbifold did not write (its other files are never touched)");
 
+  std::vector<std::string> measure_files;
+  std::string measure_out;
+  bool measure_force = false;
+  auto* meas = app.add_subcommand("measure", "Score a UV layout OBJ (vt + f v/vt, any tool's) with the distortion measures");
+  meas->add_option("files", measure_files,
+                   "[MESH] UV.obj: the 3D mesh (faces in the OBJ's order) and the layout; without MESH the OBJ's "
+                   "own v lines")
+      ->required()
+      ->expected(1, 2);
+  meas->add_option("--out,-o", measure_out, "output folder")->required();
+  meas->add_flag("--force", measure_force,
+                 "write into a non-empty folder orbifold did not write (its other files are never touched)");
+
   auto* opts = app.add_subcommand("options", "Print every run and output option (JSON key, flag, type, default) as markdown");
 
   std::string gen_name, gen_out;
@@ -341,6 +380,7 @@ int main(int argc, char** argv) {
     if (*groups) return cmd_groups(groups_json, groups_verify);
     if (*emb) return cmd_embed(ea, run_flags, out_flags);
     if (*run) return cmd_run(run_file, run_out, run_sets, run_force);
+    if (*meas) return cmd_measure(measure_files, measure_out, measure_force);
     if (*opts) return cmd_options();
     if (*gen) {
       std::map<std::string, double> params;

@@ -5,10 +5,12 @@
 namespace orb {
 
 ExperimentKind embed_kind();
+ExperimentKind measure_kind();
 
 const std::vector<ExperimentKind>& experiment_kinds() {
   static const std::vector<ExperimentKind> kinds = {
       embed_kind(),
+      measure_kind(),
   };
   return kinds;
 }

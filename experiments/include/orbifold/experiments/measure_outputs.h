@@ -1,0 +1,31 @@
+#pragma once
+// `orbifold measure`: scoring a UV layout OBJ against its 3D mesh and writing the results.
+// Which 3D geometry is measured: with a mesh, the mesh's faces and positions (face f of the OBJ is
+// face f of the mesh, and the OBJ's own corner positions must agree with the mesh's); without
+// one, the OBJ's own `v` lines and faces.
+#include <string>
+#include <nlohmann/json.hpp>
+#include "orbifold/analysis/layout_measure.h"
+#include "orbifold/core/uv_obj.h"
+
+namespace orb {
+
+/// Measures `layout` against `mesh` (or against the layout's own positions if mesh is null).
+/// Throws InputError (face count mismatch; a corner of the OBJ farther than 1e-6 of the mesh's
+/// bounding-box diagonal from the mesh's vertex: another face order or another mesh) and what
+/// measure_layout throws.
+LayoutMeasurement measure_uv_layout(const TriMesh* mesh, const UvObj& layout);
+
+/// Writes into `dir` (created if missing): summary.json (status, faces, flips, the `distortion`
+/// block of embed's summary.json, every measure's statistics under `measures`, `extra`'s keys),
+/// faces.csv (every measure per face), conformal_histogram.csv (40 bins of K from 1 to the largest
+/// finite K, faces and 3D-area fraction per bin) and layout.png (the layout coloured by K).
+/// No histogram plot helper exists yet, so summary.json lists the histogram PNG as skipped.
+/// Throws IOError.
+void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, const UvObj& layout,
+                           const nlohmann::json& extra = nlohmann::json::object());
+
+/// "ok", or "flipped-faces" when a UV face has negative signed area (the numbers are still written).
+std::string measure_status(const LayoutMeasurement& m);
+
+}  // namespace orb
