@@ -56,6 +56,8 @@ UvObj read_uv_obj_buffer(std::string_view bytes, const std::string& name) {
   std::istringstream file{std::string(bytes)};
   std::string text;
   Line l{&name, 0};
+  long long faces = 0, bare_line = 0;  // a corner without vt before any vt line: judged at the end
+  std::string bare_corner;
   while (std::getline(file, text)) {
     ++l.no;
     const size_t hash = text.find('#');
@@ -73,10 +75,14 @@ UvObj read_uv_obj_buffer(std::string_view bytes, const std::string& name) {
       for (std::string c; in >> c;) corners.push_back(c);
       if (corners.size() != 3)
         l.fail("a triangle (3 corners)", "a face with " + std::to_string(corners.size()) + " corners");
+      ++faces;
       for (const auto& c : corners) {
         const size_t s1 = c.find('/');
-        if (s1 == std::string::npos || s1 + 1 >= c.size() || c[s1 + 1] == '/')
-          l.fail("a corner with a texture index (v/vt or v/vt/vn)", quoted(c));
+        if (s1 == std::string::npos || s1 + 1 >= c.size() || c[s1 + 1] == '/') {
+          if (!st.empty()) l.fail("a corner with a texture index (v/vt or v/vt/vn)", quoted(c));
+          if (!bare_line) bare_line = l.no, bare_corner = c;
+          break;
+        }
         const size_t s2 = c.find('/', s1 + 1);
         fv.push_back(index_of(c.substr(0, s1), static_cast<long long>(xyz.size() / 3), l, "v"));
         ft.push_back(index_of(c.substr(s1 + 1, s2 == std::string::npos ? std::string::npos : s2 - s1 - 1),
@@ -86,8 +92,9 @@ UvObj read_uv_obj_buffer(std::string_view bytes, const std::string& name) {
     // vn, vp, g, o, s, usemtl, mtllib, l, ...: not needed for a layout.
   }
   if (st.empty())
-    throw IOError(name + ": no vt lines (" + std::to_string(xyz.size() / 3) + " v lines, " +
-                  std::to_string(fv.size() / 3) + " faces): not a UV layout; expected vt lines and faces f v/vt");
+    throw IOError(name + ": no vt lines (" + std::to_string(xyz.size() / 3) + " v lines, " + std::to_string(faces) +
+                  " faces): not a UV layout; expected vt lines and faces f v/vt");
+  if (bare_line) Line{&name, bare_line}.fail("a corner with a texture index (v/vt or v/vt/vn)", quoted(bare_corner));
   if (fv.empty()) throw IOError(name + ": no faces (expected f v/vt v/vt v/vt lines)");
   UvObj o;
   o.source = name;

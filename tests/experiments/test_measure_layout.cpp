@@ -95,7 +95,7 @@ TEST(MeasureLayout, OwnEmbeddingReproducesEmbedsDistortionBlock) {
     const UvObj layout = read_uv_obj(t / group + "/embedding.obj");
     ASSERT_EQ(layout.Fuv.rows(), m.F.rows());
     // Against the mesh (its faces, the OBJ's corners checked against it) and against the OBJ alone.
-    for (const TriMesh* mesh : {&m, static_cast<const TriMesh*>(nullptr)}) {
+    for (const TriMesh* mesh : std::vector<const TriMesh*>{&m, nullptr}) {
       const LayoutMeasurement lm = measure_uv_layout(mesh, layout);
       const json d = lm.distortion_json();
       EXPECT_NEAR(d.at("area_weighted_mean").get<double>(), mean, 1e-9) << group;
@@ -157,7 +157,7 @@ TEST(MeasureLayout, AffineImageOfPlanarMeshHasKEqualToSingularValueRatio) {
   // Through the file: the OBJ's own positions, and the same with the mesh given.
   write_obj(t / "layout.obj", d, &uv, &d.F);
   const UvObj layout = read_uv_obj(t / "layout.obj");
-  for (const TriMesh* mesh : {&d, static_cast<const TriMesh*>(nullptr)}) {
+  for (const TriMesh* mesh : std::vector<const TriMesh*>{&d, nullptr}) {
     const LayoutMeasurement lm = measure_uv_layout(mesh, layout);
     for (int f = 0; f < d.F.rows(); ++f) EXPECT_NEAR(lm.faces.conformal[f], K, 1e-12 * K) << f;
     EXPECT_NEAR(lm.distortion_json().at("max").get<double>(), K, 1e-12 * K);
