@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <system_error>
+#include "orbifold/analysis/histogram.h"
 #include "orbifold/analysis/render.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
@@ -41,23 +42,16 @@ namespace {
 
 std::string histogram_csv(const LayoutMeasurement& m) {
   constexpr int kBins = 40;
-  const Eigen::VectorXd& k = m.faces.conformal;
-  const double hi = std::max(m.conformal.max, 1.0) + 1e-12;
-  std::vector<int> count(kBins, 0);
-  std::vector<double> area(kBins, 0.0);
+  const double hi = std::max(m.conformal.max, 1.0) * (1 + 1e-12) + 1e-12;  // the max falls in the last bin
+  const Histogram faces = histogram(m.faces.conformal, kBins, 1.0, hi);
+  const Histogram area = histogram(m.faces.conformal, kBins, 1.0, hi, m.faces.area3d);
   double total = 0;
-  for (Eigen::Index f = 0; f < k.size(); ++f) {
-    if (!std::isfinite(k[f])) continue;
-    const int b = std::clamp(static_cast<int>((k[f] - 1.0) / (hi - 1.0) * kBins), 0, kBins - 1);
-    ++count[b];
-    area[b] += m.faces.area3d[f];
-    total += m.faces.area3d[f];
-  }
+  for (double a : area.counts) total += a;
   std::string s = "k_lo,k_hi,faces,area_fraction\n";
   for (int b = 0; b < kBins; ++b) {
     char line[128];
-    std::snprintf(line, sizeof line, "%.9g,%.9g,%d,%.9g\n", 1.0 + (hi - 1.0) * b / kBins,
-                  1.0 + (hi - 1.0) * (b + 1) / kBins, count[b], total > 0 ? area[b] / total : 0.0);
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.0f,%.17g\n", 1.0 + faces.bin_width() * b,
+                  1.0 + faces.bin_width() * (b + 1), faces.counts[b], total > 0 ? area.counts[b] / total : 0.0);
     s += line;
   }
   return s;
@@ -89,8 +83,8 @@ void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, c
   j["git_revision"] = git_revision();
   j["outputs"] = {{"written", {"faces.csv", "conformal_histogram.csv", "layout.png", "summary.json"}},
                   {"skipped",
-                   {{"conformal_histogram.png", "no histogram plot helper exists yet; the histogram is in "
-                                                "conformal_histogram.csv"}}}};
+                   {{"conformal_histogram.png", "no histogram plot helper exists yet (analysis/histogram.h bins only); the "
+                                                "histogram is in conformal_histogram.csv"}}}};
   for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
   write_text_file_atomic(dir + "/summary.json", j.dump(2) + "\n");
 }

@@ -142,7 +142,26 @@ TEST(MeasureLayout, OwnEmbeddingReproducesEmbedsDistortionBlock) {
   EXPECT_EQ(rows, es.at("faces").get<int>());
   EXPECT_NEAR(wk / w, es.at("distortion").at("area_weighted_mean").get<double>(), 1e-9);
   EXPECT_TRUE(fs::exists(t / "m/layout.png"));
-  EXPECT_TRUE(fs::exists(t / "m/conformal_histogram.csv"));
+  // The histogram holds every face once and the whole 3D area.
+  std::ifstream hist(t / "m/conformal_histogram.csv");
+  std::getline(hist, line);
+  EXPECT_EQ(line, "k_lo,k_hi,faces,area_fraction");
+  double hist_faces = 0, hist_area = 0, last_hi = 1.0;
+  while (std::getline(hist, line)) {
+    std::stringstream ss(line);
+    std::string lo, hi, n, a;
+    std::getline(ss, lo, ',');
+    std::getline(ss, hi, ',');
+    std::getline(ss, n, ',');
+    std::getline(ss, a, ',');
+    EXPECT_NEAR(std::stod(lo), last_hi, 1e-8);
+    last_hi = std::stod(hi);
+    hist_faces += std::stod(n);
+    hist_area += std::stod(a);
+  }
+  EXPECT_EQ(hist_faces, rows);
+  EXPECT_NEAR(hist_area, 1.0, 1e-6);
+  EXPECT_GE(last_hi, es.at("distortion").at("max").get<double>());
 }
 
 TEST(MeasureLayout, AffineImageOfPlanarMeshHasKEqualToSingularValueRatio) {
