@@ -17,6 +17,7 @@
 #include "orbifold/core/weights.h"
 #include "orbifold/embeddings/embed.h"
 #include "orbifold/groups/group.h"
+#include "group_fixtures.h"
 #include "test_data.h"
 
 namespace orb::test {
@@ -34,20 +35,6 @@ std::string message_of(F&& f) {
   }
   ADD_FAILURE() << "no exception";
   return "";
-}
-
-/// A small generated mesh of each topology (the fixture family of the group tests).
-inline TriMesh mesh_of(SurfaceType t, std::uint64_t seed) {
-  switch (t) {
-    case SurfaceType::Sphere: return make_bumpy_blob(3, 0.3, seed);
-    case SurfaceType::Disk: return make_disk(10, 0.15, 0.3, seed);
-    case SurfaceType::Torus: return make_torus(24, 12, 1.0, 0.4, 0.1, seed);
-    case SurfaceType::Annulus: return make_annulus(32, 8, 0.5, 1.0, 0.1, seed);
-    case SurfaceType::MobiusBand: return make_moebius(40, 6, 0.05, seed);
-    case SurfaceType::KleinBottle: return make_klein_bottle(24, 16, 0.05, seed);
-    case SurfaceType::ProjectivePlane: return make_projective_plane(10, 0.05, seed);
-    default: return {};
-  }
 }
 
 /// Independent cotangent weight of the side a->b opposite corner c (0.5 cot).

@@ -1,4 +1,5 @@
 #include "orbifold/groups/group.h"
+#include "orbifold/groups/registry.h"
 
 #include <algorithm>
 #include <cctype>
@@ -171,9 +172,12 @@ const WallpaperGroup& find_group(const std::string& name) {
     if (name == g.conway || key == lower(g.iuc) || key == lower(g.conway)) return g;
     if (type != 0 && g.paper_type == type) return g;
   }
+  for (const WallpaperGroup* g : registered_groups())  // run-time groups (registry.h), by IUC name
+    if (key == lower(g->iuc)) return *g;
   std::ostringstream s;
   s << "unknown wallpaper group '" << name << "'; valid names (Conway / IUC):";
   for (size_t i = 0; i < groups.size(); ++i) s << (i ? ", " : " ") << groups[i].conway << " / " << groups[i].iuc;
+  for (const WallpaperGroup* g : registered_groups()) s << ", " << g->conway << " / " << g->iuc << " (registered)";
   s << "; paper types type1..type4 or i..iv";
   throw InputError(s.str());
 }

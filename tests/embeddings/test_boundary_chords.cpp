@@ -12,16 +12,7 @@ using namespace orb;
 
 namespace {
 
-int count_boundary_chords(const TriMesh& m) {
-  const EdgeTopology topo(m);
-  std::vector<char> on_boundary(m.num_vertices(), 0);
-  for (int e = 0; e < topo.num_edges(); ++e)
-    if (topo.is_boundary(e)) on_boundary[topo.edge_v[e][0]] = on_boundary[topo.edge_v[e][1]] = 1;
-  int chords = 0;
-  for (int e = 0; e < topo.num_edges(); ++e)
-    if (!topo.is_boundary(e) && on_boundary[topo.edge_v[e][0]] && on_boundary[topo.edge_v[e][1]]) ++chords;
-  return chords;
-}
+using test::count_boundary_chords;
 
 TEST(BoundaryChords, SplitterRemovesEveryChordAndKeepsTopology) {
   for (TriMesh m : {make_annulus(24, 1), make_moebius(30, 1)}) {

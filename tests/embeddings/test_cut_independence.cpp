@@ -20,7 +20,7 @@ void expect_cut_independent(const TriMesh& m, const std::string& group, WeightTy
   // The two cuts really differ.
   int differ = 0;
   for (size_t e = 0; e < ra.cut.is_cut_edge.size(); ++e) differ += ra.cut.is_cut_edge[e] != rb.cut.is_cut_edge[e];
-  ASSERT_GT(differ, 0) << "the perturbed cut is the same cut";
+  ASSERT_GT(differ, 0) << group << ": the perturbed cut is the same cut";
   ASSERT_EQ(ra.distortion.size(), rb.distortion.size());
   double worst = 0;
   for (Eigen::Index f = 0; f < ra.distortion.size(); ++f)
@@ -31,21 +31,35 @@ void expect_cut_independent(const TriMesh& m, const std::string& group, WeightTy
   test::expect_orbifold_invariants(m, g, rb, w, tol);
 }
 
+// Groups whose cut has a path or loops: a new seed moves the cut (a cut along the mirrors alone,
+// as for *442, has nothing to move).
+std::vector<const WallpaperGroup*> groups_with_a_movable_cut(SurfaceType t) {
+  std::vector<const WallpaperGroup*> v;
+  for (const WallpaperGroup& g : builtin_groups())
+    if (g.topology == t && (g.cut.path.size() >= 2 || g.cut.loops > 0)) v.push_back(&g);
+  return v;
+}
+
 TEST(CutIndependence, SphereGroupsOnGeneratedMesh) {
   const TriMesh m = make_bumpy_blob(4, 0.3, 11);
-  for (const char* g : {"442", "333", "632"})
-    for (WeightType w : {WeightType::Cotan, WeightType::MeanValue}) expect_cut_independent(m, g, w);
+  const auto groups = groups_with_a_movable_cut(SurfaceType::Sphere);
+  ASSERT_FALSE(groups.empty());
+  for (const WallpaperGroup* g : groups)
+    for (WeightType w : {WeightType::Cotan, WeightType::MeanValue}) expect_cut_independent(m, g->conway, w);
 }
 
 TEST(CutIndependence, SphereGroupsOnRealMesh) {
   if (!test::have_shared_meshes()) GTEST_SKIP() << "no shared meshes";
   const TriMesh m = read_mesh(test::shared_dir() + "/meshes/my_man_maxp.off");
-  for (const char* g : {"442", "333", "632"}) expect_cut_independent(m, g, WeightType::Cotan);
+  for (const WallpaperGroup* g : groups_with_a_movable_cut(SurfaceType::Sphere))
+    expect_cut_independent(m, g->conway, WeightType::Cotan);
 }
 
-TEST(CutIndependence, DiskAndTorusGroups) {
+TEST(CutIndependence, DiskGroups) {
   const TriMesh d = make_disk(14, 0.2, 0.3, 3);
-  for (const char* g : {"22*", "2*22", "4*2", "3*3"}) expect_cut_independent(d, g, WeightType::Cotan);
+  const auto groups = groups_with_a_movable_cut(SurfaceType::Disk);
+  ASSERT_FALSE(groups.empty());
+  for (const WallpaperGroup* g : groups) expect_cut_independent(d, g->conway, WeightType::Cotan);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Orbifold-Tutte embeddings: the mathematics of the result, per group and weight type.
 #include <gtest/gtest.h>
 #include <set>
+#include "orbifold/core/report.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
@@ -12,52 +13,89 @@ using namespace orb;
 
 namespace {
 
-TriMesh mesh_for(const WallpaperGroup& g) { return test::mesh_of(g.topology, 7); }
-
-struct Case {
-  std::string group;
-  WeightType w;
-};
-std::string case_name(const testing::TestParamInfo<Case>& i) {
-  std::string n = i.param.group + "_" + to_string(i.param.w);
-  for (auto& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = c == '*' ? 's' : 'x';
-  return n;
-}
-
-class EmbedInvariants : public testing::TestWithParam<Case> {};
+// Every kit group (built-in table, groups/data/*.json, registered groups) x every mesh family of
+// its topology (test/group_fixtures.h) x every weight type: no group is named here.
+class EmbedInvariants : public testing::TestWithParam<test::GroupCase> {};
 
 TEST_P(EmbedInvariants, GeneratedMeshSatisfiesEveryEquationFamily) {
-  const WallpaperGroup& g = find_group(GetParam().group);
-  const TriMesh m = mesh_for(g);
+  const test::GroupCase& c = GetParam();
+  ASSERT_TRUE(c.group.group) << c.group.label << ": " << c.group.load_error;
+  const test::MeshFamily* fam = test::find_family(c.family);
+  ASSERT_TRUE(fam) << c.group.label << ": no mesh family of topology " << to_string(c.group.group->topology)
+                   << " in tests/group_fixtures.h";
+  const WallpaperGroup& g = *c.group.group;
+  const TriMesh m = fam->make(7);
   const auto marks = suggest_marks(m, g);
+  ASSERT_EQ(marks.size(), g.marks().size());
   EmbedOptions opt;
-  opt.weights = GetParam().w;
+  opt.weights = c.weights;
   const EmbedResult r = embed(m, g, marks, opt);
+  if (fam->boundary_chords) EXPECT_GT(r.added_vertices, 0) << "the chord splitter did not run";
   test::InvariantTolerances tol;
   // Positive weights (uniform, mean-value) guarantee a bijection; cotan weights need not.
-  tol.expect_no_flips = GetParam().w != WeightType::Cotan;
-  test::expect_orbifold_invariants(m, g, r, GetParam().w, tol);
+  tol.expect_no_flips = c.weights != WeightType::Cotan;
+  test::expect_orbifold_invariants(m, g, r, c.weights, tol);
   if (tol.expect_no_flips) EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
   EXPECT_LT(r.residuals.harmonic, 1e-9);
   EXPECT_LT(r.residuals.twin, 1e-9);
+  // Each mark's copies sit on a tile vertex of that very role (not only of its kind and order).
+  Tile t = g.tiles.at(r.cut.tile_index);
+  if (r.cut.mirrored) t = t.mirrored();
+  const std::vector<Role> roles = g.marks();
+  for (size_t k = 0; k < marks.size(); ++k) {
+    const Role& role = roles[k];
+    for (int cv = 0; cv < r.cut.cut.num_vertices(); ++cv) {
+      if (r.cut.cut.orig[cv] != r.cut.role_vertex.at(role.name)) continue;
+      double best = 1e300;
+      for (const TileVertex& tv : t.vertices)
+        if (tv.role == role.name)
+          best = std::min(best, (Eigen::Vector2d(r.uv.row(cv)) - r.shape_map * tv.pos).norm());
+      EXPECT_LT(best, 1e-9) << "mark " << k << " (" << role.name << ") is not on its own tile point";
+    }
+  }
 }
 
-std::vector<Case> paper_cases() {
-  std::vector<Case> v;
-  for (const char* g : {"442", "333", "632", "2222", "*2222", "*442"})
-    for (WeightType w : all_weight_types()) v.push_back({g, w});
-  return v;
-}
-INSTANTIATE_TEST_SUITE_P(PaperGroups, EmbedInvariants, testing::ValuesIn(paper_cases()), case_name);
+INSTANTIATE_TEST_SUITE_P(Table, EmbedInvariants, testing::ValuesIn(test::group_cases()),
+                         [](const testing::TestParamInfo<test::GroupCase>& i) { return test::case_name(i.param); });
 
-std::vector<Case> other_cases() {
-  std::vector<Case> v;
-  for (const char* g : {"22*", "2*22", "4*2", "*333", "3*3", "*632", "**", "o", "xx", "*x", "22x"})
-    for (WeightType w : all_weight_types()) v.push_back({g, w});
-  return v;
+// The matrix is derived from the table: its size is the sum over the groups of (families of the
+// group's topology) x (weight types), and every group has at least one family.
+TEST(EmbedInvariantsMatrix, CoversEveryGroupOnEveryFamilyOfItsTopology) {
+  const auto cases = test::group_cases();
+  size_t want = 0;
+  for (const test::KitGroup& g : test::kit_groups()) {
+    ASSERT_TRUE(g.group) << g.label << ": " << g.load_error;
+    size_t fams = 0;
+    for (const test::MeshFamily& f : test::mesh_families()) fams += f.topology == g.group->topology;
+    EXPECT_GE(fams, 1u) << g.label << " (" << to_string(g.group->topology) << ") has no mesh family";
+    want += fams * all_weight_types().size();
+  }
+  EXPECT_EQ(cases.size(), want);
+  std::set<std::string> labels;
+  for (const auto& c : cases) labels.insert(c.group.label);
+  for (const WallpaperGroup& g : builtin_groups()) EXPECT_TRUE(labels.count(g.conway)) << g.conway;
+  // Every topology of the table has a family without and, where it has a boundary, one with chords.
+  for (const WallpaperGroup& g : builtin_groups()) {
+    bool plain = false, chords = false;
+    for (const test::MeshFamily& f : test::mesh_families())
+      if (f.topology == g.topology) (f.boundary_chords ? chords : plain) = true;
+    EXPECT_TRUE(plain) << to_string(g.topology);
+    const TriMesh m = test::mesh_of(g.topology, 1);
+    const bool has_boundary = make_report(m).boundary_loops > 0;
+    EXPECT_EQ(chords, has_boundary) << to_string(g.topology);
+  }
 }
-INSTANTIATE_TEST_SUITE_P(OtherGroups, EmbedInvariants, testing::ValuesIn(other_cases()), case_name);
+
+// The fixture families are what they claim: the topology of their name, and chords where said.
+TEST(MeshFamilies, HaveTheirTopologyAndTheirChords) {
+  for (const test::MeshFamily& f : test::mesh_families()) {
+    const TriMesh m = f.make(3);
+    const MeshReport rep = make_report(m);
+    EXPECT_EQ(rep.surface, f.topology) << f.name;
+    EXPECT_TRUE(rep.clean()) << f.name;
+    if (f.boundary_chords) EXPECT_GT(test::count_boundary_chords(m), 0) << f.name;
+  }
+}
 
 }  // namespace
 

@@ -12,9 +12,32 @@ namespace {
 
 TriMesh mesh_of(SurfaceType t) { return test::mesh_of(t, 2); }
 
+// What the table says about a group's system (read off its side maps, not its name).
+bool every_side_map_diagonal(const WallpaperGroup& g) {  // x and y decouple
+  for (const Tile& t : g.tiles)
+    for (const TileSide& s : t.sides)
+      if (std::abs(s.g.A(0, 1)) > 1e-12 || std::abs(s.g.A(1, 0)) > 1e-12) return false;
+  return true;
+}
+bool every_side_map_plus_minus_identity(const WallpaperGroup& g) {  // x and y systems are equal
+  for (const Tile& t : g.tiles)
+    for (const TileSide& s : t.sides)
+      if ((s.g.A - Eigen::Matrix2d::Identity()).norm() > 1e-12 && (s.g.A + Eigen::Matrix2d::Identity()).norm() > 1e-12)
+        return false;
+  return true;
+}
+bool rotations_only_not_diagonal(const WallpaperGroup& g) {  // one complex unknown per vertex
+  for (const Tile& t : g.tiles)
+    for (const TileSide& s : t.sides)
+      if (s.kind != SideKind::Paired || s.g.det() < 0) return false;
+  return !every_side_map_diagonal(g);
+}
+
 TEST(FastPaths, DecoupledAndAlternativeSolversMatchTheCoupledCholesky) {
-  int decoupled = 0, shared_factor = 0;
+  int decoupled = 0, shared_factor = 0, want_decoupled = 0, want_shared = 0;
   for (const WallpaperGroup& g : builtin_groups()) {
+    want_decoupled += every_side_map_diagonal(g);
+    want_shared += every_side_map_diagonal(g) && every_side_map_plus_minus_identity(g);
     const TriMesh m = mesh_of(g.topology);
     const auto marks = suggest_marks(m, g);
     for (WeightType w : {WeightType::Cotan, WeightType::MeanValue}) {
@@ -32,9 +55,11 @@ TEST(FastPaths, DecoupledAndAlternativeSolversMatchTheCoupledCholesky) {
       if (b.solver.find("one factor") != std::string::npos) ++shared_factor;
     }
   }
-  // Diagonal groups (o 2222 ** xx *x *2222 22* 22x 2*22) decouple; o and 2222 share one factor.
-  EXPECT_GE(decoupled, 2 * 9);
-  EXPECT_GE(shared_factor, 2 * 2);
+  // Groups whose side maps are all diagonal decouple (o 2222 ** xx *x *2222 22* 22x 2*22), those
+  // with maps +-I only share one factor (o, 2222); both weight types.
+  EXPECT_GE(want_decoupled, 1);
+  EXPECT_GE(decoupled, 2 * want_decoupled);
+  EXPECT_GE(shared_factor, 2 * want_shared);
 }
 
 TEST(FastPaths, EveryOrderingGivesTheSameEmbedding) {
@@ -66,8 +91,9 @@ TEST(FastPaths, IterativeSolverMeetsItsTarget) {
 }
 
 TEST(FastPaths, MultigridMatchesTheDirectSolveForEveryGroup) {
-  int complex_paths = 0, levels_seen = 0;
+  int complex_paths = 0, levels_seen = 0, want_complex = 0;
   for (const WallpaperGroup& g : builtin_groups()) {
+    want_complex += rotations_only_not_diagonal(g);
     const TriMesh m = mesh_of(g.topology);
     const auto marks = suggest_marks(m, g);
     EmbedOptions ref;
@@ -89,9 +115,10 @@ TEST(FastPaths, MultigridMatchesTheDirectSolveForEveryGroup) {
     if (b.solver.find("SA-AMG 1 levels") == std::string::npos) ++levels_seen;
     test::expect_orbifold_invariants(m, g, b, WeightType::Cotan);
   }
-  // 333, 442 and 632 are rotation groups with one complex unknown per vertex.
-  EXPECT_EQ(complex_paths, 3);
-  EXPECT_GE(levels_seen, 15);
+  // Rotation groups with a non-diagonal rotation (333, 442, 632) have one complex unknown per vertex.
+  EXPECT_GE(want_complex, 1);
+  EXPECT_EQ(complex_paths, want_complex);
+  EXPECT_GE(levels_seen, static_cast<int>(builtin_groups().size()) - 2);
 }
 
 TEST(FastPaths, AutoPicksMultigridAboveTheThresholdAndFallsBackWhenItFails) {

@@ -22,11 +22,13 @@ std::vector<RealCase> real_cases() {
   if (!test::have_shared_meshes()) return v;
   for (const auto& row : test::manifest()) {
     const std::string topo = row.at("topology");
+    // Every built-in group of the mesh's topology (MANIFEST names topologies as to_string does).
     std::vector<std::string> groups;
-    if (row.at("sphere_clean") == "yes") groups = {"442", "333", "632", "2222"};
-    else if (row.at("clean") == "yes" && topo == "disk") groups = {"*2222", "*442", "22*", "2*22", "4*2", "*333", "3*3", "*632"};
-    else if (row.at("clean") == "yes" && topo == "torus") groups = {"o"};
-    else if (row.at("clean") == "yes" && topo == "annulus") groups = {"**"};
+    for (const WallpaperGroup& g : builtin_groups()) {
+      const bool fits = g.topology == SurfaceType::Sphere ? row.at("sphere_clean") == "yes"
+                                                          : row.at("clean") == "yes" && topo == to_string(g.topology);
+      if (fits) groups.push_back(g.conway);
+    }
     for (const auto& g : groups)
       for (WeightType w : {WeightType::MeanValue, WeightType::Uniform}) v.push_back({row.at("file"), g, w});
   }

@@ -1,6 +1,7 @@
 // The built-in table, the enum name tables, find_group, Isometry.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <set>
 
@@ -237,14 +238,32 @@ TEST(Table, ExactValues) {
   const Tile& t22x = find_group("pgg").tiles[0];
   EXPECT_EQ(t22x.sides[2].g.A, (Eigen::Matrix2d() << 1, 0, 0, -1).finished());
   EXPECT_EQ(t22x.sides[2].g.t, Eigen::Vector2d(-1, 1));
-  // pins: o pins both coordinates of b, pm/pg/cm the y-coordinate, the rest nothing
+  // pins: exactly the translations that commute with the group, i.e. the dimension of the subspace
+  // fixed by every linear part of the side maps (o: 2; pm, pg, cm: 1; every other group: 0).
   for (const WallpaperGroup& g : builtin_groups())
     for (const Tile& t : g.tiles) {
       size_t dirs = 0;
       for (const Pin& p : t.pins) dirs += p.directions.size();
-      const size_t want = g.conway == "o" ? 2 : (g.conway == "**" || g.conway == "xx" || g.conway == "*x") ? 1 : 0;
-      EXPECT_EQ(dirs, want) << t.name;
+      Eigen::MatrixXd stack(2 * t.sides.size(), 2);
+      for (size_t s = 0; s < t.sides.size(); ++s) stack.block(2 * s, 0, 2, 2) = t.sides[s].g.A - Eigen::Matrix2d::Identity();
+      const Eigen::Index fixed_dim = 2 - Eigen::FullPivLU<Eigen::MatrixXd>(stack).setThreshold(1e-9).rank();
+      EXPECT_EQ(dirs, static_cast<size_t>(fixed_dim)) << t.name;
     }
+}
+
+// The fixed-subspace count above reproduces the reference values (o: 2; pm, pg, cm: 1).
+TEST(Table, PinnedTranslationsOfTheReferenceGroups) {
+  auto dirs = [](const char* name) {
+    size_t n = 0;
+    for (const Pin& p : find_group(name).tiles[0].pins) n += p.directions.size();
+    return n;
+  };
+  EXPECT_EQ(dirs("o"), 2u);
+  EXPECT_EQ(dirs("**"), 1u);
+  EXPECT_EQ(dirs("xx"), 1u);
+  EXPECT_EQ(dirs("*x"), 1u);
+  EXPECT_EQ(dirs("442"), 0u);
+  EXPECT_EQ(dirs("*2222"), 0u);
 }
 
 TEST(Table, AreaAndMirrored) {
