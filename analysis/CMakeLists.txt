@@ -1,5 +1,6 @@
 # analysis: distortion measures and statistics, point location modulo the group, pictures.
 file(GLOB ORB_AN_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(orb_analysis STATIC ${ORB_AN_SRC})
-target_include_directories(orb_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(orb_analysis PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(orb_analysis PUBLIC orb_embeddings PkgConfig::CAIRO)

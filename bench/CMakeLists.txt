@@ -1,6 +1,6 @@
 # Benchmarks: orbifold_bench (always) and the optional CGAL peer (only if CGAL is found).
 add_executable(orbifold_bench bench_main.cpp)
-target_link_libraries(orbifold_bench PRIVATE orb_experiments)
+target_link_libraries(orbifold_bench PRIVATE orb_experiments orb_process)
 set_target_properties(orbifold_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # CGAL peer: CGAL::Surface_mesh_parameterization::Orbifold_Tutte_parameterizer_3 on the same mesh.
@@ -10,7 +10,7 @@ if(ORB_BUILD_CGAL_PEER)
   find_package(CGAL QUIET)
   if(CGAL_FOUND)
     add_executable(orbifold_cgal_peer cgal_peer.cpp)
-    target_link_libraries(orbifold_cgal_peer PRIVATE orb_core CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json)
+    target_link_libraries(orbifold_cgal_peer PRIVATE orb_core orb_process CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json)
     # Orbifold_Tutte_parameterizer_3's default solver (Eigen SparseLU) needs CGAL_EIGEN3_ENABLED.
     target_compile_definitions(orbifold_cgal_peer PRIVATE CGAL_EIGEN3_ENABLED)
     set_target_properties(orbifold_cgal_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -29,7 +29,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "orbifold/core/process_tuning.h"
+#include "orbifold/apps/process_tuning.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"

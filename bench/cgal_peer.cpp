@@ -35,7 +35,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "orbifold/core/process_tuning.h"
+#include "orbifold/apps/process_tuning.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
 

@@ -8,7 +8,10 @@ endif()
 set(ORB_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 
 add_library(orb_fuzz_io STATIC
-  ${PROJECT_SOURCE_DIR}/core/src/io.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/io_common.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/io_obj.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/io_off.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/io_ply.cpp
   ${PROJECT_SOURCE_DIR}/core/src/report.cpp
   ${PROJECT_SOURCE_DIR}/core/src/mesh.cpp
   ${PROJECT_SOURCE_DIR}/core/src/errors.cpp)

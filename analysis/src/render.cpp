@@ -24,6 +24,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "orbifold/analysis/colour_map.h"
+#include "orbifold/analysis/view_fit.h"
 #include "orbifold/core/errors.h"
 
 namespace orb {
@@ -39,58 +41,16 @@ bool PictureOptions::valid(std::string* why) const {
   if (!std::isfinite(distortion_cap) || !(distortion_cap > 1.0))
     return fail("distortion_cap must be a finite number > 1");
   if (title.size() > 1000) return fail("title is longer than 1000 characters");
+  if (value_label.size() > 200) return fail("value_label is longer than 200 characters");
   if (why) why->clear();
   return true;
 }
 
 namespace {
 
-struct Rgb {
-  double r, g, b;
-};
-
-// ---------------------------------------------------------------------------------------------
-// Colours.
-
-// CIE L*a*b* (D65 white) to clamped sRGB in [0,1].
-Rgb lab_to_srgb(double L, double a, double b) {
-  const double fy = (L + 16.0) / 116.0, fx = fy + a / 500.0, fz = fy - b / 200.0;
-  auto finv = [](double f) {
-    const double d = 6.0 / 29.0;
-    return f > d ? f * f * f : 3.0 * d * d * (f - 4.0 / 29.0);
-  };
-  const double X = 0.95047 * finv(fx), Y = finv(fy), Z = 1.08883 * finv(fz);
-  const double lin[3] = {3.2404542 * X - 1.5371385 * Y - 0.4985314 * Z,
-                         -0.9692660 * X + 1.8760108 * Y + 0.0415560 * Z,
-                         0.0556434 * X - 0.2040259 * Y + 1.0572252 * Z};
-  double out[3];
-  for (int k = 0; k < 3; ++k) {
-    const double c = std::clamp(lin[k], 0.0, 1.0);
-    out[k] = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-  }
-  return {out[0], out[1], out[2]};
-}
-
 constexpr int kBins = 256;
 
-// Sequential map built in CIE LCh: lightness falls linearly (so equal steps of the value look
-// like equal steps), the hue turns from a pale cream through orange to a dark red and the chroma
-// rises from almost grey to strong over the first part of the range.
-const std::array<Rgb, kBins>& colour_table() {
-  static const std::array<Rgb, kBins> table = [] {
-    std::array<Rgb, kBins> t{};
-    const double pi = 3.14159265358979323846;
-    for (int i = 0; i < kBins; ++i) {
-      const double s = static_cast<double>(i) / (kBins - 1);
-      const double L = 97.0 - 72.0 * s;
-      const double C = 7.0 + 55.0 * std::sin(0.5 * pi * std::min(1.0, s / 0.55));
-      const double h = (88.0 - 52.0 * s) * pi / 180.0;
-      t[i] = lab_to_srgb(L, C * std::cos(h), C * std::sin(h));
-    }
-    return t;
-  }();
-  return table;
-}
+const ColourMap& colour_map() { return ColourMap::distortion(); }
 
 const Rgb kFlipped{0.0, 0.0, 0.0};
 const Rgb kDegenerate{1.0, 0.0, 1.0};
@@ -100,8 +60,11 @@ const Rgb kTile{0.08, 0.20, 0.55};
 const Rgb kMark{0.0, 0.55, 0.30};
 const Rgb kEdge{0.12, 0.12, 0.12};
 
-// Images of the mesh under non-identity elements are mixed half way to white.
-Rgb lighter(const Rgb& c) { return {0.5 + 0.5 * c.r, 0.5 + 0.5 * c.g, 0.5 + 0.5 * c.b}; }
+// Images of the mesh under non-identity elements are mixed a quarter of the way to white: light
+// enough to tell the embedding itself apart, dark enough to see on a nearly conformal map (whose
+// faces are all near the light end of the map; half way to white made torus tilings vanish).
+constexpr double kCopyFade = 0.25;
+Rgb lighter(const Rgb& c) { return mix(c, Rgb{1, 1, 1}, kCopyFade); }
 
 // Face classes: 0..kBins-1 colour bins, then the special classes. Classes are painted in this
 // order, and where faces are smaller than a pixel the later class wins, so flipped faces come
@@ -113,7 +76,7 @@ constexpr int kClassDegenerate = kBins + 3;
 constexpr int kNumClasses = kBins + 4;
 
 Rgb class_colour(int c) {
-  if (c < kBins) return colour_table()[c];
+  if (c < kBins) return colour_map().bin_colour(c);
   switch (c) {
     case kClassFlipped: return kFlipped;
     case kClassNaN: return kNaN;
@@ -262,8 +225,7 @@ Classified classify(const Picture& pic, const PictureOptions& opt) {
       if (std::isnan(v)) {
         k = kClassNaN;
       } else {
-        const double t = std::clamp((v - 1.0) / (cap - 1.0), 0.0, 1.0);
-        k = std::min(kBins - 1, static_cast<int>(t * (kBins - 1) + 0.5));
+        k = colour_map().bin(normalized(v, 1.0, cap));
       }
     }
     cls[f] = static_cast<std::uint16_t>(k);
@@ -308,21 +270,10 @@ struct View {
   double font = 12;
   double margin = 0;
   double title_base = 0;       // baseline of the title
+  double draw_top = 0, draw_bottom = 0;  // the drawing area between the title and colour-bar bands
   double bar_top = 0;          // top of the colour-bar band
   double dx(double x) const { return ox + s * (x - xmin); }
   double dy(double y) const { return oy + s * (ymax - y); }
-};
-
-struct Box {
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
-  double x1 = -x0, y1 = -x0;
-  void add(const Eigen::Vector2d& p) {
-    x0 = std::min(x0, p.x());
-    x1 = std::max(x1, p.x());
-    y0 = std::min(y0, p.y());
-    y1 = std::max(y1, p.y());
-  }
-  bool empty() const { return !(x0 <= x1); }
 };
 
 std::vector<Isometry> elements_of(const Picture& pic) {
@@ -338,7 +289,7 @@ std::vector<Isometry> elements_of(const Picture& pic) {
 
 View make_view(const Picture& pic, const PictureOptions& opt, const std::vector<Isometry>& elems,
                bool colour_bar) {
-  Box box;
+  Box2 box;
   if (pic.uv) {
     const RowMat2d& uv = *pic.uv;
     const RowMat3i& F = *pic.F;
@@ -354,28 +305,8 @@ View make_view(const Picture& pic, const PictureOptions& opt, const std::vector<
   for (const Isometry& g : elems)
     for (const Eigen::Vector2d& p : pic.tile) box.add(g(p));
   for (const auto& m : pic.marks) box.add(m.first);
-  if (box.empty()) box = Box{0, 0, 1, 1};
-  double bw = box.x1 - box.x0, bh = box.y1 - box.y0;
-  const double big = std::max(bw, bh);
-  if (big <= 0) {
-    bw = bh = 1;
-    box.x0 -= 0.5;
-    box.y0 -= 0.5;
-    box.x1 = box.x0 + 1;
-    box.y1 = box.y0 + 1;
-  } else {
-    // Very thin boxes get a minimum extent so the picture keeps a usable shape.
-    const double minext = big / 4.0;
-    if (bw < minext) {
-      box.x0 -= 0.5 * (minext - bw);
-      bw = minext;
-    }
-    if (bh < minext) {
-      box.y1 += 0.5 * (minext - bh);
-      box.y0 = box.y1 - minext;
-      bh = minext;
-    }
-  }
+  box = padded_box(box);
+  const double bw = box.x1 - box.x0, bh = box.y1 - box.y0;
 
   View v;
   v.width = opt.width;
@@ -386,15 +317,19 @@ View make_view(const Picture& pic, const PictureOptions& opt, const std::vector<
   const double bar_h = colour_bar ? std::round(3.2 * v.font) : 0.0;
   const double avail_w = std::max(1.0, opt.width - 2.0 * v.margin);
   const double max_h = std::max(1.0, std::min(4.0 * avail_w, 20000.0 - 2 * v.margin - title_h - bar_h));
-  v.s = std::min(avail_w / bw, max_h / bh);
-  const double draw_h = std::ceil(v.s * bh);
+  const double s = std::min(avail_w / bw, max_h / bh);
+  const double draw_h = std::ceil(s * bh);
   v.height = std::max(16, static_cast<int>(std::ceil(2 * v.margin + title_h + bar_h + draw_h)));
-  v.xmin = box.x0;
-  v.ymax = box.y1;
-  v.ox = v.margin + 0.5 * (avail_w - v.s * bw);
-  v.oy = v.margin + title_h;
+  const ViewFit fit = fit_view(box, Box2{v.margin, v.margin + title_h, v.margin + avail_w, v.margin + title_h + draw_h});
+  v.s = fit.s;
+  v.xmin = fit.xmin;
+  v.ymax = fit.ymax;
+  v.ox = fit.ox;
+  v.oy = fit.oy;
+  v.draw_top = v.margin + title_h;
+  v.draw_bottom = v.draw_top + draw_h;
   v.title_base = v.margin + v.font;
-  v.bar_top = v.oy + draw_h + 0.6 * v.font;
+  v.bar_top = v.draw_bottom + 0.6 * v.font;
   return v;
 }
 
@@ -465,7 +400,7 @@ void draw_mesh_image(cairo_t* cr, const Scene& sc, const Isometry& g, bool full,
     }
     cairo_set_line_width(cr, std::max(0.6, 0.5 * v.u));
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-    set_rgb(cr, kEdge, full ? sc.edge_alpha : 0.5 * sc.edge_alpha);
+    set_rgb(cr, kEdge, full ? sc.edge_alpha : 0.8 * sc.edge_alpha);
     cairo_stroke(cr);
   }
 
@@ -503,7 +438,7 @@ void draw_tile(cairo_t* cr, const Scene& sc, const Isometry& g, bool full) {
   cairo_close_path(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_width(cr, full ? std::max(2.5, 3.0 * v.u) : std::max(1.0, 1.2 * v.u));
-  set_rgb(cr, full ? kTile : lighter(kTile));
+  set_rgb(cr, kTile, full ? 1.0 : 0.6);
   cairo_stroke(cr);
 }
 
@@ -534,12 +469,12 @@ void draw_marks(cairo_t* cr, const Scene& sc) {
     set_rgb(cr, kMark);
     cairo_stroke(cr);
     if (m.second.empty()) continue;
-    // Label to the upper right, moved to the other side where it would leave the picture.
+    // Beside the mark, never in the title band or the colour-bar band (nor off the picture).
     cairo_text_extents_t ext;
     cairo_text_extents(cr, m.second.c_str(), &ext);
-    double tx = x + 1.4 * r, ty = y - 1.2 * r;
-    if (tx + ext.x_advance > v.width - 2.0) tx = x - 1.4 * r - ext.x_advance;
-    if (ty - v.font < 2.0) ty = y + 1.2 * r + v.font;
+    const Box2 area{2.0, v.draw_top, v.width - 2.0, v.draw_bottom + 0.5 * v.font};
+    const Box2 at = place_label(x, y, ext.x_advance, v.font, 1.6 * r, area);
+    const double tx = at.x0, ty = at.y1 - 0.2 * v.font;  // baseline a little above the box bottom
     halo_text(cr, tx, ty, m.second, v);
   }
 }
@@ -556,9 +491,8 @@ void draw_colour_bar(cairo_t* cr, const Scene& sc) {
   const double x0 = v.margin, y0 = v.bar_top;
   const double bw = std::max(40.0, std::min(260.0 * v.u, 0.4 * v.width)), bh = 0.9 * v.font;
   cairo_pattern_t* grad = cairo_pattern_create_linear(x0, 0, x0 + bw, 0);
-  const auto& tab = colour_table();
   for (int i = 0; i <= 16; ++i) {
-    const Rgb& c = tab[std::min(kBins - 1, i * (kBins - 1) / 16)];
+    const Rgb c = colour_map().at(i / 16.0);
     cairo_pattern_add_color_stop_rgb(grad, i / 16.0, c.r, c.g, c.b);
   }
   cairo_new_path(cr);
@@ -584,8 +518,14 @@ void draw_colour_bar(cairo_t* cr, const Scene& sc) {
   cairo_move_to(cr, x0 + bw - ext.x_advance, ty);
   cairo_show_text(cr, hi.c_str());
 
-  // Legend swatches for the special classes that occur.
+  // What the colours measure, right of the bar; then swatches for the special classes that occur.
   double x = x0 + bw + 1.2 * v.font;
+  if (!sc.opt->value_label.empty()) {
+    cairo_move_to(cr, x, y0 + bh);
+    cairo_show_text(cr, sc.opt->value_label.c_str());
+    cairo_text_extents(cr, sc.opt->value_label.c_str(), &ext);
+    x += ext.x_advance + 1.2 * v.font;
+  }
   auto swatch = [&](const Rgb& c, const std::string& label) {
     if (x + 2 * v.font > v.width) return;
     cairo_new_path(cr);

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
-#include "orbifold/core/process_tuning.h"
+#include "orbifold/apps/process_tuning.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"

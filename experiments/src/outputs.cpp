@@ -4,6 +4,7 @@
 #include "orbifold/analysis/render.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
+#include "orbifold/groups/mark_label.h"
 #include "orbifold/groups/verify.h"
 #include "orbifold/experiments/version.h"
 
@@ -67,7 +68,7 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
     const Role& role = g.role(name);
     if (role.kind != RoleKind::Cone && role.kind != RoleKind::Corner) continue;
     for (int c = 0; c < nc; ++c)
-      if (r.cut.cut.orig[c] == v) pic.marks.push_back({Eigen::Vector2d(r.uv.row(c)), name});
+      if (r.cut.cut.orig[c] == v) pic.marks.push_back({Eigen::Vector2d(r.uv.row(c)), mark_label(role)});
   }
   PictureOptions po;
   po.width = oo.image_width;

@@ -26,5 +26,5 @@ std::string git_revision() {
   }();
   return rev;
 }
-std::string version_string() { return "0.1.0"; }
+std::string version_string() { return ORB_VERSION; }  // project(VERSION) in CMakeLists.txt
 }  // namespace orb

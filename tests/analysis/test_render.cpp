@@ -556,7 +556,9 @@ TEST(Render, TilingDrawsLighterCopiesAroundTheEmbedding) {
   orb::write_picture(pic, opt, dir.file("one.png"), "");
   const Image one = load_png(dir.file("one.png"));
   const long one_full = count(one, 189, 209, 235, nullptr, nullptr);
-  EXPECT_EQ(count(one, 222, 232, 245, nullptr, nullptr), 0);
+  // Copies are the flat colour a quarter of the way to white (half way made them vanish on
+  // nearly conformal torus and Klein-bottle tilings): still 3/4 as far from the white background.
+  EXPECT_EQ(count(one, 205, 221, 240, nullptr, nullptr), 0);
   ASSERT_GT(one_full, 100000);
 
   // Translations by the square's side: the embedding is the bottom-left copy of a 2x2 block.
@@ -571,7 +573,7 @@ TEST(Render, TilingDrawsLighterCopiesAroundTheEmbedding) {
   ASSERT_EQ(four.w, 800);
   double fx, fy, lx, ly;
   const long full = count(four, 189, 209, 235, &fx, &fy);
-  const long light = count(four, 222, 232, 245, &lx, &ly);
+  const long light = count(four, 205, 221, 240, &lx, &ly);
   ASSERT_GT(full, 10000);
   // Three lighter copies around one full-colour copy: the tiling covers about four times the
   // area of the embedding alone (outlines eat a little of each copy).

@@ -2,6 +2,7 @@
 // every kind of defect), and every mesh of the shared MANIFEST against its independently computed
 // statistics.
 #include <gtest/gtest.h>
+#include "test_data.h"
 
 #include <algorithm>
 #include <array>
@@ -547,7 +548,7 @@ TEST(EdgeTopology, AgreesWithReportOnLargerMeshes) {
 
 namespace {
 
-std::string shared_dir() { return ORB_SHARED_DIR; }
+std::string shared_dir() { return orb::test::shared_dir(); }  // test_data.h: environment, then CMake
 
 struct ManifestRow {
   std::map<std::string, std::string> col;

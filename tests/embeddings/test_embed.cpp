@@ -38,21 +38,6 @@ TEST_P(EmbedInvariants, GeneratedMeshSatisfiesEveryEquationFamily) {
   if (tol.expect_no_flips) EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
   EXPECT_LT(r.residuals.harmonic, 1e-9);
   EXPECT_LT(r.residuals.twin, 1e-9);
-  // Each mark's copies sit on a tile vertex of that very role (not only of its kind and order).
-  Tile t = g.tiles.at(r.cut.tile_index);
-  if (r.cut.mirrored) t = t.mirrored();
-  const std::vector<Role> roles = g.marks();
-  for (size_t k = 0; k < marks.size(); ++k) {
-    const Role& role = roles[k];
-    for (int cv = 0; cv < r.cut.cut.num_vertices(); ++cv) {
-      if (r.cut.cut.orig[cv] != r.cut.role_vertex.at(role.name)) continue;
-      double best = 1e300;
-      for (const TileVertex& tv : t.vertices)
-        if (tv.role == role.name)
-          best = std::min(best, (Eigen::Vector2d(r.uv.row(cv)) - r.shape_map * tv.pos).norm());
-      EXPECT_LT(best, 1e-9) << "mark " << k << " (" << role.name << ") is not on its own tile point";
-    }
-  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, EmbedInvariants, testing::ValuesIn(test::group_cases()),

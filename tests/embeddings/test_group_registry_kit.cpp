@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <unistd.h>
 #include "orbifold/groups/group_json.h"
 #include "orbifold/groups/registry.h"
 #include "test_support.h"
@@ -16,17 +17,27 @@ namespace {
 const char* const kThrowAway = "p4m-relabelled";
 
 // Registered during static initialization: gtest expands ValuesIn(group_cases()) in main, after it.
+// ctest runs test processes in parallel, so the JSON file is per process; nothing may throw here
+// (an exception before main aborts the process): an error is kept and reported by the tests.
+std::string registration_error;
 const bool registered = [] {
-  const WallpaperGroup h = test::relabelled_copy(find_group("*442"), kThrowAway, "X", Eigen::Vector2d(2.5, -1.25));
-  const auto path = std::filesystem::temp_directory_path() / "orb_test_throw_away_group.json";
-  std::ofstream(path) << group_to_json(h).dump(2);
-  register_group(load_group_file(path.string()));
-  std::filesystem::remove(path);
-  return true;
+  try {
+    const WallpaperGroup h = test::relabelled_copy(find_group("*442"), kThrowAway, "X", Eigen::Vector2d(2.5, -1.25));
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("orb_test_throw_away_group_" + std::to_string(::getpid()) + ".json");
+    std::ofstream(path) << group_to_json(h).dump(2);
+    const WallpaperGroup loaded = load_group_file(path.string());
+    std::filesystem::remove(path);
+    register_group(loaded);
+    return true;
+  } catch (const std::exception& e) {
+    registration_error = e.what();
+    return false;
+  }
 }();
 
 TEST(ThrowAwayGroup, IsRegisteredAndFoundByName) {
-  ASSERT_TRUE(registered);
+  ASSERT_TRUE(registered) << registration_error;
   const WallpaperGroup& g = find_group(kThrowAway);
   EXPECT_EQ(g.conway, "*442");
   EXPECT_EQ(g.marks().front().name, "XC4a");
@@ -39,6 +50,7 @@ TEST(ThrowAwayGroup, IsRegisteredAndFoundByName) {
 // The kit ran on it: the parameterized suite holds one test per family of its topology and
 // weight type, named after the group, like every built-in group.
 TEST(ThrowAwayGroup, IsRunByTheParameterizedKit) {
+  ASSERT_TRUE(registered) << registration_error;
   const WallpaperGroup& g = find_group(kThrowAway);
   std::set<std::string> want;
   for (const test::MeshFamily& f : test::mesh_families())

@@ -62,3 +62,25 @@ TEST(GroupRegistry, RefusesTakenNamesAndInvalidGroups) {
 }
 
 }  // namespace
+
+#include "orbifold/groups/mark_label.h"
+
+namespace {
+
+// Every mark of every group is labelled by one rule: its list position, role name, kind, order.
+TEST(MarkLabel, OneRuleForEveryGroup) {
+  for (const WallpaperGroup& g : builtin_groups()) {
+    const auto marks = g.marks();
+    for (size_t k = 0; k < marks.size(); ++k) {
+      const std::string want = std::to_string(k + 1) + " " + marks[k].name + ": " + to_string(marks[k].kind) + " " +
+                               std::to_string(marks[k].order);
+      EXPECT_EQ(mark_label(marks[k]), want) << g.conway;
+    }
+    for (const Role& r : g.roles)
+      if (r.kind == RoleKind::Base || r.kind == RoleKind::BoundaryPoint) EXPECT_EQ(mark_label(r), r.name);
+  }
+  EXPECT_EQ(mark_label(find_group("442").marks()[2]), "3 c3: cone 2");
+  EXPECT_EQ(mark_label(find_group("*442").marks()[1]), "2 C4b: corner 4");
+}
+
+}  // namespace

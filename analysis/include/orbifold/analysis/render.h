@@ -14,6 +14,8 @@ struct PictureOptions {
   int max_edge_faces = 200000;
   double distortion_cap = 3.0;    ///< colour scale for face values: 1 (white/blue) .. cap (red)
   std::string title;              ///< drawn at the top left if non-empty
+  /// What face_value measures, written beside the colour bar ("" = no label).
+  std::string value_label = "conformal distortion (sigma_max / sigma_min)";
   bool valid(std::string* why) const;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// Allocator settings for the project's executables. On the virtual machines we measure on, a
+// Allocator settings for the project's executables (library orb_process, linked only by them, never
+// by the orbifold libraries: a library must not re-execute its host program). On the virtual machines we measure on, a
 // first touch of a 4 KiB page costs tens of microseconds; large solves allocate and free hundreds
 // of megabytes, and with glibc's defaults every large block comes from a fresh mmap and goes back
 // on free, so the same pages fault again and again (measured: a third of a 164K-vertex embedding

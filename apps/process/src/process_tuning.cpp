@@ -1,4 +1,4 @@
-#include "orbifold/core/process_tuning.h"
+#include "orbifold/apps/process_tuning.h"
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
