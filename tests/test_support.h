@@ -72,9 +72,8 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
   const RowMat2d& uv = r.uv;
   ASSERT_EQ(uv.rows(), oc.cut.num_vertices());
   ASSERT_TRUE(uv.allFinite());
-  // The tile from the table, in the orientation the cut used, mapped by the shape map.
+  // The tile from the table (never mirrored: a reversed cut orientation keeps it), mapped by the shape map.
   Tile t = group.tiles.at(oc.tile_index);
-  if (oc.mirrored) t = t.mirrored();
   const Eigen::Matrix2d D = r.shape_map, Di = D.inverse();
   for (auto& v : t.vertices) v.pos = D * v.pos;
   for (auto& s : t.sides) s.g = Isometry{D * s.g.A * Di, D * s.g.t};
@@ -96,7 +95,8 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
       ++twin_pairs;
     }
   }
-  // (8) every copy of a mark sits at a tile vertex of the mark's kind and order.
+  // (8) every copy of a mark sits at a tile vertex of the mark's own role (the k-th mark on the
+  // k-th role, not merely on a role of equal kind and order).
   const auto marks = group.marks();
   for (const auto& mk : marks) {
     const int v = oc.role_vertex.at(mk.name);
@@ -105,11 +105,9 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
       if (oc.cut.orig[c] != v) continue;
       ++copies;
       double best = 1e300;
-      for (const auto& tv : t.vertices) {
-        const Role& rr = group.role(tv.role);
-        if (rr.kind == mk.kind && rr.order == mk.order) best = std::min(best, (Eigen::Vector2d(uv.row(c)) - tv.pos).norm());
-      }
-      EXPECT_LT(best, tol.fixed * scale) << "mark " << mk.name << " copy not at a tile point";
+      for (const auto& tv : t.vertices)
+        if (tv.role == mk.name) best = std::min(best, (Eigen::Vector2d(uv.row(c)) - tv.pos).norm());
+      EXPECT_LT(best, tol.fixed * scale) << "mark " << mk.name << " copy not at a tile point of its own role";
     }
     EXPECT_GE(copies, 1);
   }
@@ -149,7 +147,7 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
   // (7, 9a) glued convex-combination equations, weights recomputed independently.
   FaceWeights W;
   if (weights == WeightType::MeanValue) {
-    W = compute_face_weights(mesh, topo, weights, NegativeWeightPolicy::Clamp);
+    W = compute_face_weights(mesh, topo, weights, r.weight_stats.policy, nullptr, &oc.is_cut_edge);
     if (r.weights_symmetrized)
       for (int f = 0; f < mesh.num_faces(); ++f)
         for (int k = 0; k < 3; ++k) W(f, 2 * k) = W(f, 2 * k + 1) = 0.5 * (W(f, 2 * k) + W(f, 2 * k + 1));
@@ -168,7 +166,7 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
         W(f, 2 * k) = W(f, 2 * k + 1) = w;
       }
     if (weights == WeightType::Cotan && r.weight_stats.negative_edges > 0) {
-      W = compute_face_weights(mesh, topo, weights, NegativeWeightPolicy::Clamp);  // clamped edges
+      W = compute_face_weights(mesh, topo, weights, r.weight_stats.policy, nullptr, &oc.is_cut_edge);  // the policy's edges
     }
   }
   const int nv = mesh.num_vertices();

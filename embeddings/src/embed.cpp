@@ -115,7 +115,7 @@ struct OrbifoldSolver::Impl {
     oc = make_orbifold_cut(mesh, *topo, group, marks, opt.cut_seed);
     setup.cut = seconds_since(t0);
     t0 = Clock::now();
-    W = compute_face_weights(mesh, *topo, opt.weights, opt.negative_weights, &wstats);
+    W = compute_face_weights(mesh, *topo, opt.weights, opt.negative_weights, &wstats, &oc.is_cut_edge);
     symmetric = is_symmetric(opt.weights) && !wstats.fell_back_to_mvc;
     if (!symmetric && !oc.tile.pins.empty()) {
       // Groups whose translations are not all pinned by cones (o, **, xx, *x) have a null space

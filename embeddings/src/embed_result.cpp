@@ -1,5 +1,6 @@
 // The orbifold-Tutte result and options as records: to_json (summary.json) and brief_report.
 #include <cmath>
+#include "orbifold/embeddings/mark_placement.h"
 #include <sstream>
 #include "orbifold/embeddings/embed.h"
 #include "orbifold/embeddings/option_table.h"
@@ -28,13 +29,20 @@ std::string EmbedResult::brief_report() const {
 nlohmann::json EmbedResult::to_json() const {
   nlohmann::json j = ParameterizationResult::to_json();
   j["group"] = {{"conway", group_conway}, {"iuc", group_iuc}, {"paper_type", group_paper_type}};
-  j["tile"] = {{"name", cut.tile.name}, {"mirrored", cut.mirrored}, {"area", tile.area()}};
+  j["tile"] = {{"name", cut.tile.name}, {"orientation_reversed", cut.orientation_reversed}, {"area", tile.area()}};
   nlohmann::json verts = nlohmann::json::array();
   for (const auto& v : tile.vertices) verts.push_back({{"role", v.role}, {"pos", {v.pos.x(), v.pos.y()}}});
   j["tile"]["vertices"] = verts;
   nlohmann::json roles = nlohmann::json::object();
   for (const auto& [name, v] : cut.role_vertex) roles[name] = v;
   j["roles"] = roles;
+  // Where every mark actually went (read off the UVs): mark index, vertex, role, uv, tile point.
+  nlohmann::json placed = nlohmann::json::array();
+  for (const MarkPlacement& p : mark_placements(*this))
+    placed.push_back({{"mark", p.index}, {"vertex", p.vertex}, {"role", p.role}, {"at_role", p.at_role},
+                      {"uv", {p.uv.x(), p.uv.y()}}, {"tile_point", {p.tile_point.x(), p.tile_point.y()}},
+                      {"error", p.error}});
+  j["marks_placed"] = placed;
   j["weights"] = options.value("weights", "");
   j["negative_weight_policy"] = options.value("negative_weights", "");
   j["negative_cotan_edges"] = weight_stats.negative_edges;

@@ -287,25 +287,13 @@ struct Matcher {
             std::to_string(pos.size()) + " marked positions";
       return false;
     }
-    int best_score = -1;
     for (int s = 0; s < n; ++s) {
-      std::map<std::string, int> assign;  // tile role -> mesh vertex
-      std::set<int> used;
       bool ok = true;
-      int score = 0;
       for (int j = 0; j < n && ok; ++j) {
         const int v = oc.cut.orig[L[pos[(s + j) % n]]];
-        const Role& tr = group.role(t.vertices[j].role);
-        const Role& mr = group.role(vertex_role[v]);
-        if (tr.kind != mr.kind || tr.order != mr.order) { ok = false; break; }
-        auto it = assign.find(tr.name);
-        if (it == assign.end()) {
-          if (!used.insert(v).second) { ok = false; break; }
-          assign[tr.name] = v;
-          if (mr.name == tr.name) ++score;
-        } else if (it->second != v) {
-          ok = false;
-        }
+        // The tile vertex's role must be the very role of the mesh vertex (not merely one of
+        // equal kind and order): the k-th mark goes to the k-th role, always.
+        if (t.vertices[j].role != vertex_role[v]) { ok = false; break; }
       }
       if (!ok) continue;
       // Sides: kinds and twin correspondence.
@@ -336,19 +324,68 @@ struct Matcher {
         }
       }
       if (!ok) continue;
-      if (score > best_score) {
-        best_score = score;
-        corner_pos.assign(n, 0);
-        for (int j = 0; j < n; ++j) corner_pos[j] = pos[(s + j) % n];
-      }
+      corner_pos.assign(n, 0);
+      for (int j = 0; j < n; ++j) corner_pos[j] = pos[(s + j) % n];
+      return true;
     }
-    if (best_score < 0) {
-      why = "the cut boundary does not follow tile '" + t.name + "'s side pattern";
-      return false;
-    }
-    return true;
+    why = "the cut boundary does not follow tile '" + t.name + "'s side pattern";
+    return false;
   }
 };
+
+/// Reverses the orientation of a cut disk: every face, its flag and every boundary loop.
+void reverse_orientation(CutMesh& cm) {
+  for (int f = 0; f < cm.F.rows(); ++f) {
+    std::swap(cm.F(f, 1), cm.F(f, 2));
+    cm.flipped[f] = static_cast<char>(!cm.flipped[f]);
+  }
+  for (auto& loop : cm.boundary_loops) std::reverse(loop.begin(), loop.end());
+}
+
+/// "" if the cut boundary meets the marks in the cyclic order of some tile (either direction);
+/// otherwise a sentence saying in which order it meets them and which order the tile needs.
+std::string mark_order_problem(const WallpaperGroup& group, const OrbifoldCut& oc,
+                               const std::vector<std::string>& vertex_role) {
+  auto marks_only = [&](const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    for (const auto& n : names)
+      if (!n.empty() && is_mark(group.role(n).kind)) out.push_back(n);
+    return out;
+  };
+  std::vector<std::string> along;
+  for (int c : oc.cut.boundary_loops.at(0)) along.push_back(vertex_role[oc.cut.orig[c]]);
+  const auto seen = marks_only(along);
+  if (seen.empty()) return "";
+  auto cyclic_equal = [](const std::vector<std::string>& a, const std::vector<std::string>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t s = 0; s < a.size(); ++s) {
+      bool eq = true;
+      for (size_t i = 0; i < a.size() && eq; ++i) eq = a[(s + i) % a.size()] == b[i];
+      if (eq) return true;
+    }
+    return false;
+  };
+  std::vector<std::string> need;
+  for (const Tile& t : group.tiles) {
+    std::vector<std::string> names;
+    for (const auto& v : t.vertices) names.push_back(v.role);
+    need = marks_only(names);
+    auto rev = need;
+    std::reverse(rev.begin(), rev.end());
+    if (cyclic_equal(seen, need) || cyclic_equal(seen, rev)) return "";
+  }
+  std::ostringstream s;
+  s << "the marks are not in boundary order: walking along the cut boundary meets them as ";
+  for (size_t i = 0; i < seen.size(); ++i)
+    s << (i ? ", " : "") << seen[i] << " (vertex " << oc.role_vertex.at(seen[i]) << ")";
+  s << "; tile '" << group.tiles.front().name << "' needs the cyclic order ";
+  std::vector<std::string> names;
+  for (const auto& v : group.tiles.front().vertices) names.push_back(v.role);
+  need = marks_only(names);
+  for (size_t i = 0; i < need.size(); ++i) s << (i ? ", " : "") << need[i];
+  s << " (either direction): list the marks in the order the boundary visits them";
+  return s.str();
+}
 
 Eigen::Vector2d line_dir(const Tile& t, int side) {
   const int n = static_cast<int>(t.vertices.size());
@@ -381,6 +418,7 @@ OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const 
   OrbifoldCut oc;
   oc.is_cut_edge = cutter.is_cut;
   oc.role_vertex = cutter.roles;
+  for (const Role& r : want) oc.mark_roles.push_back(r.name);
   oc.cut = cut_along_edges(m, topo, cutter.is_cut, /*orient=*/true);
   const int chi = oc.cut.euler_characteristic();
   if (oc.cut.boundary_loops.size() != 1 || chi != 1) {
@@ -390,27 +428,34 @@ OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const 
     throw MeshError(s.str());
   }
 
-  // Match a tile.
+  // Match a tile: by role names, in the cut's orientation or, failing that, with the cut disk's
+  // orientation reversed (the map then reverses the mesh's orientation; the tile and every role's
+  // point stay those of the table, where a mirrored tile would move the marks).
   Matcher mt{m, topo, group, oc, std::vector<std::string>(m.num_vertices())};
   for (const auto& [name, v] : oc.role_vertex) mt.vertex_role[v] = name;
   std::string why, all_why;
   bool matched = false;
   for (size_t ti = 0; ti < group.tiles.size() && !matched; ++ti) {
-    for (int mirror = 0; mirror < 2 && !matched; ++mirror) {
-      Tile t = mirror ? group.tiles[ti].mirrored() : group.tiles[ti];
+    for (int reverse = 0; reverse < 2 && !matched; ++reverse) {
+      if (reverse) reverse_orientation(oc.cut);
       std::vector<int> cp;
-      if (mt.try_tile(t, cp, why)) {
+      if (mt.try_tile(group.tiles[ti], cp, why)) {
         matched = true;
         oc.tile_index = static_cast<int>(ti);
-        oc.mirrored = mirror != 0;
-        oc.tile = t;
+        oc.orientation_reversed = reverse != 0;
+        oc.tile = group.tiles[ti];
         oc.corner_position = cp;
       } else if (all_why.find(why) == std::string::npos) {
         all_why += (all_why.empty() ? "" : "; ") + why;
       }
+      if (reverse && !matched) reverse_orientation(oc.cut);
     }
   }
-  if (!matched) throw MeshError("group " + group.conway + ": the cut does not match the tile (" + all_why + ")");
+  if (!matched) {
+    if (const std::string order = mark_order_problem(group, oc, mt.vertex_role); !order.empty())
+      throw InputError("group " + group.conway + ": " + order);
+    throw MeshError("group " + group.conway + ": the cut does not match the tile (" + all_why + ")");
+  }
 
   // Seams, mirror sides, copy maps.
   const Tile& t = oc.tile;

@@ -34,9 +34,13 @@ struct OrbifoldCut {
   CutMesh cut;                           ///< the disk (faces oriented consistently)
   std::vector<char> is_cut_edge;         ///< #E
   std::map<std::string, int> role_vertex;  ///< role name -> mesh vertex (marks and chosen points)
+  std::vector<std::string> mark_roles;   ///< role of the user's k-th mark (group.marks() order)
   int tile_index = 0;                    ///< which of group.tiles matched
-  bool mirrored = false;                 ///< the mirror image of that tile was used
-  Tile tile;                             ///< the tile actually used (mirrored if so)
+  /// The cut disk's faces were reversed to follow the tile's boundary order (the map then
+  /// reverses the mesh's orientation; cut.flipped records it per face). Tile and role points
+  /// are always the table's: no tile is mirrored, so every mark sits on its own role's point.
+  bool orientation_reversed = false;
+  Tile tile;                             ///< the tile used (group.tiles[tile_index])
   std::vector<int> corner_position;      ///< boundary-loop index of tile vertex i
   std::vector<SeamPair> seams;
   std::vector<MirrorSide> mirrors;
@@ -50,9 +54,11 @@ struct OrbifoldCut {
 };
 
 /// Cuts `m` as group.cut prescribes through the user's marks (vertex ids in the group's mark
-/// order), then matches the cut disk to one of the group's tiles (either orientation).
+/// order), then matches the cut disk to one of the group's tiles by role name (the k-th mark
+/// goes to the k-th role of group.marks()), reversing the disk's orientation if needed.
 /// Throws InputError (bad mark list: count, range, repeats, a cone on the boundary, a corner in
-/// the interior, adjacent marks blocking a path) and MeshError (topology not the group's).
+/// the interior, adjacent marks blocking a path, corners not in boundary order) and MeshError
+/// (topology not the group's).
 /// cut_seed != 0 perturbs the edge lengths of the mark-to-mark path search (each by a factor in
 /// [1, 2)) to get a different cut through the same marks (cut-independence studies).
 OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const WallpaperGroup& group,
