@@ -19,3 +19,8 @@ if(ORB_BUILD_CGAL_PEER)
     message(STATUS "orbifold: CGAL not found, orbifold_cgal_peer not built (optional)")
   endif()
 endif()
+
+# Negative-cotan-weight policy table (README "Negative cotan weights"): scripts/weight_policies.sh
+add_executable(orbifold_weight_policies weight_policies.cpp)
+target_link_libraries(orbifold_weight_policies PRIVATE orb_embeddings nlohmann_json::nlohmann_json)
+set_target_properties(orbifold_weight_policies PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

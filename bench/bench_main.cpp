@@ -535,7 +535,7 @@ json run_floor_child(const Options& o, const MeshCase& mc) {
   for (int rep = 0; rep < o.repeat; ++rep) {
     auto t0 = Clock::now();
     orb::EdgeTopology topo(mesh);
-    const orb::FaceWeights W = orb::compute_face_weights(mesh, topo, fw, orb::NegativeWeightPolicy::Clamp);
+    const orb::FaceWeights W = orb::compute_face_weights(mesh, topo, fw, orb::NegativeWeightPolicy::Floor);
     const double t_w = since(t0);
     t0 = Clock::now();
     const orb::SpMat L = floor_laplacian(mesh, W);

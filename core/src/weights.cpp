@@ -12,6 +12,8 @@ const WeightName kWeightNames[] = {{WeightType::Uniform, "uniform"}, {WeightType
 struct PolicyName { NegativeWeightPolicy p; const char* name; };
 const PolicyName kPolicyNames[] = {{NegativeWeightPolicy::Keep, "keep"},
                                    {NegativeWeightPolicy::Clamp, "clamp"},
+                                   {NegativeWeightPolicy::Authors, "authors"},
+                                   {NegativeWeightPolicy::Floor, "floor"},
                                    {NegativeWeightPolicy::MeanValueFallback, "mvc"}};
 }  // namespace
 
@@ -34,12 +36,19 @@ const char* to_string(NegativeWeightPolicy p) {
   ORB_ASSERT(false, "policy missing from table");
 }
 NegativeWeightPolicy negative_policy_from_string(const std::string& s) {
-  for (const auto& e : kPolicyNames) if (s == e.name) return e.p;
-  throw InputError("unknown negative-weight policy '" + s + "' (expected keep, clamp or mvc)");
+  std::string names;
+  for (const auto& e : kPolicyNames) {
+    if (s == e.name) return e.p;
+    names += (names.empty() ? "" : ", ") + std::string(e.name);
+  }
+  throw InputError("unknown negative-weight policy '" + s + "' (expected one of " + names + ")");
 }
 const std::vector<NegativeWeightPolicy>& all_negative_policies() {
-  static const std::vector<NegativeWeightPolicy> v = {NegativeWeightPolicy::Keep, NegativeWeightPolicy::Clamp,
-                                                      NegativeWeightPolicy::MeanValueFallback};
+  static const std::vector<NegativeWeightPolicy> v = [] {
+    std::vector<NegativeWeightPolicy> out;
+    for (const auto& e : kPolicyNames) out.push_back(e.p);
+    return out;
+  }();
   return v;
 }
 
@@ -96,37 +105,58 @@ void fill(const TriMesh& m, const EdgeTopology& topo, WeightType type, FaceWeigh
 }  // namespace
 
 FaceWeights compute_face_weights(const TriMesh& m, const EdgeTopology& topo, WeightType type,
-                                 NegativeWeightPolicy policy, WeightStats* stats) {
+                                 NegativeWeightPolicy policy, WeightStats* stats,
+                                 const std::vector<char>* cut_edges) {
   FaceWeights W;
   fill(m, topo, type, W);
   WeightStats st;
+  st.policy = policy;
+  if (cut_edges) ORB_ASSERT(static_cast<int>(cut_edges->size()) == topo.num_edges(), "cut_edges is not #E");
   if (type == WeightType::Cotan) {
     // Sum per edge (both faces); negative sums are the hazard, single negative halves are fine.
-    const int ne = topo.num_edges();
+    const int nf = m.num_faces(), ne = topo.num_edges();
     std::vector<double> sum(ne, 0.0);
-    double total = 0;
-    for (int f = 0; f < m.num_faces(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        sum[topo.face_edge[3 * f + k]] += W(f, 2 * k);
-        total += std::abs(W(f, 2 * k));
-      }
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) sum[topo.face_edge[3 * f + k]] += W(f, 2 * k);
     for (int e = 0; e < ne; ++e) if (sum[e] < 0) ++st.negative_edges;
-    if (st.negative_edges > 0 && policy == NegativeWeightPolicy::Clamp) {
-      // As the authors' code: a negative edge weight is replaced by a tiny positive one.
-      const double eps = 1e-8 * total / std::max(1, 3 * m.num_faces());
-      for (int f = 0; f < m.num_faces(); ++f)
-        for (int k = 0; k < 3; ++k) {
-          const int e = topo.face_edge[3 * f + k];
-          if (sum[e] < 0) {
-            const double share = topo.is_boundary(e) ? eps : 0.5 * eps;
-            W(f, 2 * k) = share;
-            W(f, 2 * k + 1) = share;
+    auto set_side = [&](int f, int k, double w) { W(f, 2 * k) = W(f, 2 * k + 1) = w; };
+    auto sides_of = [&](int e) { return topo.is_boundary(e) ? 1 : 2; };
+    switch (policy) {
+      case NegativeWeightPolicy::Keep: break;
+      case NegativeWeightPolicy::Clamp:
+      case NegativeWeightPolicy::Floor: {
+        // The edge's summed weight becomes `to`, shared equally by its faces.
+        const double to = policy == NegativeWeightPolicy::Clamp ? 0.0 : kAuthorsNegativeWeight;
+        for (int f = 0; f < nf; ++f)
+          for (int k = 0; k < 3; ++k) {
+            const int e = topo.face_edge[3 * f + k];
+            if (sum[e] < 0) set_side(f, k, to / sides_of(e));
           }
+        st.clamped_edges = st.negative_edges;
+        break;
+      }
+      case NegativeWeightPolicy::Authors: {
+        // The cut mesh's Laplacian: an uncut edge is one entry (both faces), each side of a cut
+        // edge (and a mesh-boundary edge) its own. Negative entries become +0.01.
+        for (int f = 0; f < nf; ++f)
+          for (int k = 0; k < 3; ++k) {
+            const int e = topo.face_edge[3 * f + k];
+            const bool own_entry = topo.is_boundary(e) || (cut_edges && (*cut_edges)[e]);
+            if (own_entry) {
+              if (W(f, 2 * k) < 0) { set_side(f, k, kAuthorsNegativeWeight); ++st.clamped_edges; }
+            } else if (sum[e] < 0) {
+              set_side(f, k, 0.5 * kAuthorsNegativeWeight);
+              if (topo.edge_face[e][0] == f) ++st.clamped_edges;  // count the entry once
+            }
+          }
+        break;
+      }
+      case NegativeWeightPolicy::MeanValueFallback:
+        if (st.negative_edges > 0) {
+          fill(m, topo, WeightType::MeanValue, W);
+          st.fell_back_to_mvc = true;
         }
-      st.clamped_edges = st.negative_edges;
-    } else if (st.negative_edges > 0 && policy == NegativeWeightPolicy::MeanValueFallback) {
-      fill(m, topo, WeightType::MeanValue, W);
-      st.fell_back_to_mvc = true;
+        break;
     }
   }
   if (stats) *stats = st;

@@ -129,18 +129,27 @@ ObtuseCase obtuse_sphere(double t) {
 }
 }  // namespace
 
-TEST(Hazards, NegativeCotanWeightsAreCountedAndClampedByDefault) {
+TEST(Hazards, NegativeCotanWeightsAreCountedAndReplacedByDefault) {
   const ObtuseCase c = obtuse_sphere(0.97);
   ASSERT_TRUE(make_report(c.mesh).clean());
   EmbedOptions o;
-  ASSERT_EQ(o.negative_weights, NegativeWeightPolicy::Clamp);
+  // The README table's choice: mean-value weights once any cotan edge weight is negative.
+  ASSERT_EQ(o.negative_weights, NegativeWeightPolicy::MeanValueFallback);
   const EmbedResult r = embed(c.mesh, p4(), c.marks, o);
   EXPECT_GT(r.weight_stats.negative_edges, 0);
-  EXPECT_EQ(r.weight_stats.clamped_edges, r.weight_stats.negative_edges);
-  EXPECT_FALSE(r.weight_stats.fell_back_to_mvc);
-  // Clamped weights are positive: Tutte's theorem applies, the map is bijective.
+  EXPECT_TRUE(r.weight_stats.fell_back_to_mvc);
+  EXPECT_EQ(r.weight_stats.policy, NegativeWeightPolicy::MeanValueFallback);
+  // Positive weights: Tutte's theorem applies, the map is bijective.
   EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
   EXPECT_EQ(r.flipped_faces, 0);
+  // Every positive policy gives a bijective map here too.
+  for (NegativeWeightPolicy p : {NegativeWeightPolicy::Authors, NegativeWeightPolicy::Floor}) {
+    o.negative_weights = p;
+    const EmbedResult q = embed(c.mesh, p4(), c.marks, o);
+    EXPECT_EQ(q.status, EmbedStatus::Ok) << to_string(p) << ": " << q.message;
+    EXPECT_EQ(q.flipped_faces, 0) << to_string(p);
+    EXPECT_GE(q.weight_stats.clamped_edges, q.weight_stats.negative_edges) << to_string(p);
+  }
 }
 
 TEST(Hazards, NegativeCotanWeightsKeptAreReportedWhenTheyFlip) {
@@ -182,9 +191,9 @@ TEST(Hazards, NegativeCotanWeightsKeptAreReportedWhenTheyFlip) {
       EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
     }
     // The same mesh with the default policy is bijective.
-    const EmbedResult clamped = embed(c.mesh, p4(), marks);
-    EXPECT_EQ(clamped.status, EmbedStatus::Ok) << clamped.message;
-    EXPECT_EQ(clamped.weight_stats.clamped_edges, r.weight_stats.negative_edges);
+    const EmbedResult dflt = embed(c.mesh, p4(), marks);
+    EXPECT_EQ(dflt.status, EmbedStatus::Ok) << dflt.message;
+    EXPECT_EQ(dflt.weight_stats.negative_edges, r.weight_stats.negative_edges);
   }
 }
 
@@ -228,7 +237,14 @@ TEST(Hazards, NegativeWeightsOnADiskUnderEveryPolicy) {
       continue;
     }
     EXPECT_GT(r.weight_stats.negative_edges, 0);
-    EXPECT_EQ(r.weight_stats.clamped_edges, p == NegativeWeightPolicy::Clamp ? r.weight_stats.negative_edges : 0);
+    switch (p) {
+      case NegativeWeightPolicy::Keep:
+      case NegativeWeightPolicy::MeanValueFallback: EXPECT_EQ(r.weight_stats.clamped_edges, 0); break;
+      case NegativeWeightPolicy::Clamp:
+      case NegativeWeightPolicy::Floor: EXPECT_EQ(r.weight_stats.clamped_edges, r.weight_stats.negative_edges); break;
+      // Entries of the cut mesh's Laplacian: negative glued edges and negative single sides.
+      case NegativeWeightPolicy::Authors: EXPECT_GE(r.weight_stats.clamped_edges, r.weight_stats.negative_edges); break;
+    }
     EXPECT_EQ(r.weight_stats.fell_back_to_mvc, p == NegativeWeightPolicy::MeanValueFallback);
     if (p != NegativeWeightPolicy::Keep) {
       EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;

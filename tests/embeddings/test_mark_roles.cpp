@@ -123,23 +123,22 @@ TEST_P(MarkRoles, EveryMarkLandsOnItsRolesTilePoint) {
   if (g.conway == "*2222") EXPECT_EQ(refused, 16);  // 24 orders, 8 of them dihedral
 }
 
-// The reproductions on the authors' planar disk (skipped without ../shared/meshes).
-TEST(MarkRoles, TheReportedPermutationsOnMesh2) {
+// The reproductions (skipped without ../shared/meshes): mesh2 is the authors' planar disk.
+TEST(MarkRoles, TheReportedPermutationsOnRealDisks) {
   if (!test::have_shared_meshes()) GTEST_SKIP() << "no shared meshes";
-  const TriMesh m = read_mesh(test::shared_dir() + "/meshes/mesh2_planar.off");
-  struct Case { const char* group; std::vector<int> marks; double shape; };
-  for (const Case& c : {Case{"*442", {444, 1503, 27}, 1.0}, Case{"*333", {15, 59, 47}, 1.0},
-                        Case{"*2222", {27, 132, 0, 113}, 2.0}}) {
-    SCOPED_TRACE(c.group);
+  struct Case { const char* mesh; const char* group; std::vector<int> marks; double shape; };
+  for (const Case& c : {Case{"mesh2_planar.off", "*442", {444, 1503, 27}, 1.0},
+                        Case{"hemisphere.obj", "*333", {15, 59, 47}, 1.0},
+                        Case{"mesh2_planar.off", "*2222", {27, 132, 0, 113}, 2.0}}) {
+    SCOPED_TRACE(std::string(c.mesh) + " " + c.group);
+    const TriMesh m = read_mesh(test::shared_dir() + "/meshes/" + c.mesh);
     const WallpaperGroup& g = find_group(c.group);
     EmbedOptions o;
-    if (c.shape != 1.0) {
-      o.tile_shape = Eigen::Vector2d(1.0, c.shape).asDiagonal();
-    }
+    if (c.shape != 1.0) o.tile_shape = Eigen::Vector2d(1.0, c.shape).asDiagonal();
     const EmbedResult r = embed(m, g, c.marks, o);
     ASSERT_TRUE(r.usable()) << r.message;
     expect_marks_on_their_roles(g, c.marks, r, c.group);
-    if (std::string(c.group) == "*2222") EXPECT_LT(r.distortion_mean, 1.5);  // 3.06 with C1..C4 permuted
+    if (std::string(c.group) == "*2222") EXPECT_LT(r.distortion_mean, 1.1);  // 3.06 with C1..C4 permuted
   }
 }
 

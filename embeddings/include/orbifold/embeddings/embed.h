@@ -21,7 +21,9 @@ namespace orb {
 
 struct EmbedOptions {
   WeightType weights = WeightType::Cotan;
-  NegativeWeightPolicy negative_weights = NegativeWeightPolicy::Clamp;
+  /// Default from the README table "Negative cotan weights": the lowest distortion among the
+  /// policies with no flipped face on any shared mesh.
+  NegativeWeightPolicy negative_weights = NegativeWeightPolicy::MeanValueFallback;
   LinearSolver solver = LinearSolver::Auto;
   bool shape_fix = true;        ///< affine (o, 2222) / diagonal (1-modulus groups) LSCM fix
   double max_residual = 1e-8;   ///< relative harmonic residual above which the result is not usable
