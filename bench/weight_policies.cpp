@@ -102,10 +102,17 @@ int main(int argc, char** argv) {
       files = keep;
     }
     nlohmann::json rows = nlohmann::json::array();
+    // Every policy on its own (no fall-back), then the policies that can flip with their
+    // fall-back (EmbedOptions::flip_fallback) as the extra columns "keep+fallback".
+    struct Column { orb::NegativeWeightPolicy p; bool fallback; std::string name; };
+    std::vector<Column> cols;
+    for (auto p : orb::all_negative_policies()) cols.push_back({p, false, orb::to_string(p)});
+    for (auto p : orb::all_negative_policies())
+      if (orb::can_flip(p)) cols.push_back({p, true, std::string(orb::to_string(p)) + "+fallback"});
     std::printf("| mesh | vertices | negative edges |");
-    for (auto p : orb::all_negative_policies()) std::printf(" %s |", orb::to_string(p));
+    for (const auto& c : cols) std::printf(" %s |", c.name.c_str());
     std::printf("\n|---|---|---|");
-    for (size_t i = 0; i < orb::all_negative_policies().size(); ++i) std::printf("---|");
+    for (size_t i = 0; i < cols.size(); ++i) std::printf("---|");
     std::printf("\n");
     for (const auto& f : files) {
       const orb::TriMesh m = orb::read_mesh(a.meshes + "/" + f);
@@ -118,11 +125,12 @@ int main(int argc, char** argv) {
       }
       std::string line;
       int negative = -1;
-      for (auto p : orb::all_negative_policies()) {
+      for (const auto& col : cols) {
         orb::EmbedOptions o;
-        o.negative_weights = p;
+        o.negative_weights = col.p;
+        o.flip_fallback = col.fallback;
         nlohmann::json j = {{"mesh", f}, {"vertices", m.num_vertices()}, {"group", g.conway},
-                            {"policy", orb::to_string(p)}, {"marks", marks}};
+                            {"policy", col.name}, {"marks", marks}};
         const auto t0 = std::chrono::steady_clock::now();
         try {
           const orb::EmbedResult r = orb::embed(m, g, marks, o);
@@ -132,12 +140,13 @@ int main(int argc, char** argv) {
                     {"clamped_entries", r.weight_stats.clamped_edges}, {"mean_K", r.distortion_mean},
                     {"max_K", std::isfinite(r.distortion_max) ? r.distortion_max : -1.0},
                     {"flipped", r.flipped_faces}, {"degenerate", r.degenerate_faces}, {"total_s", r.times.total},
-                    {"wall_s", wall}, {"solver", r.solver}});
+                    {"wall_s", wall}, {"solver", r.solver}, {"applied", orb::to_string(r.weight_stats.policy)},
+                    {"fallback", r.weight_fallback}});
           line += " " + fmt(r.distortion_mean, 3) + " / " +
                   (std::isfinite(r.distortion_max) ? fmtg(r.distortion_max) : std::string("inf")) + ", " +
                   std::to_string(r.flipped_faces) + " fl" +
                   (r.degenerate_faces ? ", " + std::to_string(r.degenerate_faces) + " deg" : std::string()) + ", " +
-                  fmt(r.times.total, 2) + " s |";
+                  fmt(wall, 2) + " s" + (r.weight_fallback.empty() ? "" : " (fell back)") + " |";
         } catch (const orb::Error& e) {
           j["error"] = e.what();
           line += std::string(" error: ") + e.what() + " |";

@@ -167,6 +167,9 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
       }
     if (weights == WeightType::Cotan && r.weight_stats.negative_edges > 0) {
       W = compute_face_weights(mesh, topo, weights, r.weight_stats.policy, nullptr, &oc.is_cut_edge);  // the policy's edges
+      if (r.weight_stats.fell_back_to_mvc && r.weights_symmetrized)
+        for (int f = 0; f < mesh.num_faces(); ++f)
+          for (int k = 0; k < 3; ++k) W(f, 2 * k) = W(f, 2 * k + 1) = 0.5 * (W(f, 2 * k) + W(f, 2 * k + 1));
     }
   }
   const int nv = mesh.num_vertices();

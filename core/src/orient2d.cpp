@@ -63,10 +63,10 @@ inline double approx_det(const Eigen::Vector2d& a, const Eigen::Vector2d& b, con
   return l - r;
 }
 
-struct OrientationName { FaceOrientation o; const char* name; };
-const OrientationName kOrientationNames[] = {{FaceOrientation::Positive, "positive"},
-                                             {FaceOrientation::Collapsed, "collapsed"},
-                                             {FaceOrientation::Flipped, "flipped"}};
+struct OrientationName { TriangleOrientation o; const char* name; };
+const OrientationName kOrientationNames[] = {{TriangleOrientation::Positive, "positive"},
+                                             {TriangleOrientation::Collapsed, "collapsed"},
+                                             {TriangleOrientation::Flipped, "flipped"}};
 
 }  // namespace
 
@@ -79,28 +79,28 @@ int orient2d_sign(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eige
   return exact_sign(a, b, c);
 }
 
-const char* to_string(FaceOrientation o) {
+const char* to_string(TriangleOrientation o) {
   for (const auto& e : kOrientationNames) if (e.o == o) return e.name;
   ORB_ASSERT(false, "face orientation missing from table");
 }
-const std::vector<FaceOrientation>& all_face_orientations() {
-  static const std::vector<FaceOrientation> v = [] {
-    std::vector<FaceOrientation> out;
+const std::vector<TriangleOrientation>& all_triangle_orientations() {
+  static const std::vector<TriangleOrientation> v = [] {
+    std::vector<TriangleOrientation> out;
     for (const auto& e : kOrientationNames) out.push_back(e.o);
     return out;
   }();
   return v;
 }
 
-FaceOrientation classify_face(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+TriangleOrientation classify_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                               double min_size) {
   const int s = orient2d_sign(a, b, c);
-  if (s < 0) return FaceOrientation::Flipped;
+  if (s < 0) return TriangleOrientation::Flipped;
   double bound;
   const double det = approx_det(a, b, c, bound);
   const double longest = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
-  if (s == 0 || det <= bound || longest <= min_size) return FaceOrientation::Collapsed;
-  return FaceOrientation::Positive;
+  if (s == 0 || det <= bound || longest <= min_size) return TriangleOrientation::Collapsed;
+  return TriangleOrientation::Positive;
 }
 
 }  // namespace orb

@@ -91,9 +91,17 @@ struct OrbifoldSolver::Impl {
   Eigen::Matrix2d last_D = Eigen::Matrix2d::Identity();
 
   GluedEquations equations() const { return GluedEquations{*topo, W, corner_cut}; }
+  // A policy that can flip keeps the request, to rebuild with kFlipFreePolicy (flip_fallback).
+  TriMesh input;
+  std::vector<int> input_marks;
+  std::string weight_fallback;  // why kFlipFreePolicy replaced the requested policy
 
   Impl(const TriMesh& m, const WallpaperGroup& g, const std::vector<int>& marks, const EmbedOptions& o)
       : mesh(m), group(g), opt(o) {
+    if (opt.flip_fallback && can_flip(opt.negative_weights)) {
+      input = m;
+      input_marks = marks;
+    }
     std::string why;
     if (!opt.valid(&why)) throw InputError("invalid embed options: " + why);
     auto t0 = Clock::now();
@@ -297,8 +305,19 @@ struct OrbifoldSolver::Impl {
 };
 
 OrbifoldSolver::OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
-                               const EmbedOptions& options)
-    : impl_(new Impl(mesh, group, marks, options)) {}
+                               const EmbedOptions& options) {
+  try {
+    impl_.reset(new Impl(mesh, group, marks, options));
+  } catch (const SolverError& e) {
+    // Kept negative weights can make the glued system indefinite.
+    if (!(options.flip_fallback && can_flip(options.negative_weights))) throw;
+    EmbedOptions o = options;
+    o.negative_weights = kFlipFreePolicy;
+    impl_.reset(new Impl(mesh, group, marks, o));
+    impl_->weight_fallback = std::string("the system with ") + to_string(options.negative_weights) +
+                             " negative weights could not be solved (" + e.what() + ")";
+  }
+}
 OrbifoldSolver::~OrbifoldSolver() = default;
 OrbifoldSolver::OrbifoldSolver(OrbifoldSolver&&) noexcept = default;
 namespace {
@@ -311,13 +330,42 @@ void check_shape(const Eigen::Matrix2d& D, const Tile& t, const WallpaperGroup& 
 }
 }  // namespace
 
+namespace {
+/// Runs a solve; if the weights could flip and did, rebuilds `impl` with kFlipFreePolicy and
+/// re-solves (later solves keep the fall-back). The result names the fall-back and why.
+template <class Impl, class Run>
+EmbedResult solve_with_flip_fallback(std::unique_ptr<Impl>& impl, Run run) {
+  EmbedResult r = run(*impl);
+  const EmbedOptions& opt = impl->opt;
+  if (r.flipped_faces > 0 && r.weight_stats.negative_edges > 0 && opt.flip_fallback && can_flip(opt.negative_weights)) {
+    std::ostringstream why;
+    why << r.flipped_faces << " flipped faces with " << to_string(opt.negative_weights) << " negative cotan weights ("
+        << r.weight_stats.negative_edges << " edges)";
+    EmbedOptions o = opt;
+    o.negative_weights = kFlipFreePolicy;
+    std::unique_ptr<Impl> next;
+    try {
+      next.reset(new Impl(impl->input, impl->group, impl->input_marks, o));
+    } catch (const Error& e) {  // e.g. a solver that needs symmetric weights
+      r.message += std::string("; the fall-back to ") + to_string(kFlipFreePolicy) + " weights failed: " + e.what();
+      return r;
+    }
+    next->weight_fallback = why.str();
+    impl = std::move(next);
+    r = run(*impl);
+  }
+  r.weight_fallback = impl->weight_fallback;
+  return r;
+}
+}  // namespace
+
 EmbedResult OrbifoldSolver::solve() {
   check_shape(impl_->opt.tile_shape, impl_->oc.tile, impl_->group);
-  return impl_->run(impl_->opt.tile_shape, true);
+  return solve_with_flip_fallback(impl_, [](Impl& i) { return i.run(i.opt.tile_shape, true); });
 }
 EmbedResult OrbifoldSolver::solve_with_shape(const Eigen::Matrix2d& D) {
   check_shape(D, impl_->oc.tile, impl_->group);
-  return impl_->run(D, false);
+  return solve_with_flip_fallback(impl_, [&D](Impl& i) { return i.run(D, false); });
 }
 const OrbifoldCut& OrbifoldSolver::cut() const { return impl_->oc; }
 const StageTimes& OrbifoldSolver::setup_times() const { return impl_->setup; }

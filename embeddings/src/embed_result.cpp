@@ -44,7 +44,9 @@ nlohmann::json EmbedResult::to_json() const {
                       {"error", p.error}});
   j["marks_placed"] = placed;
   j["weights"] = options.value("weights", "");
-  j["negative_weight_policy"] = options.value("negative_weights", "");
+  j["negative_weight_policy"] = options.value("negative_weights", "");       // as requested
+  j["negative_weight_policy_applied"] = orb::to_string(weight_stats.policy);  // after any fall-back
+  j["negative_weight_fallback"] = weight_fallback;                           // why it fell back ("" = it did not)
   j["negative_cotan_edges"] = weight_stats.negative_edges;
   j["clamped_edges"] = weight_stats.clamped_edges;
   j["fell_back_to_mvc"] = weight_stats.fell_back_to_mvc;

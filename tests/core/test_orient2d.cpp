@@ -66,21 +66,21 @@ TEST(Orient2d, ExactlyCollinearAndTinyTriangles) {
 
 TEST(Orient2d, ClassificationOverEveryValue) {
   std::set<std::string> names;
-  for (FaceOrientation o : all_face_orientations()) EXPECT_TRUE(names.insert(to_string(o)).second);
+  for (TriangleOrientation o : all_triangle_orientations()) EXPECT_TRUE(names.insert(to_string(o)).second);
   EXPECT_EQ(names, (std::set<std::string>{"positive", "collapsed", "flipped"}));
   const Eigen::Vector2d o(0.3, 0.7);
-  EXPECT_EQ(classify_face(o, o + Eigen::Vector2d(1, 0), o + Eigen::Vector2d(0, 1)), FaceOrientation::Positive);
-  EXPECT_EQ(classify_face(o, o + Eigen::Vector2d(0, 1), o + Eigen::Vector2d(1, 0)), FaceOrientation::Flipped);
+  EXPECT_EQ(classify_triangle(o, o + Eigen::Vector2d(1, 0), o + Eigen::Vector2d(0, 1)), TriangleOrientation::Positive);
+  EXPECT_EQ(classify_triangle(o, o + Eigen::Vector2d(0, 1), o + Eigen::Vector2d(1, 0)), TriangleOrientation::Flipped);
   // Positive, but a sliver far below the resolution of coordinates near 1: collapsed, not flipped.
   const Eigen::Vector2d p(1.0, 1.0), q(std::nextafter(1.0, 2.0), 1.0), r(1.0, std::nextafter(1.0, 2.0));
   EXPECT_EQ(orient2d_sign(p, q, r), 1);
-  EXPECT_EQ(classify_face(p, q, r, 1e-12), FaceOrientation::Collapsed);
+  EXPECT_EQ(classify_triangle(p, q, r, 1e-12), TriangleOrientation::Collapsed);
   // Exactly collinear: collapsed.
-  EXPECT_EQ(classify_face({0.5, 0.5}, {12, 12}, {24, 24}), FaceOrientation::Collapsed);
+  EXPECT_EQ(classify_triangle({0.5, 0.5}, {12, 12}, {24, 24}), TriangleOrientation::Collapsed);
   // A clockwise sliver is flipped however small.
-  EXPECT_EQ(classify_face(p, r, q, 1e-12), FaceOrientation::Flipped);
+  EXPECT_EQ(classify_triangle(p, r, q, 1e-12), TriangleOrientation::Flipped);
   // Small but well resolved (no size bound): positive.
-  EXPECT_EQ(classify_face({0, 0}, {1e-100, 0}, {0, 1e-100}), FaceOrientation::Positive);
+  EXPECT_EQ(classify_triangle({0, 0}, {1e-100, 0}, {0, 1e-100}), TriangleOrientation::Positive);
 }
 
 }  // namespace

@@ -129,27 +129,58 @@ ObtuseCase obtuse_sphere(double t) {
 }
 }  // namespace
 
-TEST(Hazards, NegativeCotanWeightsAreCountedAndReplacedByDefault) {
+TEST(Hazards, NegativeCotanWeightsAreKeptByDefaultAndEveryPositivePolicyIsBijective) {
   const ObtuseCase c = obtuse_sphere(0.97);
   ASSERT_TRUE(make_report(c.mesh).clean());
   EmbedOptions o;
-  // The README table's choice: mean-value weights once any cotan edge weight is negative.
-  ASSERT_EQ(o.negative_weights, NegativeWeightPolicy::MeanValueFallback);
+  // The README table's choice: keep, re-solved with positive weights if anything flips.
+  ASSERT_EQ(o.negative_weights, NegativeWeightPolicy::Keep);
+  ASSERT_TRUE(o.flip_fallback);
   const EmbedResult r = embed(c.mesh, p4(), c.marks, o);
   EXPECT_GT(r.weight_stats.negative_edges, 0);
-  EXPECT_TRUE(r.weight_stats.fell_back_to_mvc);
-  EXPECT_EQ(r.weight_stats.policy, NegativeWeightPolicy::MeanValueFallback);
-  // Positive weights: Tutte's theorem applies, the map is bijective.
   EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
   EXPECT_EQ(r.flipped_faces, 0);
+  EXPECT_EQ(r.weight_fallback.empty(), r.weight_stats.policy == NegativeWeightPolicy::Keep);
   // Every positive policy gives a bijective map here too.
-  for (NegativeWeightPolicy p : {NegativeWeightPolicy::Authors, NegativeWeightPolicy::Floor}) {
+  for (NegativeWeightPolicy p : all_negative_policies()) {
+    if (can_flip(p) || p == NegativeWeightPolicy::Clamp) continue;
     o.negative_weights = p;
     const EmbedResult q = embed(c.mesh, p4(), c.marks, o);
     EXPECT_EQ(q.status, EmbedStatus::Ok) << to_string(p) << ": " << q.message;
     EXPECT_EQ(q.flipped_faces, 0) << to_string(p);
-    EXPECT_GE(q.weight_stats.clamped_edges, q.weight_stats.negative_edges) << to_string(p);
+    EXPECT_TRUE(q.weight_fallback.empty()) << to_string(p);
+    EXPECT_EQ(q.weight_stats.policy, p);
   }
+}
+
+// A policy that can flip re-solves with positive weights when the check finds a flip, and says so.
+TEST(Hazards, KeptWeightsThatFlipFallBackToPositiveWeights) {
+  TriMesh stretched = make_icosphere(3);
+  stretched.V.col(0) *= 20.0;
+  const std::vector<int> marks = suggest_marks(stretched, p4());
+  EmbedOptions raw;
+  raw.flip_fallback = false;
+  const EmbedResult kept = embed(stretched, p4(), marks, raw);
+  ASSERT_GT(kept.flipped_faces, 0) << "the case must flip with kept weights";
+  EXPECT_TRUE(kept.weight_fallback.empty());
+  const EmbedResult r = embed(stretched, p4(), marks);
+  EXPECT_EQ(r.flipped_faces, 0);
+  EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
+  EXPECT_EQ(r.weight_stats.policy, kFlipFreePolicy);
+  EXPECT_TRUE(r.weight_stats.fell_back_to_mvc);
+  EXPECT_CONTAINS(r.weight_fallback, std::to_string(kept.flipped_faces) + " flipped faces");
+  // The fall-back is the kFlipFreePolicy solve itself.
+  EmbedOptions mvc;
+  mvc.negative_weights = kFlipFreePolicy;
+  const EmbedResult direct = embed(stretched, p4(), marks, mvc);
+  ASSERT_EQ(direct.uv.rows(), r.uv.rows());
+  EXPECT_LT((direct.uv - r.uv).cwiseAbs().maxCoeff(), 1e-12);
+  // Later solves of the same solver keep the fall-back.
+  OrbifoldSolver s(stretched, p4(), marks);
+  EXPECT_FALSE(s.solve().weight_fallback.empty());
+  const EmbedResult again = s.solve_with_shape(2.0 * Eigen::Matrix2d::Identity());
+  EXPECT_EQ(again.weight_stats.policy, kFlipFreePolicy);
+  EXPECT_FALSE(again.weight_fallback.empty());
 }
 
 TEST(Hazards, NegativeCotanWeightsKeptAreReportedWhenTheyFlip) {
@@ -168,6 +199,7 @@ TEST(Hazards, NegativeCotanWeightsKeptAreReportedWhenTheyFlip) {
     ASSERT_TRUE(make_report(c.mesh).clean());
     EmbedOptions o;
     o.negative_weights = NegativeWeightPolicy::Keep;
+    o.flip_fallback = false;  // the kept weights' own result
     const std::vector<int> marks = suggest_marks(c.mesh, p4());
     EmbedResult r;
     try {
@@ -193,6 +225,7 @@ TEST(Hazards, NegativeCotanWeightsKeptAreReportedWhenTheyFlip) {
     // The same mesh with the default policy is bijective.
     const EmbedResult dflt = embed(c.mesh, p4(), marks);
     EXPECT_EQ(dflt.status, EmbedStatus::Ok) << dflt.message;
+    EXPECT_EQ(dflt.flipped_faces, 0);
     EXPECT_EQ(dflt.weight_stats.negative_edges, r.weight_stats.negative_edges);
   }
 }
@@ -229,6 +262,7 @@ TEST(Hazards, NegativeWeightsOnADiskUnderEveryPolicy) {
     SCOPED_TRACE(to_string(p));
     EmbedOptions o;
     o.negative_weights = p;
+    o.flip_fallback = false;  // each policy's own result
     EmbedResult r;
     try {
       r = embed(n.mesh, g, marks, o);

@@ -12,19 +12,19 @@ namespace orb {
 int orient2d_sign(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c);
 
 /// How a triangle's image is oriented, in the sense of the embedding checks.
-enum class FaceOrientation {
+enum class TriangleOrientation {
   Positive,   ///< positive area that double arithmetic resolves
   Collapsed,  ///< exactly positive or zero, but below the resolution of its coordinates
   Flipped,    ///< exactly negative
 };
-const char* to_string(FaceOrientation o);  ///< "positive", "collapsed", "flipped"
-const std::vector<FaceOrientation>& all_face_orientations();
+const char* to_string(TriangleOrientation o);  ///< "positive", "collapsed", "flipped"
+const std::vector<TriangleOrientation>& all_triangle_orientations();
 
 /// Classifies (a, b, c): Flipped iff the exact orientation is negative; Collapsed iff it is
 /// non-negative and the rounded area is within the rounding error bound of its computation
 /// (the floating-point value alone cannot tell its sign), or the triangle is shorter than
 /// `min_size` (e.g. a few ulps of the tile's diameter); Positive otherwise.
-FaceOrientation classify_face(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+TriangleOrientation classify_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                               double min_size = 0);
 
 }  // namespace orb

@@ -29,6 +29,10 @@ const char* to_string(NegativeWeightPolicy p);  ///< "keep", "clamp", "authors",
 /// Inverse of to_string(NegativeWeightPolicy); throws InputError listing the valid names.
 NegativeWeightPolicy negative_policy_from_string(const std::string&);
 const std::vector<NegativeWeightPolicy>& all_negative_policies();
+/// Policies whose weights can stay negative, so the map can flip (only Keep).
+inline bool can_flip(NegativeWeightPolicy p) { return p == NegativeWeightPolicy::Keep; }
+/// What a policy that can flip falls back to when the check finds a flip: positive weights.
+constexpr NegativeWeightPolicy kFlipFreePolicy = NegativeWeightPolicy::MeanValueFallback;
 /// The weight the authors' code (and Floor) puts in place of a negative one (cot units).
 constexpr double kAuthorsNegativeWeight = 0.01;
 

@@ -21,9 +21,12 @@ namespace orb {
 
 struct EmbedOptions {
   WeightType weights = WeightType::Cotan;
-  /// Default from the README table "Negative cotan weights": the lowest distortion among the
-  /// policies with no flipped face on any shared mesh.
-  NegativeWeightPolicy negative_weights = NegativeWeightPolicy::MeanValueFallback;
+  /// Default from the README table "Negative cotan weights": keep (with flip_fallback) has the
+  /// lowest distortion among the ways to get no flipped face on any shared mesh.
+  NegativeWeightPolicy negative_weights = NegativeWeightPolicy::Keep;
+  /// A policy that can flip (can_flip(): keep) re-solves with kFlipFreePolicy (positive weights)
+  /// when the result has a flipped face or its system cannot be solved; EmbedResult says so.
+  bool flip_fallback = true;
   LinearSolver solver = LinearSolver::Auto;
   bool shape_fix = true;        ///< affine (o, 2222) / diagonal (1-modulus groups) LSCM fix
   double max_residual = 1e-8;   ///< relative harmonic residual above which the result is not usable
@@ -73,7 +76,9 @@ struct EmbedResult : ParameterizationResult {
   ShapeFix shape_fix_kind = ShapeFix::None;  ///< the group's shape fix
   bool shape_fix_applied = false; ///< options.shape_fix and the group has one
   double lscm_before = 0, lscm_after = 0;  ///< normalized LSCM energy before / after the shape fix
-  WeightStats weight_stats;
+  WeightStats weight_stats;       ///< of the weights actually used (policy: the one applied)
+  /// Why the requested negative-weight policy was replaced by kFlipFreePolicy ("" = it was not).
+  std::string weight_fallback;
   /// Non-symmetric (mean-value) weights were replaced by (w_ij + w_ji)/2: groups with pinned
   /// translations (o, **, xx, *x) have no non-degenerate harmonic map for non-symmetric weights.
   bool weights_symmetrized = false;
