@@ -80,7 +80,8 @@ TEST(OptionTable, WritesEveryEmbedOptionsField) {
   const json d = write_options(run_option_table(), EmbedOptions{});
   std::vector<std::function<void(EmbedOptions&)>> changes = {
       [](EmbedOptions& o) { o.weights = WeightType::Uniform; },
-      [](EmbedOptions& o) { o.negative_weights = NegativeWeightPolicy::Keep; },
+      [](EmbedOptions& o) { o.negative_weights = NegativeWeightPolicy::Floor; },
+      [](EmbedOptions& o) { o.flip_fallback = false; },
       [](EmbedOptions& o) { o.solver = LinearSolver::ConjugateGradient; },
       [](EmbedOptions& o) { o.shape_fix = false; },
       [](EmbedOptions& o) { o.max_residual = 1e-3; },
