@@ -22,5 +22,5 @@ endif()
 
 # Negative-cotan-weight policy table (README "Negative cotan weights"): scripts/weight_policies.sh
 add_executable(orbifold_weight_policies weight_policies.cpp)
-target_link_libraries(orbifold_weight_policies PRIVATE orb_embeddings nlohmann_json::nlohmann_json)
+target_link_libraries(orbifold_weight_policies PRIVATE orb_embeddings orb_process nlohmann_json::nlohmann_json)
 set_target_properties(orbifold_weight_policies PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

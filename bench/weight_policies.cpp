@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
-#include "orbifold/core/process_tuning.h"
+#include "orbifold/apps/process_tuning.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
 
