@@ -30,15 +30,7 @@ double seconds_since(Clock::time_point t0) {
 const std::vector<EmbedStatus>& all_embed_statuses() { return all_map_statuses(); }
 
 LinearSystemSolverOptions EmbedOptions::linear_solver_options(bool symmetric) const {
-  LinearSystemSolverOptions c;
-  c.kind = solver;
-  c.symmetric = symmetric;
-  c.cg_tolerance = cg_tolerance;
-  c.memory_budget_mb = memory_budget_mb;
-  c.ordering = ordering;
-  c.amg_min_unknowns = amg_min_unknowns;
-  c.amg = amg;
-  return c;
+  return linear_solver_options_of(*this, symmetric);
 }
 
 bool EmbedOptions::valid(std::string* why) const {
@@ -215,14 +207,20 @@ struct OrbifoldSolver::Impl {
       if (oc.reference_copy[v] >= 0) last_uref[v] = r.uv.row(oc.reference_copy[v]).transpose();
     r.times.solve = t_frames + seconds_since(t0);
     r.shape_map = D;
-    if (allow_fix && opt.shape_fix && group.shape_fix != ShapeFix::None) {
+    {
+      // Without a fix (turned off, none for the group, or a re-solve with a given shape) the
+      // identity comes back with the result's own energy, so the energy is always reported.
       t0 = Clock::now();
+      const ShapeFix kind = allow_fix && opt.shape_fix ? group.shape_fix : ShapeFix::None;
       ShapeFixEnergy e;
-      const Eigen::Matrix2d L = lscm_shape_map(mesh.V, faces_in_mesh_ids(oc.cut), r.uv, oc.cut.F, group.shape_fix, &e);
+      const Eigen::Matrix2d L =
+          lscm_shape_map(mesh.V, faces_in_mesh_ids(oc.cut), r.uv, oc.cut.F, kind, &e, opt.shape_fix_weights);
       r.lscm_before = e.before;
       r.lscm_after = e.after;
-      r.uv = (r.uv * L.transpose()).eval();
-      r.shape_map = L * D;
+      if (kind != ShapeFix::None) {
+        r.uv = (r.uv * L.transpose()).eval();
+        r.shape_map = L * D;
+      }
       r.times.shape_fix = seconds_since(t0);
     }
     r.tile = mapped_tile(oc.tile, r.shape_map);

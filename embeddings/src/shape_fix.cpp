@@ -2,8 +2,35 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include "orbifold/core/distortion.h"
+#include "orbifold/core/errors.h"
 
 namespace orb {
+
+namespace {
+struct WeightsName { ShapeFixWeights w; const char* name; };
+const WeightsName kWeightsNames[] = {{ShapeFixWeights::Area, "area"}, {ShapeFixWeights::Uniform, "uniform"}};
+}  // namespace
+
+const char* to_string(ShapeFixWeights w) {
+  for (const auto& e : kWeightsNames) if (e.w == w) return e.name;
+  ORB_ASSERT(false, "shape-fix weights missing from table");
+}
+ShapeFixWeights shape_fix_weights_from_string(const std::string& s) {
+  std::string names;
+  for (const auto& e : kWeightsNames) {
+    if (s == e.name) return e.w;
+    names += names.empty() ? e.name : std::string(", ") + e.name;
+  }
+  throw InputError("unknown shape-fix weights '" + s + "' (valid: " + names + ")");
+}
+const std::vector<ShapeFixWeights>& all_shape_fix_weights() {
+  static const std::vector<ShapeFixWeights> v = [] {
+    std::vector<ShapeFixWeights> r;
+    for (const auto& e : kWeightsNames) r.push_back(e.w);
+    return r;
+  }();
+  return v;
+}
 
 Eigen::Matrix2d lscm_shape_map(const std::vector<Eigen::Matrix2d>& J, const Eigen::VectorXd& area, ShapeFix kind,
                                ShapeFixEnergy* energy) {
@@ -50,10 +77,12 @@ Eigen::Matrix2d lscm_shape_map(const std::vector<Eigen::Matrix2d>& J, const Eige
 }
 
 Eigen::Matrix2d lscm_shape_map(const RowMat3d& V, const RowMat3i& F3, const RowMat2d& uv, const RowMat3i& Fuv,
-                               ShapeFix kind, ShapeFixEnergy* energy) {
+                               ShapeFix kind, ShapeFixEnergy* energy, ShapeFixWeights weights) {
   std::vector<Eigen::Matrix2d> J(Fuv.rows());
   for (int f = 0; f < Fuv.rows(); ++f) J[f] = face_jacobian(V, F3, uv, Fuv, f);
-  return lscm_shape_map(J, face_areas(V, F3), kind, energy);
+  const Eigen::VectorXd w =
+      weights == ShapeFixWeights::Area ? face_areas(V, F3) : Eigen::VectorXd::Ones(Fuv.rows()).eval();
+  return lscm_shape_map(J, w, kind, energy);
 }
 
 }  // namespace orb

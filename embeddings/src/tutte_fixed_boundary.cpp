@@ -66,15 +66,7 @@ bool TutteOptions::valid(std::string* why) const {
 }
 
 LinearSystemSolverOptions TutteOptions::linear_solver_options(bool symmetric) const {
-  LinearSystemSolverOptions c;
-  c.kind = solver;
-  c.symmetric = symmetric;
-  c.cg_tolerance = cg_tolerance;
-  c.memory_budget_mb = memory_budget_mb;
-  c.ordering = ordering;
-  c.amg_min_unknowns = amg_min_unknowns;
-  c.amg = amg;
-  return c;
+  return linear_solver_options_of(*this, symmetric);
 }
 
 nlohmann::json to_json(const TutteOptions& o) {

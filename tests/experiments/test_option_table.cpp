@@ -84,6 +84,7 @@ TEST(OptionTable, WritesEveryEmbedOptionsField) {
       [](EmbedOptions& o) { o.flip_fallback = false; },
       [](EmbedOptions& o) { o.solver = LinearSolver::ConjugateGradient; },
       [](EmbedOptions& o) { o.shape_fix = false; },
+      [](EmbedOptions& o) { o.shape_fix_weights = ShapeFixWeights::Uniform; },
       [](EmbedOptions& o) { o.max_residual = 1e-3; },
       [](EmbedOptions& o) { o.cg_tolerance = 1e-6; },
       [](EmbedOptions& o) { o.amg_min_unknowns = 5; },

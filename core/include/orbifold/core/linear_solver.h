@@ -51,6 +51,21 @@ struct LinearSystemSolverOptions {
   bool valid(std::string* why) const;
 };
 
+/// The solver settings of a method's options struct (any struct with the fields solver,
+/// cg_tolerance, memory_budget_mb, ordering, amg_min_unknowns and amg, e.g. EmbedOptions).
+template <class MethodOptions>
+LinearSystemSolverOptions linear_solver_options_of(const MethodOptions& o, bool symmetric) {
+  LinearSystemSolverOptions c;
+  c.kind = o.solver;
+  c.symmetric = symmetric;
+  c.cg_tolerance = o.cg_tolerance;
+  c.memory_budget_mb = o.memory_budget_mb;
+  c.ordering = o.ordering;
+  c.amg_min_unknowns = o.amg_min_unknowns;
+  c.amg = o.amg;
+  return c;
+}
+
 /// Factors (or sets up the multigrid for) one LinearSystem and solves it for new right-hand sides.
 /// Auto: UMFPACK for non-symmetric systems, AMG-CG for large symmetric ones, CHOLMOD otherwise.
 class LinearSystemSolver {

@@ -16,6 +16,7 @@
 #include "orbifold/embeddings/measure.h"
 #include "orbifold/embeddings/orbifold_cut.h"
 #include "orbifold/embeddings/parameterization.h"
+#include "orbifold/embeddings/shape_fix.h"
 
 namespace orb {
 
@@ -29,6 +30,7 @@ struct EmbedOptions {
   bool flip_fallback = true;
   LinearSolver solver = LinearSolver::Auto;
   bool shape_fix = true;        ///< affine (o, 2222) / diagonal (1-modulus groups) LSCM fix
+  ShapeFixWeights shape_fix_weights = ShapeFixWeights::Area;  ///< face weights of the fix's LSCM energy
   double max_residual = 1e-8;   ///< relative harmonic residual above which the result is not usable
   double cg_tolerance = 1e-12;  ///< relative residual target of the iterative paths (cg, amg)
   /// Solver auto: symmetric systems with at least this many unknowns use CG with the AMG
@@ -75,7 +77,9 @@ struct EmbedResult : ParameterizationResult {
   Residuals residuals;
   ShapeFix shape_fix_kind = ShapeFix::None;  ///< the group's shape fix
   bool shape_fix_applied = false; ///< options.shape_fix and the group has one
-  double lscm_before = 0, lscm_after = 0;  ///< normalized LSCM energy before / after the shape fix
+  /// Normalized LSCM energy (shape_fix_weights) before / after the shape fix; equal (the result's
+  /// energy) when no fix was applied.
+  double lscm_before = 0, lscm_after = 0;
   WeightStats weight_stats;       ///< of the weights actually used (policy: the one applied)
   /// Why the requested negative-weight policy was replaced by kFlipFreePolicy ("" = it was not).
   std::string weight_fallback;
