@@ -19,23 +19,9 @@
 #include "orbifold/groups/group.h"
 #include "group_fixtures.h"
 #include "test_data.h"
+#include "test_helpers.h"
 
 namespace orb::test {
-
-/// what() of the exception of type E thrown by f ("" and a test failure otherwise).
-template <class E, class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "no exception";
-  return "";
-}
 
 /// Independent cotangent weight of the side a->b opposite corner c (0.5 cot).
 inline double half_cot(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {

@@ -11,25 +11,13 @@
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/experiments/outputs.h"
 #include "test_data.h"
+#include "test_helpers.h"
 
 using namespace orb;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-
-class TempDir {
-public:
-  TempDir() {
-    const auto* t = testing::UnitTest::GetInstance()->current_test_info();
-    p_ = fs::temp_directory_path() / ("orb_out_" + std::to_string(::getpid()) + "_" + t->name());
-    fs::remove_all(p_);
-  }
-  ~TempDir() { fs::remove_all(p_); }
-  const fs::path& path() const { return p_; }
-private:
-  fs::path p_;
-};
 
 double num(const std::string& t) {
   double v = 0;
@@ -80,7 +68,7 @@ TEST(EmbeddingOutputs, ObjIsExactAndNamesTheMeshVertexOfEveryCutVertex) {
   EmbedOptions eo;
   const EmbedResult r = embed(m, g, suggest_marks(m, g), eo);
   ASSERT_GT(r.added_vertices, 0);
-  const TempDir d;
+  const test::TempDir d("orb_out", false);
   OutputOptions oo;
   oo.png = oo.svg = false;
   write_embedding_outputs(d.path().string(), m, g, r, eo, oo);
@@ -135,7 +123,7 @@ TEST(EmbeddingOutputs, SvgOnlyWithinTheFaceBudget) {
   const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{});
   const int nf = static_cast<int>(r.cut.cut.F.rows());
   for (int budget : {nf - 1, nf}) {
-    const TempDir d;
+    const test::TempDir d("orb_out", false);
     oo.svg_face_budget = budget;
     oo.tiling = true;  // draws many copies: over the budget either way
     oo.image_width = 100;
@@ -158,7 +146,7 @@ TEST(EmbeddingOutputs, SummaryStatesTheTileShapeUsed) {
     eo.shape_fix = fix;
     eo.tile_shape << 1.0, 0.3, 0.0, 2.0;
     const EmbedResult r = embed(m, g, suggest_marks(m, g), eo);
-    const TempDir d;
+    const test::TempDir d("orb_out", false);
     OutputOptions oo;
     oo.png = oo.svg = oo.obj = false;
     write_embedding_outputs(d.path().string(), m, g, r, eo, oo);

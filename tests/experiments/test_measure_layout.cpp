@@ -17,26 +17,13 @@
 #include "orbifold/experiments/experiment.h"
 #include "orbifold/experiments/measure_outputs.h"
 #include "orbifold/experiments/outputs.h"
+#include "test_helpers.h"
 
 using namespace orb;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-
-class TempDir {
-public:
-  TempDir() {
-    const auto* t = testing::UnitTest::GetInstance()->current_test_info();
-    p_ = fs::temp_directory_path() / ("orb_measure_" + std::to_string(::getpid()) + "_" + t->name());
-    fs::remove_all(p_);
-    fs::create_directories(p_);
-  }
-  ~TempDir() { fs::remove_all(p_); }
-  std::string operator/(const std::string& n) const { return (p_ / n).string(); }
-private:
-  fs::path p_;
-};
 
 json read_json(const std::string& p) {
   std::ifstream in(p);
@@ -86,7 +73,7 @@ json embed_into(const TriMesh& m, const std::string& group, const std::string& d
 }  // namespace
 
 TEST(MeasureLayout, OwnEmbeddingReproducesEmbedsDistortionBlock) {
-  TempDir t;
+  const test::TempDir t("orb_measure");
   for (const std::string group : {"442", "2222", "333"}) {
     const TriMesh m = make_icosphere(2);
     const json es = embed_into(m, group, t / group);
@@ -165,7 +152,7 @@ TEST(MeasureLayout, OwnEmbeddingReproducesEmbedsDistortionBlock) {
 }
 
 TEST(MeasureLayout, AffineImageOfPlanarMeshHasKEqualToSingularValueRatio) {
-  TempDir t;
+  const test::TempDir t("orb_measure");
   Eigen::Matrix2d M;
   M << 2.0, 0.7, -0.3, 0.9;  // det > 0
   const Eigen::JacobiSVD<Eigen::Matrix2d> svd(M);
@@ -192,7 +179,7 @@ TEST(MeasureLayout, AffineImageOfPlanarMeshHasKEqualToSingularValueRatio) {
 }
 
 TEST(MeasureLayout, BadInputIsRefusedNamingWhatWasFound) {
-  TempDir t;
+  const test::TempDir t("orb_measure");
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
   write_text(t / "novt.obj", tri + "f 1 2 3\nf 2 4 3\n");
   EXPECT_NE(message_of([&] { read_uv_obj(t / "novt.obj"); }).find("no vt lines (4 v lines, 2 faces)"),
@@ -256,7 +243,7 @@ TEST(MeasureLayout, BadInputIsRefusedNamingWhatWasFound) {
 }
 
 TEST(MeasureLayout, ExperimentKindMeasuresEachLayout) {
-  TempDir t;
+  const test::TempDir t("orb_measure");
   const TriMesh m = make_icosphere(2);
   write_mesh(t / "mesh.obj", m);
   const json es = embed_into(m, "442", t / "e");

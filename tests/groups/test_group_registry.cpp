@@ -4,21 +4,12 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/groups/registry.h"
 #include "group_fixtures.h"
+#include "test_helpers.h"
 
 using namespace orb;
+using orb::test::message_of;
 
 namespace {
-
-template <class E, class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no exception of the expected type";
-  return "";
-}
 
 TEST(GroupRegistry, RegisterFindListUnregister) {
   const size_t before = all_groups().size();

@@ -1,0 +1,51 @@
+#pragma once
+// Small helpers shared by every test executable (they need GoogleTest only, no orbifold layer).
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+namespace orb::test {
+
+/// what() of the exception of type E thrown by f ("" and a test failure otherwise).
+template <class E, class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception type: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "no exception";
+  return "";
+}
+
+/// A temporary folder named after the running test and the process (removed before and after);
+/// created unless `create` is false (for tests of a tool that must create it itself).
+class TempDir {
+public:
+  explicit TempDir(const std::string& prefix, bool create = true) {
+    const auto* t = testing::UnitTest::GetInstance()->current_test_info();
+    p_ = std::filesystem::temp_directory_path() /
+         (prefix + "_" + std::to_string(::getpid()) + "_" + (t ? t->name() : "none"));
+    std::filesystem::remove_all(p_);
+    if (create) std::filesystem::create_directories(p_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(p_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return p_; }
+  std::string operator/(const std::string& name) const { return (p_ / name).string(); }
+
+private:
+  std::filesystem::path p_;
+};
+
+}  // namespace orb::test
