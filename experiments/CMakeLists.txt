@@ -7,6 +7,8 @@ target_compile_definitions(orb_experiments PRIVATE ORB_GIT_REV="${ORB_GIT_REV}" 
   ORB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orb_experiments PUBLIC orb_analysis)
 
-add_executable(orbifold app/main.cpp)
+# The command-line tool: main.cpp maps errors to exit codes; one file per verb in app/verbs/.
+file(GLOB ORB_VERB_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/verbs/*.cpp)
+add_executable(orbifold app/main.cpp ${ORB_VERB_SRC})
 target_link_libraries(orbifold PRIVATE orb_experiments orb_process)
 set_target_properties(orbifold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,66 @@
+#include "cli_common.h"
+#include <cstdio>
+#include <sstream>
+
+namespace orb::cli {
+
+std::vector<int> parse_marks(const std::string& s) {
+  std::vector<int> out;
+  if (s.empty() || s == "auto") return out;
+  std::stringstream ss(s);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    size_t pos = 0;
+    int v = 0;
+    try {
+      v = std::stoi(tok, &pos);
+    } catch (...) {
+      throw InputError("--cones: '" + tok + "' is not a vertex id (expected e.g. 12,40,77)");
+    }
+    if (pos != tok.size()) throw InputError("--cones: '" + tok + "' is not a vertex id (expected e.g. 12,40,77)");
+    out.push_back(v);
+  }
+  return out;
+}
+
+PolyMesh repaired(const PolyMesh& p, bool keep_largest, RepairLog* log) {
+  RepairOptions ro;
+  ro.largest_component = keep_largest;
+  PolyMesh out = repair(p, ro, log);
+  if (log->actions.empty()) std::fprintf(stderr, "orbifold: repair: nothing to repair\n");
+  for (const auto& line : log->actions) std::fprintf(stderr, "orbifold: repair: %s\n", line.c_str());
+  return out;
+}
+
+std::vector<int> marks_after_repair(const std::vector<int>& marks, const RepairLog& log) {
+  std::vector<int> out;
+  std::string moved;
+  const int nv = static_cast<int>(log.vertex_map.size());
+  for (size_t i = 0; i < marks.size(); ++i) {
+    const int m = marks[i];
+    if (m < 0 || m >= nv)
+      throw InputError("marked vertex " + std::to_string(m) + " (position " + std::to_string(i + 1) +
+                       ") is out of range: the file has " + std::to_string(nv) + " vertices (ids are 0-based)");
+    const int r = log.vertex_map[static_cast<size_t>(m)];
+    if (r < 0)
+      throw InputError("marked vertex " + std::to_string(m) + " (position " + std::to_string(i + 1) +
+                       ") was removed by --repair (unreferenced, or not in the largest component)");
+    if (r != m) moved += (moved.empty() ? "" : ", ") + std::to_string(m) + " -> " + std::to_string(r);
+    out.push_back(r);
+  }
+  if (!moved.empty()) std::fprintf(stderr, "orbifold: repair: marked vertices renumbered: %s\n", moved.c_str());
+  return out;
+}
+
+std::string problems_line(const std::string& path, const MeshReport& r, bool repaired_already) {
+  std::string msg = path + ": ";
+  const auto p = r.problems();
+  for (size_t i = 0; i < p.size(); ++i) msg += (i ? "; " : "") + p[i];
+  const bool fixable = r.non_triangle_faces > 0 || r.unreferenced_vertices > 0 || (r.orientable && !r.oriented) ||
+                       r.duplicate_vertices > 0 || r.components > 1;
+  if (!repaired_already && fixable)
+    msg += std::string(" (try --repair") + (r.components > 1 ? " --keep-largest-component" : "") + ")";
+  return msg;
+}
+
+}  // namespace orb::cli

@@ -1,0 +1,86 @@
+// `orbifold embed`: one mesh onto one orbifold, with the output folder of the default outputs.
+#include "verb.h"
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include "cli_common.h"
+#include "orbifold/core/io.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/embed.h"
+#include "orbifold/experiments/output_folder.h"
+#include "orbifold/experiments/outputs.h"
+#include "orbifold/groups/group_json.h"
+
+namespace orb::cli {
+namespace {
+
+struct EmbedArgs {
+  std::string mesh, group = "442", group_file, cones = "auto", out;
+  bool repair = false, keep_largest = false, force = false;
+  TableFlags<EmbedOptions> run_flags;
+  TableFlags<OutputOptions> out_flags;
+};
+
+int cmd_embed(const EmbedArgs& a) {
+  EmbedOptions eo;
+  a.run_flags.apply(eo);
+  std::string why;
+  if (!eo.valid(&why)) throw InputError(why);
+  OutputOptions oo;
+  a.out_flags.apply(oo);
+  if (!oo.valid(&why)) throw InputError(why);
+  OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
+  const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
+  PolyMesh p = read_poly_mesh(a.mesh);
+  std::vector<int> marks = parse_marks(a.cones);
+  RepairLog repair_log;
+  if (a.repair) {
+    p = repaired(p, a.keep_largest, &repair_log);
+    marks = marks_after_repair(marks, repair_log);
+  }
+  {
+    // Every group needs a clean mesh (check_topology); naming the file and all problems here.
+    const MeshReport rep = make_report(p);
+    if (!rep.clean()) throw MeshError(problems_line(a.mesh, rep, a.repair));
+  }
+  const TriMesh m = to_trimesh(p);
+  if (marks.empty() && !g.marks().empty()) {
+    check_topology(m, g);
+    marks = suggest_marks(m, g);
+  }
+  const EmbedResult r = embed(m, g, marks, eo);
+  nlohmann::json extra = {{"mesh", a.mesh}, {"marks", marks}};  // the options are in the result's record
+  if (a.repair) extra["repairs"] = repair_log.actions;  // marks are ids of the repaired mesh then
+  write_embedding_outputs(folder.path(), m, g, r, eo, oo, extra);
+  if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
+  folder.commit();
+  std::printf("%s -> %s: %s\n", a.mesh.c_str(), a.out.c_str(), r.brief_report().c_str());
+  if (!r.usable()) {
+    std::fprintf(stderr, "orbifold: result not usable: %s\n", r.message.c_str());
+    return 4;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Verb embed_verb(CLI::App& app) {
+  auto a = std::make_shared<EmbedArgs>();
+  auto* c = app.add_subcommand("embed", "Embed a mesh onto an orbifold");
+  c->add_option("mesh", a->mesh, "mesh file (OBJ, OFF, PLY)")->required();
+  c->add_option("--group,-g", a->group, "group: Conway (442, *442), IUC (p4) or paper type (type1..type4)");
+  c->add_option("--group-file", a->group_file, "a group JSON file instead of a built-in group");
+  c->add_option("--cones,--marks,-c", a->cones, "marked vertex ids (0-based, Conway order), or auto");
+  a->run_flags.add_to(c, run_option_table());
+  a->out_flags.add_to(c, output_option_table(), "outputs.");
+  auto* rep = c->add_flag("--repair", a->repair,
+                          "repair first (weld duplicates, drop unreferenced vertices, triangulate, orient); "
+                          "each repair is printed on stderr");
+  c->add_flag("--keep-largest-component", a->keep_largest, "with --repair: also keep only the largest component")
+      ->needs(rep);
+  c->add_option("--out,-o", a->out, "output folder")->required();
+  add_force_flag(c, a->force);
+  return {c, [a] { return cmd_embed(*a); }};
+}
+
+}  // namespace orb::cli
