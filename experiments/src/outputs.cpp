@@ -20,6 +20,16 @@ nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup&, const
   return r.to_json();  // the group and the options are recorded in the result
 }
 
+nlohmann::json embedding_summary_json(const EmbedResult& r, const EmbedOptions& eo) {
+  nlohmann::json j = r.to_json();  // the group and the options are recorded in the result
+  j["git_revision"] = git_revision();
+  // The tile used: reference tile -> result tile is `used` = (shape fix) x `requested`.
+  j["tile_shape"] = {{"requested", mat2(eo.tile_shape)},
+                     {"used", mat2(r.shape_map)},
+                     {"from_shape_fix", mat2(r.shape_map * eo.tile_shape.inverse())}};
+  return j;
+}
+
 bool svg_within_budget(long long faces_drawn, const OutputOptions& oo, std::string* note) {
   if (faces_drawn <= oo.svg_face_budget) return true;
   if (note)
@@ -94,12 +104,7 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
     picture("tiling", static_cast<long long>(pic.elements.size()) * r.cut.cut.F.rows());
   }
   if (oo.summary) {
-    nlohmann::json j = result_to_json(r, g, eo);
-    j["git_revision"] = git_revision();
-    // The tile used: reference tile -> result tile is `used` = (shape fix) x `requested`.
-    j["tile_shape"] = {{"requested", mat2(eo.tile_shape)},
-                       {"used", mat2(r.shape_map)},
-                       {"from_shape_fix", mat2(r.shape_map * eo.tile_shape.inverse())}};
+    nlohmann::json j = embedding_summary_json(r, eo);
     j["outputs"] = {{"written", written}, {"skipped", skipped}};
     for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
     write_text_file_atomic(dir + "/summary.json", j.dump(2) + "\n");

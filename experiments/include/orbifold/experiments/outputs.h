@@ -25,6 +25,11 @@ const std::vector<OptionSpec<OutputOptions>>& output_option_table();
 /// The result struct as JSON (everything but the per-vertex arrays).
 nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, const EmbedOptions& o);
 
+/// The summary.json record of a result without the keys of the files written (outputs) and of
+/// the caller (mesh, marks): result_to_json, the git revision and the tile shape (requested, used,
+/// from the shape fix). `eo`: the options of the solve (eo.tile_shape: the shape requested).
+nlohmann::json embedding_summary_json(const EmbedResult& r, const EmbedOptions& eo);
+
 /// Writes the outputs into `dir` (created if missing): embedding.obj (cut mesh; one `v` per cut
 /// vertex with the exact input position, `vt` i = UV of cut vertex i), cut_vertices.csv (each
 /// cut vertex's mesh vertex and whether refinement added it), summary.json, pictures. Throws IOError.
