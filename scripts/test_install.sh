@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs orbifold into a temporary prefix and builds and runs an external CMake project against
 # it (find_package(orbifold) + orbifold::orbifold, compiling examples/embed_mesh.cpp), as a user
-# of the library would. Usage: scripts/test_install.sh [BUILD_DIR]   (default build/; built if needed)
+# of the library would; when the Python module is built, imports it from the prefix and embeds. Usage: scripts/test_install.sh [BUILD_DIR]   (default build/; built if needed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -35,4 +35,22 @@ cmake --build "$tmp/app/build" > "$tmp/app.build.log" || { cat "$tmp/app.build.l
 out=$("$tmp/app/build/app")
 echo "$out"
 grep -q "^442: ok, " <<< "$out"
+
+cache() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
+if [[ "$(cache ORB_PYTHON)" == "ON" ]]; then
+  py=$(cache ORB_PYTHON_EXECUTABLE)
+  pydir="$tmp/prefix/$(cache ORB_PYTHON_INSTALL_DIR)"
+  # From an empty folder with only the prefix on the path: nothing of the build tree is imported.
+  (cd "$tmp" && PYTHONPATH="$pydir" PYTHONDONTWRITEBYTECODE=1 ORB_PREFIX="$tmp/prefix" "$py" - <<'PY'
+import os
+import orbifold
+assert orbifold.__file__.startswith(os.environ["ORB_PREFIX"] + "/"), orbifold.__file__
+V, F = orbifold.generate("bumpy_blob", subdivisions=3)
+r = orbifold.embed(V, F, group="442")
+assert r.status == "ok" and r.uv.shape[1] == 2, r.message
+print(f"python: orbifold {orbifold.__version__} from the prefix: {r.group} {r.status}, mean distortion {r.distortion_mean:.4f}")
+PY
+  )
+  echo "test_install: the Python module imports from the prefix and embeds"
+fi
 echo "test_install: orbifold $want_version installed to a prefix, external project built and ran"
