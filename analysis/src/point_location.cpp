@@ -107,6 +107,46 @@ PlaneLocation GroupPointLocator::locate(const Eigen::Vector2d& p, double tol) co
   return loc;
 }
 
+std::vector<PlaneLocation> GroupPointLocator::locate_all(const Eigen::Vector2d& p, double tol) const {
+  std::vector<PlaneLocation> out;
+  if (F_.rows() == 0) return out;
+  const Eigen::Vector2d hi = lo_ + Eigen::Vector2d(cell_.x() * nx_, cell_.y() * ny_);
+  const double slack = 1e-9 * std::max(cell_.x() * nx_, cell_.y() * ny_);
+  for (size_t k = 0; k < elements_.size(); ++k) {
+    const Eigen::Vector2d q = elements_[k].inverse()(p);
+    if (!(q.x() >= lo_.x() - slack && q.y() >= lo_.y() - slack && q.x() <= hi.x() + slack && q.y() <= hi.y() + slack))
+      continue;
+    // Every cell the slack box around q touches: a point on a cell border may sit in a face
+    // listed only in the neighbouring cell.
+    const auto cell_of = [&](double v, double lo, double c, int n) {
+      return std::clamp(static_cast<int>(std::floor((v - lo) / c)), 0, n - 1);
+    };
+    const int x0 = cell_of(q.x() - slack, lo_.x(), cell_.x(), nx_), x1 = cell_of(q.x() + slack, lo_.x(), cell_.x(), nx_);
+    const int y0 = cell_of(q.y() - slack, lo_.y(), cell_.y(), ny_), y1 = cell_of(q.y() + slack, lo_.y(), cell_.y(), ny_);
+    const size_t first = out.size();
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx) {
+        const int c = cy * nx_ + cx;
+        for (int i = cell_start_[c]; i < cell_start_[c + 1]; ++i) {
+          const int f = cell_faces_[i];
+          bool seen = false;
+          for (size_t j = first; j < out.size(); ++j) seen = seen || out[j].face == f;
+          if (seen) continue;
+          const Eigen::Vector3d l = barycentric(q, uv_.row(F_(f, 0)), uv_.row(F_(f, 1)), uv_.row(F_(f, 2)));
+          if (!(l.allFinite() && l.minCoeff() >= -tol)) continue;
+          PlaneLocation loc;
+          loc.found = true;
+          loc.element = static_cast<int>(k);
+          loc.g = elements_[k];
+          loc.face = f;
+          loc.barycentric = l;
+          out.push_back(loc);
+        }
+      }
+  }
+  return out;
+}
+
 GroupPointLocator group_point_locator(const RowMat2d& uv, const RowMat3i& F, const Tile& tile, double radius) {
   return GroupPointLocator(uv, F, group_elements_near(tile, radius));
 }

@@ -3,8 +3,13 @@
 
 namespace orb {
 
-int split_boundary_chords(TriMesh& m) {
+int split_boundary_chords(TriMesh& m, std::vector<int>* parent_face, std::vector<std::array<int, 2>>* split_edge) {
   int added = 0;
+  if (parent_face) {
+    parent_face->resize(static_cast<size_t>(m.num_faces()));
+    for (int f = 0; f < m.num_faces(); ++f) (*parent_face)[static_cast<size_t>(f)] = f;
+  }
+  if (split_edge) split_edge->clear();
   for (int pass = 0; pass < 64; ++pass) {
     const EdgeTopology t(m);
     std::vector<char> onb(m.num_vertices(), 0);
@@ -29,6 +34,7 @@ int split_boundary_chords(TriMesh& m) {
     for (int i = 0; i < ns; ++i) {
       const int e = split[i], a = t.edge_v[e][0], b = t.edge_v[e][1], mid = nv + i;
       m.V.row(mid) = 0.5 * (m.V.row(a) + m.V.row(b));
+      if (split_edge) split_edge->push_back({a, b});
       for (int f : t.edge_face[e]) {
         // Face (x, y, z) with side x->y being the edge: becomes (x, mid, z) and (mid, y, z).
         int k = 0;
@@ -38,6 +44,7 @@ int split_boundary_chords(TriMesh& m) {
         }
         const int x = m.F(f, k), y = m.F(f, (k + 1) % 3), z = m.F(f, (k + 2) % 3);
         m.F.row(f) << x, mid, z;
+        if (parent_face) parent_face->push_back((*parent_face)[static_cast<size_t>(f)]);
         m.F.row(next_face++) << mid, y, z;
       }
     }

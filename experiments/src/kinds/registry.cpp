@@ -6,11 +6,15 @@ namespace orb {
 
 ExperimentKind embed_kind();
 ExperimentKind measure_kind();
+ExperimentKind map_kind();
+ExperimentKind pattern_kind();
 
 const std::vector<ExperimentKind>& experiment_kinds() {
   static const std::vector<ExperimentKind> kinds = {
       embed_kind(),
       measure_kind(),
+      map_kind(),
+      pattern_kind(),
   };
   return kinds;
 }

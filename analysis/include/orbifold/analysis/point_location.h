@@ -29,6 +29,9 @@ public:
   /// The first element (in list order) whose image contains p, and the face; found = false if
   /// none does. tol: barycentric slack (points on a shared edge belong to the first face found).
   PlaneLocation locate(const Eigen::Vector2d& p, double tol = 1e-12) const;
+  /// Every (element, face) pair whose image contains p within tol, in element order (points on
+  /// shared edges or on copies of a seam appear more than once). Used to check bijectivity.
+  std::vector<PlaneLocation> locate_all(const Eigen::Vector2d& p, double tol = 1e-12) const;
   /// The face of the triangulation itself containing q (-1 if none); barycentric into *bary.
   int locate_face(const Eigen::Vector2d& q, Eigen::Vector3d* bary = nullptr, double tol = 1e-12) const;
   const std::vector<Isometry>& elements() const { return elements_; }

@@ -1,0 +1,213 @@
+// Kind "pattern": group-invariant planar patterns pulled back through orbifold embeddings
+// (analysis/symmetric_pattern.h), one run folder per entry with what `orbifold pattern` writes.
+//   {"kind": "pattern", "mesh": {"file": "shared:meshes/bunny.obj"}, "texture_size": 1024,
+//    "patterns": [{"name": "squares", "group": "442", "pattern": "squares", "scale": 3},
+//                 {"name": "photo", "group": "632", "pattern": "image", "image": "tile.png",
+//                  "mesh": {"generator": "icosphere"}}]}       (top-level run options are defaults)
+#include <filesystem>
+#include <map>
+#include <set>
+#include "../json_checks.h"
+#include "orbifold/core/errors.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/option_table.h"
+#include "orbifold/experiments/embed_experiment.h"
+#include "orbifold/experiments/pattern_outputs.h"
+#include "orbifold/groups/group_json.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace orb {
+
+namespace {
+
+struct PatternRun {
+  RunConfig run;
+  MeshSource mesh;
+  PatternOptions pattern;
+};
+
+struct PatternConfig {
+  std::string name, description, source_dir;
+  OutputOptions outputs;
+  int texture_size = 1024;
+  std::vector<PatternRun> runs;
+};
+
+const std::vector<std::string>& pattern_keys() {
+  static const std::vector<std::string> k = {"name", "group", "group_file", "marks", "mesh", "pattern", "scale", "image"};
+  return k;
+}
+
+void read_pattern_keys(const json& o, const std::string& path, PatternOptions& p) {
+  using namespace detail;
+  if (o.contains("pattern")) {
+    std::string s;
+    read_string(o, path, "pattern", s);
+    try {
+      p.kind = pattern_kind_from_string(s);
+    } catch (const InputError& e) {
+      throw ConfigError(key_path(path, "pattern") + ": " + e.what());
+    }
+  }
+  if (o.contains("scale")) {
+    if (!o.at("scale").is_number_integer())
+      throw ConfigError(key_path(path, "scale") + ": expected an integer (motif repeats per lattice period), found " + o.at("scale").dump());
+    p.scale = o.at("scale").get<int>();
+  }
+  read_string(o, path, "image", p.image);
+}
+
+PatternConfig parse_pattern_experiment(const json& j, const ExperimentSource& src) {
+  using namespace detail;
+  PatternConfig c;
+  c.source_dir = src.dir;
+  c.name = fs::path(src.file).stem().string();
+  try {
+    expect_object(j, "");
+    std::vector<std::string> top = {"kind", "name", "description", "outputs", "patterns", "texture_size"};
+    for (const auto& k : pattern_keys()) top.push_back(k);
+    check_known_keys(run_option_table(), j, "", top);
+    read_string(j, "", "name", c.name);
+    read_string(j, "", "description", c.description);
+    if (j.contains("texture_size")) {
+      if (!j.at("texture_size").is_number_integer() || j.at("texture_size").get<int>() < 8 || j.at("texture_size").get<int>() > 8192)
+        throw ConfigError("texture_size: expected an integer from 8 to 8192, found " + j.at("texture_size").dump());
+      c.texture_size = j.at("texture_size").get<int>();
+    }
+    if (j.contains("outputs")) {
+      const json& o = j.at("outputs");
+      expect_object(o, "outputs");
+      check_known_keys(output_option_table(), o, "outputs", {});
+      read_options(output_option_table(), o, "outputs", c.outputs);
+      std::string why;
+      if (!c.outputs.valid(&why)) throw ConfigError("outputs: " + why);
+    }
+    const auto split = [](const json& o, json& run_part) {
+      run_part = json::object();
+      for (auto it = o.begin(); it != o.end(); ++it)
+        if (it.key() != "mesh" && it.key() != "pattern" && it.key() != "scale" && it.key() != "image" &&
+            it.key() != "kind" && it.key() != "description" && it.key() != "outputs" && it.key() != "patterns" &&
+            it.key() != "texture_size")
+          run_part[it.key()] = it.value();
+    };
+    PatternRun base;
+    json rp;
+    split(j, rp);
+    rp.erase("name");
+    read_run_config(rp, "", base.run);
+    if (j.contains("mesh")) base.mesh = parse_mesh_source(j.at("mesh"), "mesh");
+    read_pattern_keys(j, "", base.pattern);
+    const json ps = j.value("patterns", json::array());
+    if (!ps.is_array()) throw ConfigError("patterns: expected a list of pattern objects");
+    std::set<std::string> names;
+    for (size_t i = 0; i < ps.size(); ++i) {
+      const std::string path = "patterns[" + std::to_string(i) + "]";
+      expect_object(ps[i], path);
+      check_known_keys(run_option_table(), ps[i], path, pattern_keys());
+      PatternRun r = base;
+      r.run.name = "pattern" + std::to_string(i);
+      split(ps[i], rp);
+      read_run_config(rp, path, r.run);
+      if (ps[i].contains("mesh")) r.mesh = parse_mesh_source(ps[i].at("mesh"), path + ".mesh");
+      read_pattern_keys(ps[i], path, r.pattern);
+      std::string why;
+      if (!r.pattern.valid(&why)) throw ConfigError(path + ": " + why);
+      if (r.run.name.empty() || r.run.name.find('/') != std::string::npos || r.run.name == "." || r.run.name == "..")
+        throw ConfigError(path + ".name: '" + r.run.name + "' cannot name a folder");
+      if (!names.insert(r.run.name).second) throw ConfigError(path + ".name: duplicate pattern name '" + r.run.name + "'");
+      c.runs.push_back(r);
+    }
+  } catch (const ConfigError& e) {
+    throw ConfigError(src.file + ": " + e.what());
+  } catch (const json::exception& e) {
+    throw ConfigError(src.file + ": " + e.what());
+  }
+  return c;
+}
+
+class PatternExperiment : public Experiment {
+public:
+  explicit PatternExperiment(PatternConfig c) : c_(std::move(c)), resolved_(c_) {}
+  std::string kind() const override { return "pattern"; }
+  std::string name() const override { return c_.name; }
+  json resolved_json() const override {
+    json j = {{"kind", "pattern"}, {"name", resolved_.name}, {"description", resolved_.description},
+              {"texture_size", resolved_.texture_size},
+              {"outputs", write_options(output_option_table(), resolved_.outputs)}};
+    json ps = json::array();
+    for (const PatternRun& r : resolved_.runs) {
+      json o = run_config_json(r.run);
+      o["mesh"] = mesh_source_json(r.mesh);
+      o["pattern"] = to_string(r.pattern.kind);
+      o["scale"] = r.pattern.scale;
+      if (!r.pattern.image.empty()) o["image"] = r.pattern.image;
+      ps.push_back(o);
+    }
+    j["patterns"] = ps;
+    return j;
+  }
+
+  std::vector<RunRecord> run(const std::string& dir, json& meta, const ProgressFn& progress) override {
+    if (c_.runs.empty()) throw ConfigError(c_.name + ": patterns: nothing to do (expected a list of {\"group\": ..., \"pattern\": ...})");
+    std::map<std::string, TriMesh> meshes;
+    const auto mesh_of = [&](const MeshSource& s) -> const TriMesh& {
+      const std::string key = mesh_source_json(s).dump();
+      auto it = meshes.find(key);
+      if (it == meshes.end()) it = meshes.emplace(key, load_mesh_source(s, c_.source_dir)).first;
+      return it->second;
+    };
+    std::vector<RunRecord> records;
+    const int n = static_cast<int>(c_.runs.size());
+    json per = json::object();
+    for (int i = 0; i < n; ++i) {
+      const PatternRun& pr = c_.runs[static_cast<size_t>(i)];
+      const std::string run_dir = dir + "/" + pr.run.name;
+      std::vector<int> marks = pr.run.marks;
+      RunRecord rec = run_guarded(pr.run.name, [&] {
+        const TriMesh& mesh = mesh_of(pr.mesh);
+        const WallpaperGroup g = pr.run.group_file.empty() ? find_group(pr.run.group)
+                                                           : load_group_file(resolve_path(pr.run.group_file, c_.source_dir));
+        if (marks.empty() && !g.marks().empty()) {
+          check_topology(mesh, g);
+          marks = suggest_marks(mesh, g);
+        }
+        resolved_.runs[static_cast<size_t>(i)].run.marks = marks;
+        PatternOptions po = pr.pattern;
+        if (!po.image.empty()) po.image = resolve_path(po.image, c_.source_dir);
+        const EmbedResult res = embed(mesh, g, marks, pr.run.embed);
+        const SymmetricPattern pat(group_frame(g, res.tile), po);
+        write_pattern_outputs(run_dir, res.mesh(mesh), res, pat, po, c_.texture_size, c_.outputs.png,
+                              c_.outputs.image_width, {{"run", pr.run.name}, {"marks", marks}});
+        RunRecord ok;
+        ok.status = to_string(res.status);
+        ok.message = res.message;
+        ok.exit_code = res.usable() ? 0 : 4;
+        ok.extra = {{"pattern", to_string(po.kind)}, {"distortion_mean", res.distortion_mean}};
+        return ok;
+      });
+      if (rec.status == "error") write_error_summary(run_dir, rec.name, rec.message, rec.exit_code, {{"marks", marks}});
+      per[rec.name] = rec.extra;
+      records.push_back(rec);
+      if (progress) progress(i, n, rec);
+    }
+    meta["patterns"] = per;
+    return records;
+  }
+
+private:
+  PatternConfig c_;
+  PatternConfig resolved_;
+};
+
+}  // namespace
+
+ExperimentKind pattern_kind() {
+  return {"pattern", "group-invariant planar patterns pulled back through orbifold embeddings (textured OBJ, texture, picture)",
+          [](const json& j, const ExperimentSource& src) {
+            return std::unique_ptr<Experiment>(new PatternExperiment(parse_pattern_experiment(j, src)));
+          }};
+}
+
+}  // namespace orb
