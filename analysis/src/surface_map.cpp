@@ -194,12 +194,17 @@ SurfaceMapResult compute_surface_map(const TriMesh& A, const TriMesh& B, const W
                      std::to_string(marks_b.size()) + " on B (each mark of A needs its partner on B)");
   const auto t_all = Clock::now();
   SurfaceMapResult r;
+  auto t0 = Clock::now();
   r.a = embed_for_map(A, group, marks_a, options.embed);
+  r.seconds_embed_a = seconds_since(t0);
+  t0 = Clock::now();
   r.b = embed_for_map(B, group, marks_b, options.embed);
+  r.seconds_embed_b = seconds_since(t0);
   r.times_a = r.a.embedding.times;
   r.times_b = r.b.embedding.times;
   r.a_to_b = map_vertices(r.a, r.b, options.locate_tolerance);
   r.b_to_a = map_vertices(r.b, r.a, options.locate_tolerance);
+  t0 = Clock::now();
   for (size_t k = 0; k < marks_a.size(); ++k) {
     const Eigen::Vector3d fa = r.a_to_b.positions.row(marks_a[k]).transpose();
     const Eigen::Vector3d fb = r.b_to_a.positions.row(marks_b[k]).transpose();
@@ -233,6 +238,7 @@ SurfaceMapResult compute_surface_map(const TriMesh& A, const TriMesh& B, const W
     }
   }
   r.distortion = face_measures(A.V, A.F, uv, Fuv);
+  r.seconds_measures = seconds_since(t0);
   r.seconds_total = seconds_since(t_all);
 
   std::vector<std::string> problems;
@@ -281,7 +287,7 @@ nlohmann::json SurfaceMapResult::to_json() const {
       {"reversed_faces", reversed_faces},
       {"embedding_a", a.embedding.to_json()},
       {"embedding_b", b.embedding.to_json()},
-      {"timings_s", {{"embed_a", times_a.total}, {"embed_b", times_b.total},
+      {"timings_s", {{"embed_a", seconds_embed_a}, {"embed_b", seconds_embed_b}, {"measures", seconds_measures},
                      {"locate_a_to_b", a_to_b.locate_seconds}, {"locate_b_to_a", b_to_a.locate_seconds},
                      {"check_a_to_b", a_to_b.check_seconds}, {"check_b_to_a", b_to_a.check_seconds},
                      {"total", seconds_total}}},

@@ -74,8 +74,9 @@ struct SurfaceMapResult {
   int reversed_faces = 0;    ///< image triangles facing against B's surface
   MapStatus status = MapStatus::Ok;
   std::string message;       ///< why the status is not ok
-  StageTimes times_a, times_b;  ///< the two embeddings
-  double seconds_total = 0;
+  StageTimes times_a, times_b;  ///< the two embeddings' own stage times
+  /// Wall times: each embedding (with chord splitting and any re-solve), the measures, everything.
+  double seconds_embed_a = 0, seconds_embed_b = 0, seconds_measures = 0, seconds_total = 0;
   nlohmann::json to_json() const;  ///< every check, statistics and timings (summary.json)
 };
 
