@@ -24,3 +24,8 @@ endif()
 add_executable(orbifold_weight_policies weight_policies.cpp)
 target_link_libraries(orbifold_weight_policies PRIVATE orb_embeddings orb_process nlohmann_json::nlohmann_json)
 set_target_properties(orbifold_weight_policies PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Surface-map point location at 40K-164K vertices (README "Surface-to-surface maps")
+add_executable(orbifold_map_bench map_bench.cpp)
+target_link_libraries(orbifold_map_bench PRIVATE orb_analysis orb_process nlohmann_json::nlohmann_json)
+set_target_properties(orbifold_map_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

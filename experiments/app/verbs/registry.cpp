@@ -11,6 +11,9 @@ Verb run_verb(CLI::App& app);
 Verb measure_verb(CLI::App& app);
 Verb options_verb(CLI::App& app);
 Verb generate_verb(CLI::App& app);
+Verb map_verb(CLI::App& app);
+Verb pattern_verb(CLI::App& app);
+Verb quads_verb(CLI::App& app);
 
 std::vector<Verb> add_verbs(CLI::App& app) {
   return {
@@ -21,6 +24,9 @@ std::vector<Verb> add_verbs(CLI::App& app) {
       measure_verb(app),
       options_verb(app),
       generate_verb(app),
+      map_verb(app),
+      pattern_verb(app),
+      quads_verb(app),
   };
 }
 

@@ -8,6 +8,7 @@ ExperimentKind embed_kind();
 ExperimentKind measure_kind();
 ExperimentKind map_kind();
 ExperimentKind pattern_kind();
+ExperimentKind quads_kind();
 
 const std::vector<ExperimentKind>& experiment_kinds() {
   static const std::vector<ExperimentKind> kinds = {
@@ -15,6 +16,7 @@ const std::vector<ExperimentKind>& experiment_kinds() {
       measure_kind(),
       map_kind(),
       pattern_kind(),
+      quads_kind(),
   };
   return kinds;
 }

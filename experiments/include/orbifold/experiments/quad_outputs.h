@@ -1,0 +1,19 @@
+#pragma once
+// `orbifold quads` / kind "quads": the quad mesh of a 2222 / 442 embedding (analysis/quad_mesh.h).
+#include <string>
+#include <nlohmann/json.hpp>
+#include "orbifold/analysis/quad_mesh.h"
+
+namespace orb {
+
+/// "ok" when the quad mesh is a closed manifold with the input's Euler characteristic, valence 4
+/// away from the marks and no inverted quad; else "not-a-quad-mesh" with the failed checks in *why.
+std::string quad_status(const QuadMeshResult& q, int input_euler, std::string* why);
+
+/// Writes into `dir` (created if missing): quads.obj (one `v` per quad vertex, one 4-corner `f`
+/// per quad, counter-clockwise) and summary.json (the checks, status, the embedding's record,
+/// `extra`). Throws IOError.
+void write_quad_outputs(const std::string& dir, const MappedSurface& s, const QuadMeshResult& q,
+                        const QuadMeshOptions& o, const nlohmann::json& extra = nlohmann::json::object());
+
+}  // namespace orb
