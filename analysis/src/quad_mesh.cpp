@@ -37,6 +37,7 @@ nlohmann::json QuadMeshResult::to_json() const {
           {"unlocated_grid_points", unlocated},
           {"irregular_vertices_off_marks", irregular_vertices},
           {"inverted_quads", inverted_quads},
+          {"folded_quads", folded_quads},
           {"mark_vertices", mark_vertex},
           {"mark_valence", mark_valence},
           {"valence_min", min_val},
@@ -130,9 +131,16 @@ QuadMeshResult extract_quads(const MappedSurface& s, const WallpaperGroup& group
       vpoint.push_back(sp);
       vuv.push_back(q);
     }
+  // A grid point in a flipped (or degenerate) face of the embedding: its quad is inverted there.
+  const auto flipped_uv = [&](int f) {
+    const Eigen::Vector2d a = uv.row(e.uv_faces(f, 0)), b = uv.row(e.uv_faces(f, 1)), c2 = uv.row(e.uv_faces(f, 2));
+    return (b - a).x() * (c2 - a).y() - (b - a).y() * (c2 - a).x() <= 0;
+  };
+  bool hit_flipped = false;
   const auto locate_3d = [&](const Eigen::Vector2d& p, int* face) -> Eigen::Vector3d {
     const PlaneLocation l = loc.locate(p, o.tolerance);
     if (!l.found) return Eigen::Vector3d::Constant(std::nan(""));
+    if (flipped_uv(l.face)) hit_flipped = true;
     SurfacePoint sp = s.point_of(l.face, l.barycentric);
     sp.bary /= sp.bary.sum();
     if (face) *face = sp.face;
@@ -146,6 +154,7 @@ QuadMeshResult extract_quads(const MappedSurface& s, const WallpaperGroup& group
       for (int dx = -1; dx <= 0; ++dx) {
         const Eigen::Vector2d ll = vuv[static_cast<size_t>(v)] + Eigen::Vector2d(dx, dy);
         int cface = -1;
+        hit_flipped = false;
         const Eigen::Vector3d xc = locate_3d(ll + Eigen::Vector2d(0.5, 0.5), &cface);
         if (!xc.allFinite()) {
           ++out.unlocated;
@@ -166,13 +175,15 @@ QuadMeshResult extract_quads(const MappedSurface& s, const WallpaperGroup& group
           ++out.unlocated;
           continue;
         }
-        // Inverted: the quad's 3D orientation (CCW in the plane) against the surface normal there.
+        if (hit_flipped) ++out.inverted_quads;
+        // Folded: the quad's 3D orientation (CCW in the plane) against the surface normal at its
+        // centre (a coarse quad over a sharp crease); reported, not an error.
         const TriMesh& M = s.mesh;
         const Eigen::Vector3d a = M.V.row(M.F(cface, 0)), b = M.V.row(M.F(cface, 1)), cc = M.V.row(M.F(cface, 2));
         Eigen::Vector3d n = (b - a).cross(cc - a);
         if (e.cut.orientation_reversed) n = -n;
         const Eigen::Vector3d qn = (X[2] - X[0]).cross(X[3] - X[1]);
-        if (qn.dot(n) < 0) ++out.inverted_quads;
+        if (qn.dot(n) < 0) ++out.folded_quads;
         out.quads.push_back(q);
         quad_ll.push_back(ll);
       }

@@ -53,3 +53,28 @@ TEST(QuadMesh, OtherGroupsAndOffGridTilesAreRefused) {
   bad.resolution = 0;
   EXPECT_THROW(extract_quads(embed_for_map(m, g, suggest_marks(m, g), {}), g, bad), InputError);
 }
+
+TEST(QuadMesh, AFoldInTheEmbeddingIsCounted) {
+  // Reflect one free vertex of a 2222 embedding across the opposite side of one of its faces:
+  // its faces fold over, grid points land in flipped faces, and their quads are counted.
+  const TriMesh m = make_icosphere(3, 0.05, 2);
+  const WallpaperGroup& g = find_group("2222");
+  MappedSurface s = embed_for_map(m, g, suggest_marks(m, g), {});
+  const OrbifoldCut& oc = s.embedding.cut;
+  int v = 0;
+  while (oc.kind[static_cast<size_t>(v)] != VertexKind::Free) ++v;
+  const int c = oc.reference_copy[static_cast<size_t>(v)];
+  const RowMat3i& F = s.embedding.uv_faces;
+  for (int f = 0; f < F.rows(); ++f) {
+    int k = 0;
+    while (k < 3 && F(f, k) != c) ++k;
+    if (k == 3) continue;
+    const Eigen::Vector2d x1 = s.embedding.uv.row(F(f, (k + 1) % 3)), x2 = s.embedding.uv.row(F(f, (k + 2) % 3));
+    s.embedding.uv.row(c) = (x1 + x2 - Eigen::Vector2d(s.embedding.uv.row(c))).transpose();
+    break;
+  }
+  QuadMeshOptions o;
+  o.resolution = 40;
+  const QuadMeshResult q = extract_quads(s, g, o);
+  EXPECT_GT(q.inverted_quads + q.unlocated, 0);
+}

@@ -26,7 +26,12 @@ struct QuadMeshResult {
   int euler_characteristic = 0;    ///< V - E + F of the quad mesh
   int boundary_edges = 0, nonmanifold_edges = 0;  ///< edges with one / more than two quads
   int irregular_vertices = 0;      ///< valence != 4 away from the marks
-  int inverted_quads = 0;          ///< quads whose corners' parameter images are not a CCW unit square
+  /// Quads with a corner or their centre in a flipped or degenerate face of the embedding (the
+  /// parameterization is not bijective there, so the quad is inverted on the surface).
+  int inverted_quads = 0;
+  /// Quads whose 3D corners turn against the surface normal at their centre (coarse quads over a
+  /// crease); informational.
+  int folded_quads = 0;
   int unlocated = 0;               ///< grid points (neighbours, cell centres) not found on the surface
   std::vector<int> valence;        ///< #V
   bool closed_manifold() const { return boundary_edges == 0 && nonmanifold_edges == 0 && unlocated == 0; }
