@@ -1,6 +1,9 @@
 #include "orbifold/experiments/quad_outputs.h"
 #include <cstdio>
 #include <filesystem>
+#include <cmath>
+#include "orbifold/analysis/point_location.h"
+#include "orbifold/analysis/symmetric_pattern.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
 #include "orbifold/experiments/version.h"
@@ -21,6 +24,37 @@ std::string quad_status(const QuadMeshResult& q, int input_euler, std::string* w
   return w.empty() ? "ok" : "not-a-quad-mesh";
 }
 
+namespace {
+
+/// The embedding in the plane with its quad cells (the integer grid scaled by N) as a checkerboard.
+RgbRaster quad_picture(const EmbedResult& r, int N, int width) {
+  const Eigen::Vector2d lo = r.uv.colwise().minCoeff().transpose(), hi = r.uv.colwise().maxCoeff().transpose();
+  const Eigen::Vector2d ext = (hi - lo).cwiseMax(1e-12);
+  const double margin = 0.03 * ext.maxCoeff();
+  const double scale = (width - 1) / (ext.x() + 2 * margin);
+  RgbRaster img;
+  img.width = width;
+  img.height = std::max(1, static_cast<int>(std::ceil((ext.y() + 2 * margin) * scale)));
+  img.rgb.assign(3 * static_cast<size_t>(img.width) * img.height, 255);
+  const GroupPointLocator loc(r.uv, r.uv_faces, {Isometry::identity()});
+  for (int j = 0; j < img.height; ++j)
+    for (int i = 0; i < img.width; ++i) {
+      const Eigen::Vector2d q(lo.x() - margin + (i + 0.5) / scale, hi.y() + margin - (j + 0.5) / scale);
+      if (loc.locate_face(q) < 0) continue;
+      const double a = q.x() * N, b = q.y() * N;
+      const double fa = a - std::floor(a), fb = b - std::floor(b);
+      const bool line = std::min({fa, 1 - fa, fb, 1 - fb}) * scale / N < 1.0;  // cell borders about 2 pixels wide
+      const bool odd = (static_cast<long>(std::floor(a)) + static_cast<long>(std::floor(b))) & 1;
+      const std::uint8_t v[3] = {static_cast<std::uint8_t>(line ? 30 : odd ? 70 : 235),
+                                 static_cast<std::uint8_t>(line ? 30 : odd ? 110 : 228),
+                                 static_cast<std::uint8_t>(line ? 40 : odd ? 170 : 210)};
+      std::copy(v, v + 3, img.rgb.begin() + 3 * (static_cast<size_t>(j) * img.width + i));
+    }
+  return img;
+}
+
+}  // namespace
+
 void write_quad_outputs(const std::string& dir, const MappedSurface& s, const QuadMeshResult& q,
                         const QuadMeshOptions& o, const nlohmann::json& extra) {
   std::error_code ec;
@@ -37,6 +71,7 @@ void write_quad_outputs(const std::string& dir, const MappedSurface& s, const Qu
     obj += line;
   }
   write_text_file_atomic(dir + "/quads.obj", obj);
+  write_png_raster(quad_picture(s.embedding, o.resolution, 1000), dir + "/quads.png");
   const int chi = s.mesh.num_vertices() - EdgeTopology(s.mesh).num_edges() + s.mesh.num_faces();
   std::string why;
   nlohmann::json j;
@@ -47,7 +82,8 @@ void write_quad_outputs(const std::string& dir, const MappedSurface& s, const Qu
   j["quads"] = q.to_json();
   j["embedding"] = s.embedding.to_json();
   j["git_revision"] = git_revision();
-  j["outputs"] = {{"written", {"quads.obj", "summary.json"}}};
+  j["outputs"] = {{"written", {"quads.obj", "quads.png", "summary.json"}},
+                  {"quads_png", "the embedding in the plane with the quad cells as a checkerboard"}};
   for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
   write_text_file_atomic(dir + "/summary.json", j.dump(2) + "\n");
 }

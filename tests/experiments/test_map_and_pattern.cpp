@@ -143,3 +143,25 @@ TEST(PatternKind, TexturedObjAndAnInvariantTexture) {
   EXPECT_THROW(parse_experiment({{"kind", "pattern"}, {"pattern", "zigzag"}}, {"p.json", t / ""}), ConfigError);
   EXPECT_THROW(parse_experiment({{"kind", "pattern"}, {"patterns", {{{"scale", 0}}}}}, {"p.json", t / ""}), ConfigError);
 }
+
+TEST(QuadsKind, WritesAClosedQuadMeshThatReadsBack) {
+  const test::TempDir t("orb_quads_kind");
+  write_mesh(t / "m.obj", make_bumpy_blob(3, 0.3, 6));
+  const json j = {{"kind", "quads"}, {"mesh", {{"file", "m.obj"}}},
+                  {"runs", {{{"name", "q2222"}, {"group", "2222"}, {"resolution", 4}},
+                            {{"name", "q333"}, {"group", "333"}, {"resolution", 4}}}}};
+  auto e = parse_experiment(j, {"q.json", t / ""});
+  EXPECT_EQ(parse_experiment(e->resolved_json(), {"q.json", t / ""})->resolved_json(), e->resolved_json());
+  const ExperimentSummary s = run_experiment(*e, t / "out", {false, false});
+  ASSERT_EQ(s.runs.size(), 2u);
+  EXPECT_EQ(s.runs[0].status, "ok") << s.runs[0].message;
+  EXPECT_EQ(s.runs[1].exit_code, 2);  // 333 has no square grid
+  const json sum = read_json(t / "out/q2222/summary.json");
+  EXPECT_EQ(sum.at("quads").at("euler_characteristic").get<int>(), 2);
+  EXPECT_TRUE(fs::exists(t / "out/q2222/quads.png"));
+  const PolyMesh p = read_poly_mesh(t / "out/q2222/quads.obj");
+  ASSERT_EQ(p.num_faces(), sum.at("quads").at("quads").get<int>());
+  for (int f = 0; f < p.num_faces(); ++f) ASSERT_EQ(p.face_size(f), 4);
+  EXPECT_EQ(p.V.rows(), sum.at("quads").at("vertices").get<int>());
+  EXPECT_EQ(p.num_faces(), 2 * 16);  // the 2222 tile has area 2: 2 N^2 cells
+}

@@ -11,7 +11,7 @@ namespace orb {
 std::string quad_status(const QuadMeshResult& q, int input_euler, std::string* why);
 
 /// Writes into `dir` (created if missing): quads.obj (one `v` per quad vertex, one 4-corner `f`
-/// per quad, counter-clockwise) and summary.json (the checks, status, the embedding's record,
+/// per quad, counter-clockwise), quads.png (the embedding with its cells) and summary.json (the checks, status, the embedding's record,
 /// `extra`). Throws IOError.
 void write_quad_outputs(const std::string& dir, const MappedSurface& s, const QuadMeshResult& q,
                         const QuadMeshOptions& o, const nlohmann::json& extra = nlohmann::json::object());
