@@ -29,3 +29,8 @@ set_target_properties(orbifold_weight_policies PROPERTIES RUNTIME_OUTPUT_DIRECTO
 add_executable(orbifold_map_bench map_bench.cpp)
 target_link_libraries(orbifold_map_bench PRIVATE orb_analysis orb_process nlohmann_json::nlohmann_json)
 set_target_properties(orbifold_map_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# 3D rasterizer speed (analysis/render3d.h): orbifold_render_bench, icospheres 20K-1.3M faces
+add_executable(orbifold_render_bench render_bench.cpp)
+target_link_libraries(orbifold_render_bench PRIVATE orb_analysis orb_process)
+set_target_properties(orbifold_render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -8,6 +8,8 @@ PKGS=(build-essential cmake ninja-build pkg-config git
       python3-dev python3-numpy python3-pytest python3-matplotlib pybind11-dev)
 # --sanitizers also brings clang and its sanitizer/libFuzzer runtimes (CI, scripts/fuzz.sh).
 if [ "${1:-}" = "--sanitizers" ]; then PKGS+=(clang libclang-rt-14-dev); fi
+# --browser brings headless Chromium (scripts/check_results_page.sh, the results-page check).
+if [ "${1:-}" = "--browser" ]; then PKGS+=(chromium); fi
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "orbifold/core/errors.h"
@@ -72,5 +73,18 @@ const ColourMap& ColourMap::distortion() {
   static const ColourMap m(256);
   return m;
 }
+
+namespace {
+const Rgb kSeams[] = {{0.12, 0.40, 0.80}, {0.10, 0.62, 0.25}, {0.55, 0.30, 0.78}, {0.00, 0.70, 0.78},
+                      {0.88, 0.30, 0.72}, {0.45, 0.55, 0.05}, {0.30, 0.22, 0.55}, {0.05, 0.45, 0.45}};
+const Rgb kMarks[] = {{0.98, 0.82, 0.10}, {0.10, 0.85, 0.95}, {0.60, 0.95, 0.20},
+                      {1.00, 0.45, 0.85}, {1.00, 1.00, 1.00}, {0.35, 0.35, 0.35}};
+}  // namespace
+
+int seam_colour_count() { return static_cast<int>(std::size(kSeams)); }
+int mark_colour_count() { return static_cast<int>(std::size(kMarks)); }
+Rgb seam_colour(int i) { return kSeams[std::max(0, i) % seam_colour_count()]; }
+Rgb mirror_colour() { return {0.15, 0.15, 0.15}; }
+Rgb mark_colour(int k) { return kMarks[std::max(0, k) % mark_colour_count()]; }
 
 }  // namespace orb

@@ -27,6 +27,7 @@
 #include "orbifold/analysis/colour_map.h"
 #include "orbifold/analysis/view_fit.h"
 #include "orbifold/core/errors.h"
+#include "temp_file.h"
 
 namespace orb {
 
@@ -104,48 +105,9 @@ struct ContextDel {
 using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDel>;
 using ContextPtr = std::unique_ptr<cairo_t, ContextDel>;
 
-// A temporary file that is removed unless committed (renamed onto its final name).
-class TempFile {
-public:
-  explicit TempFile(std::string final_path) : final_(std::move(final_path)), tmp_(final_ + ".tmp") {
-    // A stale temporary file (from a crash) is overwritten; anything else there is not ours.
-    std::error_code ec;
-    const auto st = std::filesystem::symlink_status(tmp_, ec);
-    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
-      throw IOError("cannot write " + final_ + ": " + tmp_ + " exists and is not a regular file");
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  ~TempFile() {
-    if (committed_) return;
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(std::filesystem::symlink_status(tmp_, ec)))
-      std::filesystem::remove(tmp_, ec);
-  }
-  const std::string& tmp() const { return tmp_; }
-  void commit() {
-    std::error_code ec;
-    std::filesystem::rename(tmp_, final_, ec);
-    if (ec) throw IOError("cannot rename " + tmp_ + " to " + final_ + ": " + ec.message());
-    committed_ = true;
-  }
+using detail::TempFile;
 
-private:
-  std::string final_, tmp_;
-  bool committed_ = false;
-};
-
-void check_folder(const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path p(path);
-  if (p.filename().empty()) throw IOError("picture path has no file name: " + path);
-  fs::path dir = p.parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw IOError("cannot write " + path + ": folder " + dir.string() + " does not exist");
-  if (fs::is_directory(p, ec)) throw IOError("cannot write " + path + ": it is a folder");
-}
+void check_folder(const std::string& path) { detail::check_picture_folder(path); }
 
 // ---------------------------------------------------------------------------------------------
 // Input checks and face classification.
@@ -185,6 +147,12 @@ void check_input(const Picture& pic, const PictureOptions& opt) {
     if (!finite2(pic.tile[i])) throw InputError("picture: tile point " + std::to_string(i) + " is not finite");
   for (size_t i = 0; i < pic.marks.size(); ++i)
     if (!finite2(pic.marks[i].first)) throw InputError("picture: mark " + std::to_string(i) + " is not finite");
+  for (size_t i = 0; i < pic.seams.size(); ++i)
+    for (const auto& p : pic.seams[i].points)
+      if (!finite2(p)) throw InputError("picture: seam " + std::to_string(i) + " has a point that is not finite");
+  if (!pic.mark_colours.empty() && pic.mark_colours.size() != pic.marks.size())
+    throw InputError("picture: " + std::to_string(pic.mark_colours.size()) + " mark colours for " +
+                     std::to_string(pic.marks.size()) + " marks");
   for (size_t i = 0; i < pic.elements.size(); ++i) {
     const Isometry& g = pic.elements[i];
     if (!g.A.allFinite() || !g.t.allFinite())
@@ -442,6 +410,34 @@ void draw_tile(cairo_t* cr, const Scene& sc, const Isometry& g, bool full) {
   cairo_stroke(cr);
 }
 
+// Seams: a white under-stroke and the colour on top, so they read over any face colour.
+void draw_seams(cairo_t* cr, const Scene& sc, const Isometry& g, bool full) {
+  const View& v = sc.view;
+  const double w = full ? std::max(2.0, 3.0 * v.u) : std::max(0.8, 1.1 * v.u);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (int pass = 0; pass < 2; ++pass)
+    for (const Polyline2& pl : sc.pic->seams) {
+      if (pl.points.size() < 2) continue;
+      cairo_new_path(cr);
+      for (size_t i = 0; i < pl.points.size(); ++i) {
+        const Eigen::Vector2d q = g(pl.points[i]);
+        if (i == 0)
+          cairo_move_to(cr, v.dx(q.x()), v.dy(q.y()));
+        else
+          cairo_line_to(cr, v.dx(q.x()), v.dy(q.y()));
+      }
+      if (pass == 0) {
+        cairo_set_source_rgba(cr, 1, 1, 1, full ? 0.9 : 0.6);
+        cairo_set_line_width(cr, w + std::max(1.0, 1.5 * v.u));
+      } else {
+        set_rgb(cr, pl.colour, full ? 1.0 : 0.85);
+        cairo_set_line_width(cr, w);
+      }
+      cairo_stroke(cr);
+    }
+}
+
 // Text with a thin white halo so it stays readable over any face colour.
 void halo_text(cairo_t* cr, double x, double y, const std::string& text, const View& v) {
   cairo_move_to(cr, x, y);
@@ -459,14 +455,15 @@ void draw_marks(cairo_t* cr, const Scene& sc) {
   const View& v = sc.view;
   const double r = std::max(3.0, 5.0 * v.u);
   cairo_set_font_size(cr, v.font);
-  for (const auto& m : sc.pic->marks) {
+  for (size_t k = 0; k < sc.pic->marks.size(); ++k) {
+    const auto& m = sc.pic->marks[k];
     const double x = v.dx(m.first.x()), y = v.dy(m.first.y());
     cairo_new_path(cr);
     cairo_arc(cr, x, y, r, 0, 2 * 3.14159265358979323846);
-    cairo_set_source_rgb(cr, 1, 1, 1);
+    set_rgb(cr, sc.pic->mark_colours.empty() ? Rgb{1, 1, 1} : sc.pic->mark_colours[k]);
     cairo_fill_preserve(cr);
     cairo_set_line_width(cr, std::max(1.2, 1.8 * v.u));
-    set_rgb(cr, kMark);
+    set_rgb(cr, sc.pic->mark_colours.empty() ? kMark : Rgb{0.1, 0.1, 0.1});
     cairo_stroke(cr);
     if (m.second.empty()) continue;
     // Beside the mark, never in the title band or the colour-bar band (nor off the picture).
@@ -556,7 +553,11 @@ void draw_scene(cairo_t* cr, const Scene& sc, bool raster) {
   for (const Isometry& g : sc.elems)
     if (!is_identity(g)) draw_tile(cr, sc, g, false);
   for (const Isometry& g : sc.elems)
+    if (!is_identity(g)) draw_seams(cr, sc, g, false);
+  for (const Isometry& g : sc.elems)
     if (is_identity(g)) draw_tile(cr, sc, g, true);
+  for (const Isometry& g : sc.elems)
+    if (is_identity(g)) draw_seams(cr, sc, g, true);
   draw_marks(cr, sc);
   if (sc.pic->face_value.size() != 0) draw_colour_bar(cr, sc);
   if (!sc.opt->title.empty()) {

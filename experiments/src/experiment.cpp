@@ -128,7 +128,9 @@ void apply_override(json& j, const std::string& assignment) {
   *cur = std::move(v);
 }
 
-std::unique_ptr<Experiment> parse_experiment(const json& j, const ExperimentSource& src) {
+namespace {
+// Dispatches on "kind" (default "embed"); messages are prefixed with the file.
+std::unique_ptr<Experiment> parse_kind(const json& j, const ExperimentSource& src) {
   std::string kind = "embed";
   if (j.is_object() && j.contains("kind")) {
     if (!j.at("kind").is_string()) throw ConfigError(src.file + ": kind: expected a string, found " + j.at("kind").dump());
@@ -142,6 +144,69 @@ std::unique_ptr<Experiment> parse_experiment(const json& j, const ExperimentSour
     throw ConfigError(src.file + ": " + m);
   }
 }
+}  // namespace
+
+void check_paper_block(const json& p) {
+  if (!p.is_object()) throw ConfigError("paper: expected an object, found " + p.dump());
+  auto str = [&](const json& o, const std::string& path, const std::string& k, bool required) {
+    if (!o.contains(k)) {
+      if (required) throw ConfigError(path + ": missing \"" + k + "\"");
+      return;
+    }
+    if (!o.at(k).is_string()) throw ConfigError(path + "." + k + ": expected a string, found " + o.at(k).dump());
+  };
+  for (auto it = p.begin(); it != p.end(); ++it)
+    if (it.key() != "figure" && it.key() != "title" && it.key() != "mesh" && it.key() != "numbers")
+      throw ConfigError("paper." + it.key() + ": unknown key (known: figure, title, mesh, numbers)");
+  str(p, "paper", "figure", true);
+  str(p, "paper", "title", false);
+  str(p, "paper", "mesh", false);
+  if (!p.contains("numbers")) return;
+  const json& ns = p.at("numbers");
+  if (!ns.is_array()) throw ConfigError("paper.numbers: expected a list, found " + ns.dump());
+  for (size_t i = 0; i < ns.size(); ++i) {
+    const std::string path = "paper.numbers[" + std::to_string(i) + "]";
+    const json& n = ns[i];
+    if (!n.is_object()) throw ConfigError(path + ": expected an object");
+    for (auto it = n.begin(); it != n.end(); ++it)
+      if (it.key() != "what" && it.key() != "paper" && it.key() != "ours" && it.key() != "note")
+        throw ConfigError(path + "." + it.key() + ": unknown key (known: what, paper, ours, note)");
+    str(n, path, "what", true);
+    str(n, path, "ours", false);
+    str(n, path, "note", false);
+    if (n.contains("paper") && !n.at("paper").is_string() && !n.at("paper").is_number())
+      throw ConfigError(path + ".paper: expected a number or a string, found " + n.at("paper").dump());
+    if (n.contains("ours")) {
+      const std::string o = n.at("ours").get<std::string>();
+      const auto colon = o.find(':');
+      if (colon == std::string::npos || colon == 0 || colon + 1 == o.size() || o.find("..") != std::string::npos ||
+          o[0] == '/')
+        throw ConfigError(path + ".ours: expected FILE:key.path inside the experiment's output (e.g. "
+                          "\"run0/summary.json:distortion.max\"), found '" + o + "'");
+    }
+  }
+}
+
+std::unique_ptr<Experiment> parse_experiment(const json& j_in, const ExperimentSource& src) {
+  json paper;
+  const json* jp = &j_in;
+  json stripped;
+  if (j_in.is_object() && j_in.contains("paper")) {
+    try {
+      check_paper_block(j_in.at("paper"));
+    } catch (const ConfigError& e) {
+      throw ConfigError(src.file + ": " + e.what());
+    }
+    paper = j_in.at("paper");
+    stripped = j_in;
+    stripped.erase("paper");
+    jp = &stripped;
+  }
+  auto e = parse_kind(*jp, src);
+  e->paper = paper;
+  return e;
+}
+
 
 std::unique_ptr<Experiment> load_experiment(const std::string& path, const std::vector<std::string>& overrides) {
   json j = read_experiment_json(path);
@@ -177,11 +242,12 @@ int ExperimentSummary::exit_code() const {
   return c;
 }
 
-ExperimentSummary run_experiment(Experiment& e, const std::string& out_dir, const RunExperimentOptions& o) {
+ExperimentSummary run_experiment_in(Experiment& e, const std::string& dir, const RunExperimentOptions& o) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  OutputFolder folder(out_dir, o.force);
-  if (o.progress && !folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IOError(dir + ": cannot create folder (" + ec.message() + ")");
   json meta = json::object();
   ProgressFn progress;
   if (o.progress)
@@ -190,9 +256,11 @@ ExperimentSummary run_experiment(Experiment& e, const std::string& out_dir, cons
                    r.message.empty() ? "" : ": ", r.message.c_str());
     };
   ExperimentSummary sum;
-  sum.out_dir = folder.target();
-  sum.runs = e.run(folder.path(), meta, progress);
-  write_text_file_atomic(folder.path() + "/config.resolved.json", e.resolved_json().dump(2) + "\n");
+  sum.out_dir = dir;
+  sum.runs = e.run(dir, meta, progress);
+  json resolved = e.resolved_json();
+  if (!e.paper.is_null()) resolved["paper"] = e.paper;
+  write_text_file_atomic(dir + "/config.resolved.json", resolved.dump(2) + "\n");
   json runs = json::array();
   for (const auto& r : sum.runs) {
     json rj = {{"name", r.name}, {"status", r.status}, {"exit_code", r.exit_code}, {"total_s", r.seconds}};
@@ -201,13 +269,23 @@ ExperimentSummary run_experiment(Experiment& e, const std::string& out_dir, cons
     runs.push_back(rj);
   }
   meta["kind"] = e.kind();
+  meta["name"] = e.name();
+  if (!e.paper.is_null()) meta["paper"] = e.paper;
   meta["git_revision"] = git_revision();
   meta["version"] = version_string();
   meta["hardware_threads"] = std::thread::hardware_concurrency();
   meta["runs"] = runs;
   meta["failed_runs"] = sum.failed_runs();
   meta["total_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
-  write_text_file_atomic(folder.path() + "/meta.json", meta.dump(2) + "\n");
+  write_text_file_atomic(dir + "/meta.json", meta.dump(2) + "\n");
+  return sum;
+}
+
+ExperimentSummary run_experiment(Experiment& e, const std::string& out_dir, const RunExperimentOptions& o) {
+  OutputFolder folder(out_dir, o.force);
+  if (o.progress && !folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
+  ExperimentSummary sum = run_experiment_in(e, folder.path(), o);
+  sum.out_dir = folder.target();
   folder.commit();
   return sum;
 }

@@ -1,4 +1,5 @@
 // The output-option table: one line per OutputOptions field (see option_table.h).
+#include <cmath>
 #include "orbifold/embeddings/option_builders.h"
 #include "orbifold/experiments/outputs.h"
 
@@ -7,6 +8,14 @@ namespace orb {
 bool OutputOptions::valid(std::string* why) const {
   if (image_width < 16 || image_width > 20000) {
     if (why) *why = "image_width must be in [16, 20000]";
+    return false;
+  }
+  if (render_face_budget < 0) {
+    if (why) *why = "render_face_budget must be >= 0";
+    return false;
+  }
+  if (!std::isfinite(render_azimuth) || !std::isfinite(render_elevation) || std::abs(render_elevation) > 90) {
+    if (why) *why = "render_azimuth must be finite and render_elevation in [-90, 90]";
     return false;
   }
   if (svg_face_budget < 0) {
@@ -30,6 +39,16 @@ const std::vector<OptionSpec<OutputOptions>>& output_option_table() {
       integer_option<O>("svg_face_budget", "--svg-face-budget",
                         "an SVG is written only if it draws at most this many triangles (copies x faces); else a note in summary.json",
                         [](O& o) -> auto& { return o.svg_face_budget; }),
+      bool_option<O>("render", "--no-render",
+                     "render.png (3D, coloured by distortion, marks as spheres, cuts as tubes) and render_uv.png (UV checkerboard)",
+                     [](O& o) -> auto& { return o.render; }),
+      integer_option<O>("render_face_budget", "--render-face-budget",
+                        "the 3D renders are written only for meshes with at most this many faces; else a note in summary.json",
+                        [](O& o) -> auto& { return o.render_face_budget; }),
+      number_option<O>("render_azimuth", "--render-azimuth", "3D render: view azimuth around +y, degrees (0 = from +z)",
+                       [](O& o) -> auto& { return o.render_azimuth; }),
+      number_option<O>("render_elevation", "--render-elevation", "3D render: view elevation above the xz plane, degrees",
+                       [](O& o) -> auto& { return o.render_elevation; }),
   };
   return table;
 }

@@ -1,7 +1,11 @@
 #include "orbifold/experiments/outputs.h"
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <system_error>
+#include "orbifold/analysis/cut_decorations.h"
 #include "orbifold/analysis/render.h"
+#include "orbifold/analysis/render3d.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
 #include "orbifold/groups/mark_label.h"
@@ -14,6 +18,22 @@ namespace orb {
 
 namespace {
 nlohmann::json mat2(const Eigen::Matrix2d& m) { return {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}}; }
+
+// Per role, the sum of the tile's interior angles at the vertices of that role, in degrees: a
+// cone of order k gets 360/k (the paper's cone angles, Fig. 3), a corner of order k 180/k.
+nlohmann::json tile_angles_deg(const Tile& t) {
+  nlohmann::json out = nlohmann::json::object();
+  const size_t n = t.vertices.size();
+  for (size_t i = 0; i < n && n >= 3; ++i) {
+    const Eigen::Vector2d v = t.vertices[i].pos, e1 = t.vertices[(i + 1) % n].pos - v,
+                          e2 = t.vertices[(i + n - 1) % n].pos - v;
+    double a = std::atan2(e1.x() * e2.y() - e1.y() * e2.x(), e1.dot(e2));
+    if (a < 0) a += 2 * 3.14159265358979323846;
+    const std::string& role = t.vertices[i].role;
+    out[role] = (out.contains(role) ? out[role].get<double>() : 0.0) + a * 180 / 3.14159265358979323846;
+  }
+  return out;
+}
 }  // namespace
 
 nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup&, const EmbedOptions&) {
@@ -27,6 +47,7 @@ nlohmann::json embedding_summary_json(const EmbedResult& r, const EmbedOptions& 
   j["tile_shape"] = {{"requested", mat2(eo.tile_shape)},
                      {"used", mat2(r.shape_map)},
                      {"from_shape_fix", mat2(r.shape_map * eo.tile_shape.inverse())}};
+  j["tile_angles_deg"] = tile_angles_deg(r.tile);
   return j;
 }
 
@@ -77,9 +98,17 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
   for (const auto& [name, v] : r.cut.role_vertex) {
     const Role& role = g.role(name);
     if (role.kind != RoleKind::Cone && role.kind != RoleKind::Corner) continue;
+    // The k-th mark's colour is its sphere's in render.png (cut_decorations.h).
+    int k = mark_colour_count() - 1;
+    for (size_t i = 0; i < r.cut.mark_roles.size(); ++i)
+      if (r.cut.mark_roles[i] == name) k = static_cast<int>(i);
     for (int c = 0; c < nc; ++c)
-      if (r.cut.cut.orig[c] == v) pic.marks.push_back({Eigen::Vector2d(r.uv.row(c)), mark_label(role)});
+      if (r.cut.cut.orig[c] == v) {
+        pic.marks.push_back({Eigen::Vector2d(r.uv.row(c)), mark_label(role)});
+        pic.mark_colours.push_back(mark_colour(k));
+      }
   }
+  pic.seams = seam_polylines(r.cut, r.uv);
   PictureOptions po;
   po.width = oo.image_width;
   po.title = g.conway + " (" + g.iuc + "), " + to_string(eo.weights) + " weights, mean distortion " +
@@ -100,8 +129,46 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
       for (const auto& b : r.tile.vertices) diam = std::max(diam, (a.pos - b.pos).norm());
     pic.elements = group_elements_near(r.tile, 1.25 * diam);
     pic.marks.clear();
+    pic.mark_colours.clear();
     po.title = g.conway + " tiling (" + std::to_string(pic.elements.size()) + " images of the embedding)";
     picture("tiling", static_cast<long long>(pic.elements.size()) * r.cut.cut.F.rows());
+  }
+  if (oo.render && oo.png) {
+    const long long nf = mesh.num_faces();
+    if (nf > oo.render_face_budget) {
+      const std::string note = "not written: the mesh has " + std::to_string(nf) + " faces, above render_face_budget " +
+                               std::to_string(oo.render_face_budget);
+      skipped["render.png"] = note;
+      skipped["render_uv.png"] = note;
+    } else {
+      const CutDecorations3d deco = cut_decorations_3d(mesh.V, r.cut);
+      Scene3d sc;
+      sc.V = &mesh.V;
+      sc.F = &mesh.F;
+      sc.spheres = deco.spheres;
+      sc.tubes = deco.tubes;
+      Render3dOptions ro;
+      ro.width = oo.image_width;
+      ro.height = std::max(16, oo.image_width * 3 / 4);
+      ro.supersample = nf > 300000 ? 2 : 3;
+      ro.azimuth_deg = oo.render_azimuth;
+      ro.elevation_deg = oo.render_elevation;
+      ro.value_lo = 1;
+      ro.value_hi = po.distortion_cap;  // the tile picture's colour scale
+      sc.face_value = r.distortion;
+      write_png(render_scene(sc, ro), dir + "/render.png");
+      written.push_back("render.png");
+      // The UVs as a checkerboard: about 8 cells across the tile.
+      double diam = 0;
+      for (const auto& a : r.tile.vertices)
+        for (const auto& b : r.tile.vertices) diam = std::max(diam, (a.pos - b.pos).norm());
+      sc.face_value.resize(0);
+      sc.uv = &r.uv;
+      sc.uv_faces = &r.cut.cut.F;
+      ro.checker_cells = diam > 0 ? 8.0 / diam : 8.0;
+      write_png(render_scene(sc, ro), dir + "/render_uv.png");
+      written.push_back("render_uv.png");
+    }
   }
   if (oo.summary) {
     nlohmann::json j = embedding_summary_json(r, eo);

@@ -38,4 +38,14 @@ private:
   std::vector<Rgb> table_;
 };
 
+/// Categorical colours shared by the 2D and 3D pictures, so a seam or a mark has the same colour
+/// in both. seam_colour(i): seam pair i (both sides of a cut; 8 saturated colours, none near the
+/// distortion map's cream-to-red, repeating after 8); mirror_colour(): mirror sides; mark_colour(k):
+/// the k-th mark (6 colours, repeating). Negative arguments count as 0.
+Rgb seam_colour(int i);
+Rgb mirror_colour();
+Rgb mark_colour(int k);
+int seam_colour_count();  ///< 8
+int mark_colour_count();  ///< 6
+
 }  // namespace orb

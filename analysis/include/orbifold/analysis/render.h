@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 #include <Eigen/Core>
+#include "orbifold/analysis/colour_map.h"
 #include "orbifold/core/mesh.h"
 #include "orbifold/groups/isometry.h"
 
@@ -19,11 +20,19 @@ struct PictureOptions {
   bool valid(std::string* why) const;
 };
 
+/// A coloured polyline in the plane (a seam of the cut disk, a mirror side).
+struct Polyline2 {
+  std::vector<Eigen::Vector2d> points;
+  Rgb colour;
+};
+
 /// What to draw. uv: #UV by 2 positions; F: #F by 3 indices into uv; face_value: #F (e.g.
 /// conformal distortion sigma_max/sigma_min, >= 1) or empty for a flat colour; flipped faces
 /// (negative signed area) are drawn in black. tile: polygon outline (CCW); marks: points to circle
 /// with labels. elements: group elements whose images of the mesh are also drawn (tiling picture;
-/// the identity draws the embedding itself, others are drawn lighter).
+/// the identity draws the embedding itself, others are drawn lighter). seams: polylines drawn over
+/// every image (thick on the embedding itself, thin on the others). mark_colours: empty, or one
+/// fill colour per mark (default white).
 struct Picture {
   const RowMat2d* uv = nullptr;
   const RowMat3i* F = nullptr;
@@ -31,6 +40,8 @@ struct Picture {
   std::vector<Eigen::Vector2d> tile;
   std::vector<std::pair<Eigen::Vector2d, std::string>> marks;
   std::vector<Isometry> elements;  ///< empty = identity only
+  std::vector<Polyline2> seams;
+  std::vector<Rgb> mark_colours;
 };
 
 /// Writes PNG and/or SVG (either path may be empty) atomically (temp name + rename).

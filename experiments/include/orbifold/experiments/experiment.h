@@ -47,6 +47,11 @@ public:
   /// Attempts every run, writing into `dir` (the staging folder); adds kind-specific numbers to
   /// `meta`. Throws only when nothing can be run at all (e.g. the mesh cannot be read).
   virtual std::vector<RunRecord> run(const std::string& dir, nlohmann::json& meta, const ProgressFn& progress) = 0;
+  /// The file's "paper" block (what the results page shows next to the outputs; null if none).
+  /// parse_experiment takes it off the JSON before the kind parses the rest (any kind has it):
+  /// {"figure": "Fig. 2", "title": "...", "mesh": "stand-in ...", "numbers": [{"what": "...",
+  ///  "paper": 1.14 or "...", "ours": "RUN/summary.json:distortion.max", "note": "..."}]}.
+  nlohmann::json paper;
 };
 
 struct ExperimentKind {
@@ -85,6 +90,13 @@ struct RunExperimentOptions {
   bool force = false;        ///< write into a non-empty folder orbifold did not write (OutputFolder)
   bool progress = true;      ///< one line per run on stderr
 };
+
+/// Checks a "paper" block (see Experiment::paper); throws ConfigError naming the key.
+void check_paper_block(const nlohmann::json& paper);
+
+/// Runs `e` into the folder `dir` (created; no OutputFolder: the caller owns it) and writes
+/// config.resolved.json and meta.json there (meta.json carries the paper block).
+ExperimentSummary run_experiment_in(Experiment& e, const std::string& dir, const RunExperimentOptions& o = {});
 
 /// Runs `e` into `out_dir` (an OutputFolder: staged, manifest, never touches other files) and
 /// writes config.resolved.json and meta.json beside the runs. Throws when nothing could be run.

@@ -16,6 +16,11 @@ struct OutputOptions {
   /// An SVG is written only if it draws at most this many triangles (faces x copies): SVG
   /// size grows with the faces (about 100 bytes each), PNG does not. Else summary.json says why.
   int svg_face_budget = 100000;
+  /// render.png (the mesh in 3D coloured by conformal distortion, marks as spheres, the cut as
+  /// tubes in the tile picture's seam colours) and render_uv.png (a checkerboard through the UVs).
+  bool render = true;
+  int render_face_budget = 2000000;  ///< meshes with more faces are not rendered (summary.json says so)
+  double render_azimuth = 0, render_elevation = 15;  ///< view direction, degrees (render3d.h view_direction)
   bool valid(std::string* why) const;  ///< defined with the table (output_options.cpp)
 };
 

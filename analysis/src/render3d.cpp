@@ -1,0 +1,572 @@
+// The 3D rasterizer: project, rasterize into a supersampled depth + triangle-id buffer, then shade
+// each sample from its triangle and box-filter down to pixels.
+//
+// Rasterization: sample centres at (i + 0.5, j + 0.5) of the supersampled grid, edge functions
+// with a top-left rule (a sample on an edge shared by two triangles is covered exactly once), the
+// depth key interpolated affinely in screen space (1/z for a pinhole camera, C - z orthographic:
+// larger is nearer). Triangles are taken in both orientations (no back-face culling); ties in
+// depth keep the first triangle drawn. The screen is split into row bands that threads take from
+// a counter; every band sees the triangles in the same order, so the image does not depend on the
+// thread count. Shading is deferred: a sample's colour is computed once from its triangle id, with
+// perspective-correct barycentrics for interpolated values and UVs.
+#include "orbifold/analysis/render3d.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <thread>
+
+#include "orbifold/core/errors.h"
+#include "orbifold/core/generators.h"
+#include "temp_file.h"
+
+namespace orb {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+bool finite3(const Eigen::Vector3d& p) { return p.allFinite(); }
+}  // namespace
+
+bool Camera::valid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!finite3(eye) || !finite3(target) || !finite3(up)) return fail("camera: eye, target and up must be finite");
+  const Eigen::Vector3d d = target - eye;
+  if (!(d.norm() > 0)) return fail("camera: eye and target coincide");
+  if (!(d.normalized().cross(up).norm() > 1e-9 * up.norm())) return fail("camera: up is parallel to the view direction");
+  if (!(fov_deg >= 0 && fov_deg < 120)) return fail("camera: fov_deg must be in [0, 120)");
+  if (fov_deg == 0 && !(ortho_height > 0 && std::isfinite(ortho_height)))
+    return fail("camera: ortho_height must be a finite number > 0");
+  if (why) why->clear();
+  return true;
+}
+
+bool Render3dOptions::valid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (width < 8 || width > 16000 || height < 8 || height > 16000)
+    return fail("render size " + std::to_string(width) + " x " + std::to_string(height) + " is outside [8, 16000]");
+  if (supersample < 1 || supersample > 8) return fail("supersample must be in [1, 8]");
+  if (static_cast<double>(width) * height * supersample * supersample > 4.0e8)
+    return fail("render size x supersample^2 is above 4e8 samples");
+  if (!std::isfinite(azimuth_deg) || !std::isfinite(elevation_deg)) return fail("azimuth/elevation must be finite");
+  if (!(fov_deg >= 0 && fov_deg < 120)) return fail("fov_deg must be in [0, 120)");
+  if (!auto_camera && !camera.valid(why)) return false;
+  if (!(std::isfinite(value_lo) && std::isfinite(value_hi) && value_lo < value_hi))
+    return fail("value range: need finite value_lo < value_hi");
+  if (!(checker_cells > 0 && std::isfinite(checker_cells))) return fail("checker_cells must be a finite number > 0");
+  if (!(ambient >= 0 && diffuse >= 0 && ambient + diffuse <= 1.5)) return fail("ambient, diffuse must be >= 0 with sum <= 1.5");
+  if (threads < 0 || threads > 256) return fail("threads must be in [0, 256]");
+  if (why) why->clear();
+  return true;
+}
+
+Rgb Image::at(int x, int y) const {
+  const size_t i = 3 * (static_cast<size_t>(y) * width + x);
+  return {rgb[i] / 255.0, rgb[i + 1] / 255.0, rgb[i + 2] / 255.0};
+}
+
+Eigen::Vector3d view_direction(double azimuth_deg, double elevation_deg) {
+  const double a = azimuth_deg * kPi / 180, e = elevation_deg * kPi / 180;
+  return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
+}
+
+Eigen::Vector3d head_light() { return Eigen::Vector3d(-0.35, 0.45, 1.0).normalized(); }
+
+Camera fit_camera(const RowMat3d& P, const Eigen::Vector3d& dir_in, double fov_deg, double aspect) {
+  if (P.rows() == 0) throw InputError("fit_camera: no points");
+  if (!(dir_in.norm() > 0) || !dir_in.allFinite()) throw InputError("fit_camera: view direction is zero or not finite");
+  if (!(aspect > 0) || !std::isfinite(aspect)) throw InputError("fit_camera: aspect must be > 0");
+  const Eigen::Vector3d lo = P.colwise().minCoeff().transpose(), hi = P.colwise().maxCoeff().transpose();
+  const Eigen::Vector3d c = 0.5 * (lo + hi);
+  double r = std::sqrt((P.rowwise() - c.transpose()).rowwise().squaredNorm().maxCoeff());
+  if (!(r > 0)) r = 1;
+  const Eigen::Vector3d dir = dir_in.normalized();
+  Camera cam;
+  cam.target = c;
+  cam.up = std::abs(dir.y()) > 0.99 ? Eigen::Vector3d(0, 0, -1) : Eigen::Vector3d(0, 1, 0);
+  cam.fov_deg = fov_deg;
+  const double margin = 1.03;
+  if (fov_deg > 0) {
+    const double half_v = 0.5 * fov_deg * kPi / 180;
+    const double half_h = std::atan(std::tan(half_v) * aspect);
+    cam.eye = c + dir * (margin * r / std::sin(std::min(half_v, half_h)));
+  } else {
+    cam.ortho_height = 2 * margin * r * std::max(1.0, 1.0 / aspect);
+    cam.eye = c + dir * (3 * r);
+  }
+  return cam;
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Helper geometry: spheres and tubes as triangles with per-vertex normals and a colour each.
+
+struct Extras {
+  std::vector<Eigen::Vector3d> P, N;
+  std::vector<int> T;  // 3 per triangle
+  std::vector<Rgb> colour;  // per triangle
+  int triangles() const { return static_cast<int>(colour.size()); }
+};
+
+const TriMesh& unit_sphere(int level) {
+  static const TriMesh fine = make_icosphere(3), coarse = make_icosphere(1);
+  return level > 0 ? fine : coarse;
+}
+
+void add_sphere(Extras& x, const Eigen::Vector3d& c, double r, const Rgb& col, int level) {
+  const TriMesh& s = unit_sphere(level);
+  const int base = static_cast<int>(x.P.size());
+  for (int i = 0; i < s.num_vertices(); ++i) {
+    const Eigen::Vector3d n = s.V.row(i).transpose().normalized();
+    x.P.push_back(c + r * n);
+    x.N.push_back(n);
+  }
+  for (int f = 0; f < s.num_faces(); ++f) {
+    for (int k = 0; k < 3; ++k) x.T.push_back(base + s.F(f, k));
+    x.colour.push_back(col);
+  }
+}
+
+void add_tube(Extras& x, const Tube3& t) {
+  constexpr int kSides = 10;
+  for (size_t i = 0; i + 1 < t.points.size(); ++i) {
+    const Eigen::Vector3d a = t.points[i], b = t.points[i + 1], d = b - a;
+    const double len = d.norm();
+    if (!(len > 0)) continue;
+    const Eigen::Vector3d u = d / len;
+    Eigen::Vector3d e1 = std::abs(u.x()) < 0.9 ? u.cross(Eigen::Vector3d::UnitX()) : u.cross(Eigen::Vector3d::UnitY());
+    e1.normalize();
+    const Eigen::Vector3d e2 = u.cross(e1);
+    const int base = static_cast<int>(x.P.size());
+    for (int k = 0; k < kSides; ++k) {
+      const double ang = 2 * kPi * k / kSides;
+      const Eigen::Vector3d n = std::cos(ang) * e1 + std::sin(ang) * e2;
+      x.P.push_back(a + t.radius * n);
+      x.N.push_back(n);
+      x.P.push_back(b + t.radius * n);
+      x.N.push_back(n);
+    }
+    for (int k = 0; k < kSides; ++k) {
+      const int k1 = (k + 1) % kSides;
+      const int a0 = base + 2 * k, b0 = a0 + 1, a1 = base + 2 * k1, b1 = a1 + 1;
+      x.T.insert(x.T.end(), {a0, a1, b1, a0, b1, b0});
+      x.colour.push_back(t.colour);
+      x.colour.push_back(t.colour);
+    }
+  }
+  // Round joints (and ends) so bends and open ends show no gaps.
+  for (const Eigen::Vector3d& p : t.points) add_sphere(x, p, t.radius, t.colour, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Projection.
+
+struct Projected {
+  std::vector<float> x, y, key;  // supersampled screen position, depth key (> 0; 0 = not drawn)
+  std::vector<float> z;          // camera-space depth (perspective weights)
+};
+
+struct Projector {
+  Eigen::Vector3d eye, right, up, fwd;
+  bool persp = true;
+  double f = 1, scale = 1, cx = 0, cy = 0, near = 0, key_offset = 0;
+};
+
+Projector make_projector(const Camera& cam, int W, int H, double scene_radius, const Eigen::Vector3d& scene_centre) {
+  Projector p;
+  p.eye = cam.eye;
+  p.fwd = (cam.target - cam.eye).normalized();
+  p.right = p.fwd.cross(cam.up).normalized();
+  p.up = p.right.cross(p.fwd);
+  p.cx = 0.5 * W;
+  p.cy = 0.5 * H;
+  p.persp = cam.fov_deg > 0;
+  if (p.persp) {
+    p.f = 0.5 * H / std::tan(0.5 * cam.fov_deg * kPi / 180);
+    p.near = 1e-6 * std::max(1e-300, (cam.target - cam.eye).norm());
+  } else {
+    p.scale = H / cam.ortho_height;
+    // key = offset - z stays > 0 for everything up to far beyond the scene.
+    p.key_offset = (scene_centre - cam.eye).dot(p.fwd) + 4 * scene_radius + 1;
+  }
+  return p;
+}
+
+void project_points(const Projector& pr, const std::vector<Eigen::Vector3d>* pts, const RowMat3d* M, Projected& out) {
+  const size_t n = pts ? pts->size() : static_cast<size_t>(M->rows());
+  out.x.resize(n);
+  out.y.resize(n);
+  out.key.resize(n);
+  out.z.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d q = pts ? (*pts)[i] : Eigen::Vector3d(M->row(static_cast<Eigen::Index>(i)).transpose());
+    const Eigen::Vector3d d = q - pr.eye;
+    const double x = d.dot(pr.right), y = d.dot(pr.up), z = d.dot(pr.fwd);
+    out.z[i] = static_cast<float>(z);
+    if (pr.persp) {
+      if (!(z > pr.near)) {
+        out.x[i] = out.y[i] = 0;
+        out.key[i] = 0;
+        continue;
+      }
+      out.x[i] = static_cast<float>(pr.cx + pr.f * x / z);
+      out.y[i] = static_cast<float>(pr.cy - pr.f * y / z);
+      out.key[i] = static_cast<float>(1.0 / z);
+    } else {
+      out.x[i] = static_cast<float>(pr.cx + pr.scale * x);
+      out.y[i] = static_cast<float>(pr.cy - pr.scale * y);
+      out.key[i] = static_cast<float>(std::max(1e-30, pr.key_offset - z));
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rasterization into [row0, row1) of a W-wide buffer.
+
+struct Buffers {
+  int W = 0, H = 0;
+  std::vector<float> depth;
+  std::vector<std::int32_t> id;
+};
+
+// A sample exactly on an edge (edge function 0) belongs to the triangle whose edge vector passes
+// this test: of the two triangles sharing an edge, which run along it in opposite directions once
+// both are oriented alike, exactly one passes it.
+inline bool top_left(double ex, double ey) { return ey < 0 || (ey == 0 && ex > 0); }
+
+void raster_triangles(const Projected& pj, const int* T, int ntri, std::int32_t id_offset, int row0, int row1,
+                      Buffers& b) {
+  const int W = b.W;
+  for (int t = 0; t < ntri; ++t) {
+    int i0 = T[3 * t], i1 = T[3 * t + 1], i2 = T[3 * t + 2];
+    if (pj.key[i0] <= 0 || pj.key[i1] <= 0 || pj.key[i2] <= 0) continue;
+    const double ymin = std::min({pj.y[i0], pj.y[i1], pj.y[i2]}), ymax = std::max({pj.y[i0], pj.y[i1], pj.y[i2]});
+    // Sample rows j with j + 0.5 in [ymin, ymax].
+    int jy0 = static_cast<int>(std::ceil(ymin - 0.5)), jy1 = static_cast<int>(std::floor(ymax - 0.5));
+    jy0 = std::max(jy0, row0);
+    jy1 = std::min(jy1, row1 - 1);
+    if (jy0 > jy1) continue;
+    const double xmin = std::min({pj.x[i0], pj.x[i1], pj.x[i2]}), xmax = std::max({pj.x[i0], pj.x[i1], pj.x[i2]});
+    int ix0 = static_cast<int>(std::ceil(xmin - 0.5)), ix1 = static_cast<int>(std::floor(xmax - 0.5));
+    ix0 = std::max(ix0, 0);
+    ix1 = std::min(ix1, W - 1);
+    if (ix0 > ix1) continue;
+    double x0 = pj.x[i0], y0 = pj.y[i0], x1 = pj.x[i1], y1 = pj.y[i1], x2 = pj.x[i2], y2 = pj.y[i2];
+    double area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+    if (area == 0 || !std::isfinite(area)) continue;
+    double k0 = pj.key[i0], k1 = pj.key[i1], k2 = pj.key[i2];
+    if (area < 0) {  // make the orientation positive (y down: clockwise on screen)
+      std::swap(x1, x2);
+      std::swap(y1, y2);
+      std::swap(k1, k2);
+      area = -area;
+    }
+    // Edge function of edge (a -> b) at p: (b - a) x (p - a); positive inside.
+    auto setup = [](double ax, double ay, double bx, double by, double& A, double& B, double& C) {
+      A = -(by - ay);
+      B = bx - ax;
+      C = -(A * ax + B * ay);
+    };
+    double A0, B0, C0, A1, B1, C1, A2, B2, C2;
+    setup(x1, y1, x2, y2, A0, B0, C0);  // opposite vertex 0
+    setup(x2, y2, x0, y0, A1, B1, C1);  // opposite vertex 1
+    setup(x0, y0, x1, y1, A2, B2, C2);  // opposite vertex 2
+    const bool tl0 = top_left(x2 - x1, y2 - y1), tl1 = top_left(x0 - x2, y0 - y2), tl2 = top_left(x1 - x0, y1 - y0);
+    const double inv = 1.0 / area;
+    for (int j = jy0; j <= jy1; ++j) {
+      const double py = j + 0.5;
+      double px = ix0 + 0.5;
+      double w0 = A0 * px + B0 * py + C0, w1 = A1 * px + B1 * py + C1, w2 = A2 * px + B2 * py + C2;
+      float* drow = b.depth.data() + static_cast<size_t>(j) * W;
+      std::int32_t* irow = b.id.data() + static_cast<size_t>(j) * W;
+      for (int i = ix0; i <= ix1; ++i, w0 += A0, w1 += A1, w2 += A2) {
+        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+        if ((w0 == 0 && !tl0) || (w1 == 0 && !tl1) || (w2 == 0 && !tl2)) continue;
+        const float key = static_cast<float>((w0 * k0 + w1 * k1 + w2 * k2) * inv);
+        if (key > drow[i]) {
+          drow[i] = key;
+          irow[i] = id_offset + t;
+        }
+      }
+    }
+  }
+}
+
+void parallel_bands(int rows, int threads, const std::function<void(int, int)>& fn) {
+  const int band = 32;
+  const int nb = (rows + band - 1) / band;
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int k; (k = next.fetch_add(1)) < nb;) fn(k * band, std::min(rows, (k + 1) * band));
+  };
+  const int nt = std::max(1, std::min(threads, nb));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < nt; ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+}
+
+// Screen-space barycentrics of sample (px, py) in triangle (a, b, c) of pj; returns false if the
+// triangle is degenerate on screen.
+inline bool screen_bary(const Projected& pj, int a, int b, int c, double px, double py, double w[3]) {
+  const double x0 = pj.x[a], y0 = pj.y[a], x1 = pj.x[b], y1 = pj.y[b], x2 = pj.x[c], y2 = pj.y[c];
+  const double area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+  if (area == 0) return false;
+  w[1] = ((px - x0) * (y2 - y0) - (py - y0) * (x2 - x0)) / area;
+  w[2] = ((x1 - x0) * (py - y0) - (y1 - y0) * (px - x0)) / area;
+  w[0] = 1 - w[1] - w[2];
+  return true;
+}
+
+// Perspective-correct weights from screen-space ones.
+inline void correct(const Projected& pj, bool persp, int a, int b, int c, double w[3]) {
+  if (!persp) return;
+  const double q0 = w[0] / pj.z[a], q1 = w[1] / pj.z[b], q2 = w[2] / pj.z[c];
+  const double s = q0 + q1 + q2;
+  if (!(s != 0)) return;
+  w[0] = q0 / s;
+  w[1] = q1 / s;
+  w[2] = q2 / s;
+}
+
+Rgb scale(const Rgb& c, double s) { return {c.r * s, c.g * s, c.b * s}; }
+
+const Rgb kNaNColour{0.60, 0.60, 0.60};
+
+Rgb texture_at(const Image& tex, double u, double v) {
+  u -= std::floor(u);
+  v -= std::floor(v);
+  const double fx = u * tex.width - 0.5, fy = (1 - v) * tex.height - 0.5;
+  const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
+  const double tx = fx - x0, ty = fy - y0;
+  auto px = [&](int x, int y) {
+    x = ((x % tex.width) + tex.width) % tex.width;
+    y = ((y % tex.height) + tex.height) % tex.height;
+    return tex.at(x, y);
+  };
+  return mix(mix(px(x0, y0), px(x0 + 1, y0), tx), mix(px(x0, y0 + 1), px(x0 + 1, y0 + 1), tx), ty);
+}
+
+void check_scene(const Scene3d& s, const Render3dOptions& opt) {
+  std::string why;
+  if (!opt.valid(&why)) throw InputError("render options: " + why);
+  if (!s.V || !s.F) throw InputError("render: the scene has no mesh (V and F are required)");
+  const RowMat3d& V = *s.V;
+  const RowMat3i& F = *s.F;
+  if (V.rows() > std::numeric_limits<int>::max() / 4 || F.rows() > std::numeric_limits<int>::max() / 4)
+    throw InputError("render: mesh too large");
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    if (!V.row(i).allFinite()) throw InputError("render: vertex " + std::to_string(i) + " is not finite");
+  const int nv = static_cast<int>(V.rows());
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (F(f, k) < 0 || F(f, k) >= nv)
+        throw InputError("render: face " + std::to_string(f) + " has vertex index " + std::to_string(F(f, k)) +
+                         " outside [0, " + std::to_string(nv) + ")");
+  const int colourings = (s.face_value.size() != 0) + (s.vertex_value.size() != 0) + (s.uv != nullptr);
+  if (colourings > 1) throw InputError("render: give at most one of face_value, vertex_value, uv");
+  if (s.face_value.size() != 0 && s.face_value.size() != F.rows())
+    throw InputError("render: face_value has " + std::to_string(s.face_value.size()) + " entries for " +
+                     std::to_string(F.rows()) + " faces");
+  if (s.vertex_value.size() != 0 && s.vertex_value.size() != V.rows())
+    throw InputError("render: vertex_value has " + std::to_string(s.vertex_value.size()) + " entries for " +
+                     std::to_string(V.rows()) + " vertices");
+  if ((s.uv == nullptr) != (s.uv_faces == nullptr)) throw InputError("render: uv and uv_faces go together");
+  if (s.texture && !s.uv) throw InputError("render: a texture needs uv and uv_faces");
+  if (s.uv) {
+    if (s.uv_faces->rows() != F.rows())
+      throw InputError("render: uv_faces has " + std::to_string(s.uv_faces->rows()) + " rows for " +
+                       std::to_string(F.rows()) + " faces");
+    const int nu = static_cast<int>(s.uv->rows());
+    for (Eigen::Index f = 0; f < F.rows(); ++f)
+      for (int k = 0; k < 3; ++k)
+        if ((*s.uv_faces)(f, k) < 0 || (*s.uv_faces)(f, k) >= nu)
+          throw InputError("render: uv_faces row " + std::to_string(f) + " has index " +
+                           std::to_string((*s.uv_faces)(f, k)) + " outside [0, " + std::to_string(nu) + ")");
+  }
+  if (s.texture) {
+    const Image& t = *s.texture;
+    if (t.width <= 0 || t.height <= 0 || t.rgb.size() != static_cast<size_t>(t.width) * t.height * 3)
+      throw InputError("render: texture size does not match its pixel data");
+  }
+  for (size_t i = 0; i < s.spheres.size(); ++i)
+    if (!finite3(s.spheres[i].centre) || !(s.spheres[i].radius > 0) || !std::isfinite(s.spheres[i].radius))
+      throw InputError("render: sphere " + std::to_string(i) + " needs a finite centre and a radius > 0");
+  for (size_t i = 0; i < s.tubes.size(); ++i) {
+    const Tube3& t = s.tubes[i];
+    if (t.points.size() < 2 || !(t.radius > 0) || !std::isfinite(t.radius))
+      throw InputError("render: tube " + std::to_string(i) + " needs >= 2 points and a radius > 0");
+    for (const auto& p : t.points)
+      if (!finite3(p)) throw InputError("render: tube " + std::to_string(i) + " has a point that is not finite");
+  }
+}
+
+}  // namespace
+
+Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
+  check_scene(s, opt);
+  const RowMat3d& V = *s.V;
+  const RowMat3i& F = *s.F;
+  const int ss = opt.supersample;
+  const int W = opt.width * ss, H = opt.height * ss;
+  const int threads = opt.threads > 0 ? opt.threads
+                                      : std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
+
+  Extras ex;
+  for (const auto& sp : s.spheres) add_sphere(ex, sp.centre, sp.radius, sp.colour, 1);
+  for (const auto& t : s.tubes) add_tube(ex, t);
+
+  // Scene bounds (for the automatic camera and the orthographic depth offset).
+  const RowMat3d origin = RowMat3d::Zero(1, 3);
+  const RowMat3d& all = V.rows() > 0 ? V : origin;
+  const Eigen::Vector3d lo = all.colwise().minCoeff().transpose(), hi = all.colwise().maxCoeff().transpose();
+  Eigen::Vector3d centre = 0.5 * (lo + hi);
+  double radius = 0.5 * (hi - lo).norm();
+  for (const auto& p : ex.P) radius = std::max(radius, (p - centre).norm());
+  if (!(radius > 0)) radius = 1;
+
+  const Camera cam = opt.auto_camera ? fit_camera(all, view_direction(opt.azimuth_deg, opt.elevation_deg), opt.fov_deg,
+                                                  static_cast<double>(opt.width) / opt.height)
+                                     : opt.camera;
+  const Projector pr = make_projector(cam, W, H, radius, centre);
+  Projected pm, px;
+  project_points(pr, nullptr, &V, pm);
+  project_points(pr, &ex.P, nullptr, px);
+
+  Buffers b;
+  b.W = W;
+  b.H = H;
+  b.depth.assign(static_cast<size_t>(W) * H, 0.0f);
+  b.id.assign(static_cast<size_t>(W) * H, -1);
+  const int nf = static_cast<int>(F.rows());
+  parallel_bands(H, threads, [&](int r0, int r1) {
+    raster_triangles(pm, F.data(), nf, 0, r0, r1, b);
+    raster_triangles(px, ex.T.data(), ex.triangles(), nf, r0, r1, b);
+  });
+
+  // Per-face base colour and shade (lambert with the head light, two-sided).
+  const Eigen::Vector3d lc = head_light();
+  const Eigen::Vector3d light = (pr.right * lc.x() + pr.up * lc.y() - pr.fwd * lc.z()).normalized();
+  const ColourMap& cmap = opt.colour_map ? *opt.colour_map : ColourMap::distortion();
+  std::vector<float> shade(nf);
+  const bool face_field = s.face_value.size() != 0, vertex_field = s.vertex_value.size() != 0, textured = s.uv != nullptr;
+  std::vector<Rgb> face_colour(face_field || (!vertex_field && !textured) ? nf : 0);
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d a = V.row(F(f, 0)), bb = V.row(F(f, 1)), c = V.row(F(f, 2));
+    const Eigen::Vector3d n = (bb - a).cross(c - a);
+    const double len = n.norm();
+    const double cosl = len > 0 ? std::abs(n.dot(light)) / len : 1.0;
+    shade[f] = static_cast<float>(opt.ambient + opt.diffuse * cosl);
+    if (face_field) {
+      const double v = s.face_value[f];
+      face_colour[f] = std::isnan(v) ? kNaNColour : cmap.at(normalized(v, opt.value_lo, opt.value_hi));
+    } else if (!vertex_field && !textured) {
+      face_colour[f] = opt.flat;
+    }
+  }
+
+  auto sample_colour = [&](int id, double sx, double sy) -> Rgb {
+    if (id < 0) return opt.background;
+    if (id < nf) {
+      const int f = id;
+      if (!vertex_field && !textured) return scale(face_colour[f], shade[f]);
+      const int a = F(f, 0), bb = F(f, 1), c = F(f, 2);
+      double w[3];
+      if (!screen_bary(pm, a, bb, c, sx, sy, w)) w[0] = w[1] = w[2] = 1.0 / 3;
+      correct(pm, pr.persp, a, bb, c, w);
+      if (vertex_field) {
+        const double v = w[0] * s.vertex_value[a] + w[1] * s.vertex_value[bb] + w[2] * s.vertex_value[c];
+        return scale(std::isnan(v) ? kNaNColour : cmap.at(normalized(v, opt.value_lo, opt.value_hi)), shade[f]);
+      }
+      const RowMat2d& uv = *s.uv;
+      const int ua = (*s.uv_faces)(f, 0), ub = (*s.uv_faces)(f, 1), uc = (*s.uv_faces)(f, 2);
+      const double u = w[0] * uv(ua, 0) + w[1] * uv(ub, 0) + w[2] * uv(uc, 0);
+      const double v = w[0] * uv(ua, 1) + w[1] * uv(ub, 1) + w[2] * uv(uc, 1);
+      Rgb col;
+      if (s.texture) {
+        col = texture_at(*s.texture, u, v);
+      } else {
+        const long long cu = static_cast<long long>(std::floor(u * opt.checker_cells));
+        const long long cv = static_cast<long long>(std::floor(v * opt.checker_cells));
+        col = ((cu + cv) & 1) ? opt.checker_b : opt.checker_a;
+      }
+      return scale(col, shade[f]);
+    }
+    const int t = id - nf;
+    const int a = ex.T[3 * t], bb = ex.T[3 * t + 1], c = ex.T[3 * t + 2];
+    double w[3];
+    if (!screen_bary(px, a, bb, c, sx, sy, w)) w[0] = w[1] = w[2] = 1.0 / 3;
+    correct(px, pr.persp, a, bb, c, w);
+    const Eigen::Vector3d n = (w[0] * ex.N[a] + w[1] * ex.N[bb] + w[2] * ex.N[c]).normalized();
+    // Spheres and tubes: the head light plus a little specular highlight.
+    const double d = std::abs(n.dot(light));
+    const double spec = std::pow(std::max(0.0, n.dot((light - pr.fwd).normalized())), 24.0);
+    const Rgb base = scale(ex.colour[t], opt.ambient + opt.diffuse * d);
+    return mix(base, Rgb{1, 1, 1}, 0.5 * spec);
+  };
+
+  Image img;
+  img.width = opt.width;
+  img.height = opt.height;
+  img.rgb.assign(static_cast<size_t>(img.width) * img.height * 3, 0);
+  const double inv = 1.0 / (ss * ss);
+  parallel_bands(opt.height, threads, [&](int r0, int r1) {
+    for (int y = r0; y < r1; ++y)
+      for (int x = 0; x < opt.width; ++x) {
+        double r = 0, g = 0, bl = 0;
+        for (int j = 0; j < ss; ++j)
+          for (int i = 0; i < ss; ++i) {
+            const int sx = x * ss + i, sy = y * ss + j;
+            const Rgb c = sample_colour(b.id[static_cast<size_t>(sy) * W + sx], sx + 0.5, sy + 0.5);
+            r += c.r;
+            g += c.g;
+            bl += c.b;
+          }
+        auto byte = [&](double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v * inv, 0.0, 1.0) * 255)); };
+        const size_t o = 3 * (static_cast<size_t>(y) * img.width + x);
+        img.rgb[o] = byte(r);
+        img.rgb[o + 1] = byte(g);
+        img.rgb[o + 2] = byte(bl);
+      }
+  });
+  return img;
+}
+
+void write_png(const Image& img, const std::string& path) {
+  if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3)
+    throw InputError("write_png: image size does not match its pixel data");
+  detail::check_picture_folder(path);
+  detail::TempFile tmp(path);
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, img.width, img.height);
+  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> guard(surf, cairo_surface_destroy);
+  if (cairo_surface_status(surf) != CAIRO_STATUS_SUCCESS)
+    throw IOError("cannot write " + path + ": " + cairo_status_to_string(cairo_surface_status(surf)));
+  cairo_surface_flush(surf);
+  unsigned char* data = cairo_image_surface_get_data(surf);
+  const int stride = cairo_image_surface_get_stride(surf);
+  for (int y = 0; y < img.height; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(y) * stride);
+    for (int x = 0; x < img.width; ++x) {
+      const size_t o = 3 * (static_cast<size_t>(y) * img.width + x);
+      row[x] = 0xff000000u | (std::uint32_t(img.rgb[o]) << 16) | (std::uint32_t(img.rgb[o + 1]) << 8) | img.rgb[o + 2];
+    }
+  }
+  cairo_surface_mark_dirty(surf);
+  const cairo_status_t st = cairo_surface_write_to_png(surf, tmp.tmp().c_str());
+  if (st != CAIRO_STATUS_SUCCESS) throw IOError("cannot write " + path + ": PNG: " + cairo_status_to_string(st));
+  tmp.commit();
+}
+
+}  // namespace orb
