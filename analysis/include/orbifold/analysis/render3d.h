@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include "orbifold/analysis/colour_map.h"
 #include "orbifold/core/mesh.h"
 
