@@ -1,6 +1,7 @@
 // Marks and seams of a cut as spheres/tubes (3D) and polylines (tile picture), in shared colours.
 #include "orbifold/analysis/cut_decorations.h"
 
+#include <algorithm>
 #include <string>
 #include "orbifold/core/errors.h"
 
@@ -35,6 +36,41 @@ CutDecorations3d cut_decorations_3d(const RowMat3d& V, const OrbifoldCut& cut, d
   for (size_t i = 0; i < cut.seams.size(); ++i) tube(cut.seams[i].a, seam_colour(static_cast<int>(i)));
   for (const MirrorSide& m : cut.mirrors) tube(m.vertices, mirror_colour());
   return out;
+}
+
+Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V) {
+  if (V.rows() == 0) return Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d c = 0.5 * (V.colwise().maxCoeff() + V.colwise().minCoeff()).transpose();
+  std::vector<Eigen::Vector3d> marks, cut;
+  for (const auto& s : deco.spheres)
+    if ((s.centre - c).norm() > 0) marks.push_back((s.centre - c).normalized());
+  for (const auto& t : deco.tubes)
+    for (const auto& p : t.points)
+      if ((p - c).norm() > 0) cut.push_back((p - c).normalized());
+  if (marks.empty() && cut.empty()) return Eigen::Vector3d::UnitZ();
+  // Projected area of the bounding box along d, relative to its largest face: flat meshes are
+  // seen face on.
+  const Eigen::Vector3d e = (V.colwise().maxCoeff() - V.colwise().minCoeff()).transpose();
+  const double face_max = std::max({e.y() * e.z(), e.x() * e.z(), e.x() * e.y(), 1e-300});
+  Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
+  double best_score = -1;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z) {
+        if (x == 0 && y == 0 && z == 0) continue;
+        const Eigen::Vector3d d = Eigen::Vector3d(x, y, z).normalized();
+        double score = 0;
+        for (const auto& m : marks) score += 3.0 * std::max(0.0, m.dot(d)) / marks.size();
+        for (const auto& p : cut) score += std::max(0.0, p.dot(d)) / cut.size();
+        score += 0.5 * (std::abs(d.x()) * e.y() * e.z() + std::abs(d.y()) * e.x() * e.z() + std::abs(d.z()) * e.x() * e.y()) /
+                 face_max;
+        score += 0.05 * (1 - std::abs(d.y()));  // ties: from the side (y up)
+        if (score > best_score + 1e-12) {
+          best_score = score;
+          best = d;
+        }
+      }
+  return best;
 }
 
 std::vector<Polyline2> seam_polylines(const OrbifoldCut& cut, const RowMat2d& uv) {

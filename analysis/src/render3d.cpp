@@ -60,6 +60,7 @@ bool Render3dOptions::valid(std::string* why) const {
   if (static_cast<double>(width) * height * supersample * supersample > 4.0e8)
     return fail("render size x supersample^2 is above 4e8 samples");
   if (!std::isfinite(azimuth_deg) || !std::isfinite(elevation_deg)) return fail("azimuth/elevation must be finite");
+  if (!view_dir.allFinite()) return fail("view_dir must be finite");
   if (!(fov_deg >= 0 && fov_deg < 120)) return fail("fov_deg must be in [0, 120)");
   if (!auto_camera && !camera.valid(why)) return false;
   if (!(std::isfinite(value_lo) && std::isfinite(value_hi) && value_lo < value_hi))
@@ -437,7 +438,9 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
   for (const auto& p : ex.P) radius = std::max(radius, (p - centre).norm());
   if (!(radius > 0)) radius = 1;
 
-  const Camera cam = opt.auto_camera ? fit_camera(all, view_direction(opt.azimuth_deg, opt.elevation_deg), opt.fov_deg,
+  const Eigen::Vector3d dir =
+      opt.view_dir.norm() > 0 ? opt.view_dir : view_direction(opt.azimuth_deg, opt.elevation_deg);
+  const Camera cam = opt.auto_camera ? fit_camera(all, dir, opt.fov_deg,
                                                   static_cast<double>(opt.width) / opt.height)
                                      : opt.camera;
   const Projector pr = make_projector(cam, W, H, radius, centre);

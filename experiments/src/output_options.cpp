@@ -45,9 +45,12 @@ const std::vector<OptionSpec<OutputOptions>>& output_option_table() {
       integer_option<O>("render_face_budget", "--render-face-budget",
                         "the 3D renders are written only for meshes with at most this many faces; else a note in summary.json",
                         [](O& o) -> auto& { return o.render_face_budget; }),
-      number_option<O>("render_azimuth", "--render-azimuth", "3D render: view azimuth around +y, degrees (0 = from +z)",
+      bool_option<O>("render_auto_view", "--no-render-auto-view",
+                     "3D render: view from the side showing the marks and the cut (off: render_azimuth/render_elevation)",
+                     [](O& o) -> auto& { return o.render_auto_view; }),
+      number_option<O>("render_azimuth", "--render-azimuth", "3D render without auto view: azimuth around +y, degrees (0 = from +z)",
                        [](O& o) -> auto& { return o.render_azimuth; }),
-      number_option<O>("render_elevation", "--render-elevation", "3D render: view elevation above the xz plane, degrees",
+      number_option<O>("render_elevation", "--render-elevation", "3D render without auto view: elevation above the xz plane, degrees",
                        [](O& o) -> auto& { return o.render_elevation; }),
   };
   return table;

@@ -153,6 +153,7 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
       ro.supersample = nf > 300000 ? 2 : 3;
       ro.azimuth_deg = oo.render_azimuth;
       ro.elevation_deg = oo.render_elevation;
+      if (oo.render_auto_view) ro.view_dir = view_towards(deco, mesh.V);
       ro.value_lo = 1;
       ro.value_hi = po.distortion_cap;  // the tile picture's colour scale
       sc.face_value = r.distortion;

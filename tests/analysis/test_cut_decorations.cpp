@@ -26,6 +26,9 @@ TEST(CutDecorations, SeamSidesAreImagesUnderTheSeamIsometryInOneColour) {
     const EmbedResult r = embed(c.mesh, g, suggest_marks(c.mesh, g), EmbedOptions{});
     ASSERT_TRUE(r.usable()) << c.group << ": " << r.message;
     const std::vector<Polyline2> lines = seam_polylines(r.cut, r.uv);
+    // The cut's isometries are the reference tile's; the result is that tile under shape_map L,
+    // where seam sides are related by L g L^-1.
+    const Eigen::Matrix2d L = r.shape_map, Li = L.inverse();
     ASSERT_EQ(lines.size(), 2 * r.cut.seams.size() + r.cut.mirrors.size()) << c.group;
     for (size_t i = 0; i < r.cut.seams.size(); ++i) {
       const SeamPair& sp = r.cut.seams[i];
@@ -33,14 +36,14 @@ TEST(CutDecorations, SeamSidesAreImagesUnderTheSeamIsometryInOneColour) {
       ASSERT_EQ(a.points.size(), b.points.size());
       EXPECT_TRUE(same(a.colour, seam_colour(static_cast<int>(i))) && same(b.colour, a.colour)) << c.group;
       for (size_t k = 0; k < a.points.size(); ++k)
-        EXPECT_LT((sp.g(a.points[k]) - b.points[k]).norm(), 1e-8) << c.group << " seam " << i << " point " << k;
+        EXPECT_LT((L * sp.g(Li * a.points[k]) - b.points[k]).norm(), 1e-8) << c.group << " seam " << i << " point " << k;
     }
     for (size_t m = 0; m < r.cut.mirrors.size(); ++m) {
       const Polyline2& l = lines[2 * r.cut.seams.size() + m];
       EXPECT_TRUE(same(l.colour, mirror_colour()));
       const MirrorSide& ms = r.cut.mirrors[m];
       const Eigen::Vector2d n(-ms.dir.y(), ms.dir.x());
-      for (const auto& p : l.points) EXPECT_LT(std::abs((p - ms.point).dot(n)), 1e-8) << c.group << " mirror " << m;
+      for (const auto& p : l.points) EXPECT_LT(std::abs((Li * p - ms.point).dot(n)), 1e-8) << c.group << " mirror " << m;
     }
 
     const TriMesh& mesh = r.mesh(c.mesh);
@@ -79,4 +82,22 @@ TEST(CutDecorations, PaletteColoursAreDistinctAndRepeat) {
       const Rgb a = seam_colour(i), b = ColourMap::distortion().at(t);
       EXPECT_GT(std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b), 0.3) << i;
     }
+}
+
+TEST(CutDecorations, ViewFacesTheMarksAndAFlatMeshFaceOn) {
+  // Marks on the +x side of a sphere: the view comes from +x (within the candidates' spacing).
+  const TriMesh m = make_icosphere(2);
+  CutDecorations3d d;
+  for (const Eigen::Vector3d p : {Eigen::Vector3d(1, 0.1, 0), Eigen::Vector3d(0.9, -0.2, 0.3), Eigen::Vector3d(0.95, 0, -0.3)})
+    d.spheres.push_back({p.normalized(), 0.05, mark_colour(0)});
+  const Eigen::Vector3d v = view_towards(d, m.V);
+  EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+  EXPECT_GT(v.x(), 0.7) << v.transpose();
+  // A flat disk in the z = 0 plane with its marks on the boundary is seen along z.
+  const TriMesh disk = make_disk(5);
+  CutDecorations3d b;
+  b.spheres.push_back({Eigen::Vector3d(disk.V.row(disk.num_vertices() - 1)), 0.05, mark_colour(0)});
+  const Eigen::Vector3d w = view_towards(b, disk.V);
+  EXPECT_GT(std::abs(w.z()), 0.99) << w.transpose();
+  EXPECT_EQ(view_towards(CutDecorations3d{}, m.V), Eigen::Vector3d::UnitZ());
 }

@@ -230,11 +230,12 @@ TEST(Render3d, VertexValuesAreInterpolatedBeforeTheColourMap) {
 }
 
 TEST(Render3d, CheckerboardFollowsTheCornerUvs) {
-  const int W = 40, H = 40;
+  // 42 pixels: the pixel centres 10.5 and 31.5 are at u (or 1 - v) = 0.25 and 0.75 exactly.
+  const int W = 42, H = 42;
   RowMat3d V(4, 3);
-  V.row(0) = at_pixel(0, 40, 0, W, H);
-  V.row(1) = at_pixel(40, 40, 0, W, H);
-  V.row(2) = at_pixel(40, 0, 0, W, H);
+  V.row(0) = at_pixel(0, 42, 0, W, H);
+  V.row(1) = at_pixel(42, 42, 0, W, H);
+  V.row(2) = at_pixel(42, 0, 0, W, H);
   V.row(3) = at_pixel(0, 0, 0, W, H);
   RowMat3i F(2, 3);
   F << 0, 1, 2, 0, 2, 3;
@@ -249,19 +250,24 @@ TEST(Render3d, CheckerboardFollowsTheCornerUvs) {
   o.checker_cells = 2;
   const Image img = orb::render_scene(s, o);
   // Cell (0,0) (lower left on screen) and (1,1) are checker_a, the others checker_b.
-  EXPECT_TRUE(same(img.at(5, 35), o.checker_a));
-  EXPECT_TRUE(same(img.at(35, 5), o.checker_a));
-  EXPECT_TRUE(same(img.at(35, 35), o.checker_b));
+  EXPECT_TRUE(same(img.at(5, 36), o.checker_a));
+  EXPECT_TRUE(same(img.at(36, 5), o.checker_a));
+  EXPECT_TRUE(same(img.at(36, 36), o.checker_b));
   EXPECT_TRUE(same(img.at(5, 5), o.checker_b));
-  // The same through a 2 x 2 texture image (texel (0,0) at the top left, v up).
+  // The same through a 2 x 2 texture image (texel (0,0) at the top left, v up): at texel centres
+  // the bilinear lookup gives the texel itself.
   Image tex;
   tex.width = tex.height = 2;
   tex.rgb = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 0};  // red green / blue yellow
   s.texture = &tex;
   const Image t = orb::render_scene(s, o);
-  // Near texel centres (u, v) = (0.25, 0.75) and (0.75, 0.25) (bilinear: 2.5 % of a neighbour).
-  EXPECT_TRUE(same(t.at(9, 9), {1, 0, 0}, 0.03)) << str(t.at(9, 9));
-  EXPECT_TRUE(same(t.at(29, 29), {1, 1, 0}, 0.03)) << str(t.at(29, 29));
+  EXPECT_TRUE(same(t.at(10, 10), {1, 0, 0})) << str(t.at(10, 10));
+  EXPECT_TRUE(same(t.at(31, 10), {0, 1, 0})) << str(t.at(31, 10));
+  EXPECT_TRUE(same(t.at(10, 31), {0, 0, 1})) << str(t.at(10, 31));
+  EXPECT_TRUE(same(t.at(31, 31), {1, 1, 0})) << str(t.at(31, 31));
+  // Between two texel centres: linear in u (pixel 20: u = 20.5 / 42, 0.4762 of the way to green).
+  const double w = 20.5 / 42 * 2 - 0.5;
+  EXPECT_TRUE(same(t.at(20, 10), {1 - w, w, 0})) << str(t.at(20, 10));
 }
 
 TEST(Render3d, SpheresAndTubesOccludeTheMeshBehindThem) {
@@ -286,7 +292,7 @@ TEST(Render3d, SpheresAndTubesOccludeTheMeshBehindThem) {
   EXPECT_GT(t.g, 0.8);
   EXPECT_TRUE(same(img.at(W / 2, H / 2 + 12), {1, 0, 0}));  // between them: the mesh
   // Moved behind the mesh, the sphere is hidden.
-  s.spheres[0].centre.z() = -5;
+  s.spheres[0].centre.z() = -10;  // entirely behind z = 0
   s.tubes.clear();
   EXPECT_TRUE(same(orb::render_scene(s, o).at(W / 2, H / 2), {1, 0, 0}));
 }

@@ -3,6 +3,8 @@
 // paper's numbers next to ours read from the outputs, errors per experiment; lookups and the
 // paper block's checks.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -163,4 +165,26 @@ TEST(ResultsPage, PaperBlockChecksNameTheKey) {
   EXPECT_NE(msg({{"figure", "F"}, {"numbers", {{{"what", "w"}, {"ours", "x.json"}}}}}).find("FILE:key.path"), std::string::npos);
   EXPECT_NO_THROW(check_paper_block({{"figure", "F"}, {"title", "t"}, {"mesh", "m"},
                                      {"numbers", {{{"what", "w"}, {"paper", "1.1"}, {"ours", "r/s.json:a"}, {"note", "n"}}}}}));
+}
+
+TEST(ResultsPage, CliRunsAFolderWithAProgressLinePerRun) {
+  const test::TempDir d("orb_page_cli");
+  fs::create_directories(d.path() / "cfg");
+  json a = small("one", "442", {{"figure", "Fig. 1"}});
+  a["runs"] = {{{"name", "r1"}, {"group", "442"}}, {{"name", "r2"}, {"group", "2222"}}};
+  write(d.path() / "cfg" / "one.json", a);
+  write(d.path() / "cfg" / "two.json", small("two", "333", nullptr));
+  const std::string err = d / "err.txt", out = d / "out";
+  const std::string cmd = "'" + std::string(ORB_CLI) + "' run '" + (d.path() / "cfg").string() + "' --out '" + out +
+                          "' --set outputs.tiling=false > /dev/null 2> '" + err + "'";
+  const int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 0) << slurp(err);
+  const std::string e = slurp(err);
+  for (const char* line : {"experiment [1/2] one", "[1/2] r1: ok", "[2/2] r2: ok", "experiment [2/2] two", "[1/1] a: ok",
+                           "index.html"})
+    EXPECT_NE(e.find(line), std::string::npos) << line << "\n" << e;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "index.html"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "one" / "r1" / "tiling.png"));  // --set reached every file
+  EXPECT_TRUE(fs::exists(fs::path(out) / "one" / "r1" / "tile.png"));
 }

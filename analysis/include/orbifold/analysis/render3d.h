@@ -72,6 +72,7 @@ struct Render3dOptions {
   int supersample = 3;              ///< samples per pixel along each axis (1 = no anti-aliasing)
   bool auto_camera = true;          ///< fit_camera(V, view_direction(azimuth, elevation), fov)
   double azimuth_deg = 0, elevation_deg = 15, fov_deg = 30;
+  Eigen::Vector3d view_dir = Eigen::Vector3d::Zero();  ///< non-zero: the fitted camera's direction instead of azimuth/elevation
   Camera camera;                    ///< used when !auto_camera
   double value_lo = 1, value_hi = 3;  ///< value range mapped onto the colour map (lo < hi)
   const ColourMap* colour_map = nullptr;  ///< nullptr = ColourMap::distortion()

@@ -20,7 +20,10 @@ struct OutputOptions {
   /// tubes in the tile picture's seam colours) and render_uv.png (a checkerboard through the UVs).
   bool render = true;
   int render_face_budget = 2000000;  ///< meshes with more faces are not rendered (summary.json says so)
-  double render_azimuth = 0, render_elevation = 15;  ///< view direction, degrees (render3d.h view_direction)
+  /// The view: from the side that shows the marks and the cut (cut_decorations.h view_towards),
+  /// or, with render_auto_view off, from azimuth/elevation in degrees (render3d.h view_direction).
+  bool render_auto_view = true;
+  double render_azimuth = 0, render_elevation = 15;
   bool valid(std::string* why) const;  ///< defined with the table (output_options.cpp)
 };
 
