@@ -1,7 +1,7 @@
 // orbifold_render_bench: wall time of the 3D rasterizer (analysis/render3d.h) on generated
 // icospheres from 20K to 1.3M faces, coloured by a per-face value, with marks and a cut tube,
 // at 1200 x 900 pixels and supersample 2 and 3. Prints one JSON object per case; the median of
-// `--reps` renders (default 3) after one warm-up. Usage: orbifold_render_bench [--reps N] [--max-level L]
+// `--reps` renders (default 3) after one warm-up, wall and CPU (all threads) seconds. Usage: orbifold_render_bench [--reps N] [--max-level L]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,11 +10,19 @@
 #include <string>
 #include <thread>
 #include <vector>
+#include <sys/resource.h>
 
 #include "orbifold/analysis/colour_map.h"
 #include "orbifold/analysis/render3d.h"
 #include "orbifold/apps/process_tuning.h"
 #include "orbifold/core/generators.h"
+
+// CPU seconds of the process (all threads): on a loaded machine wall time mostly measures waiting.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 int main(int argc, char** argv) {
   orb::tune_allocator(argv);
@@ -45,18 +53,21 @@ int main(int argc, char** argv) {
       orb::Render3dOptions o;
       o.supersample = ss;
       orb::render_scene(s, o);  // warm-up
-      std::vector<double> t;
+      std::vector<double> t, c;
       for (int r = 0; r < reps; ++r) {
         const auto t0 = Clock::now();
+        const double c0 = cpu_seconds();
         const orb::Image img = orb::render_scene(s, o);
         t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+        c.push_back(cpu_seconds() - c0);
         if (img.rgb.empty()) return 1;
       }
       std::sort(t.begin(), t.end());
+      std::sort(c.begin(), c.end());
       std::printf("{\"faces\": %d, \"width\": %d, \"height\": %d, \"supersample\": %d, \"threads\": %u, "
-                  "\"median_s\": %.4f, \"min_s\": %.4f}\n",
+                  "\"median_s\": %.4f, \"min_s\": %.4f, \"median_cpu_s\": %.4f}\n",
                   m.num_faces(), o.width, o.height, ss, std::min(8u, std::thread::hardware_concurrency()),
-                  t[t.size() / 2], t.front());
+                  t[t.size() / 2], t.front(), c[c.size() / 2]);
       std::fflush(stdout);
     }
   }

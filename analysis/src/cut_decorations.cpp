@@ -48,10 +48,11 @@ Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V) {
     for (const auto& p : t.points)
       if ((p - c).norm() > 0) cut.push_back((p - c).normalized());
   if (marks.empty() && cut.empty()) return Eigen::Vector3d::UnitZ();
-  // Projected area of the bounding box along d, relative to its largest face: flat meshes are
-  // seen face on.
+  // A flat mesh (bounding box thinner than 15 % of its largest side) is seen face on.
   const Eigen::Vector3d e = (V.colwise().maxCoeff() - V.colwise().minCoeff()).transpose();
-  const double face_max = std::max({e.y() * e.z(), e.x() * e.z(), e.x() * e.y(), 1e-300});
+  int thin = 0;
+  e.minCoeff(&thin);
+  const bool flat = e[thin] < 0.15 * e.maxCoeff();
   Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
   double best_score = -1;
   for (int x = -1; x <= 1; ++x)
@@ -59,12 +60,11 @@ Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V) {
       for (int z = -1; z <= 1; ++z) {
         if (x == 0 && y == 0 && z == 0) continue;
         const Eigen::Vector3d d = Eigen::Vector3d(x, y, z).normalized();
-        double score = 0;
-        for (const auto& m : marks) score += 3.0 * std::max(0.0, m.dot(d)) / marks.size();
-        for (const auto& p : cut) score += std::max(0.0, p.dot(d)) / cut.size();
-        score += 0.5 * (std::abs(d.x()) * e.y() * e.z() + std::abs(d.y()) * e.x() * e.z() + std::abs(d.z()) * e.x() * e.y()) /
-                 face_max;
-        score += 0.05 * (1 - std::abs(d.y()));  // ties: from the side (y up)
+        if (flat && std::abs(d[thin]) < 0.99) continue;
+        // What faces the camera (in-plane points count half).
+        double score = 0.05 * (1 - std::abs(d.y()));  // ties: from the side (y up)
+        for (const auto& m : marks) score += 3.0 * (0.5 + 0.5 * m.dot(d)) / marks.size();
+        for (const auto& p : cut) score += (0.5 + 0.5 * p.dot(d)) / cut.size();
         if (score > best_score + 1e-12) {
           best_score = score;
           best = d;

@@ -22,9 +22,8 @@ CutDecorations3d cut_decorations_3d(const RowMat3d& V, const OrbifoldCut& cut, d
 
 /// A view direction (unit, from the mesh towards the eye) that shows the marks and the cut: of 26
 /// candidates (axes, face and edge diagonals of a cube) the one with the marks and the tube points
-/// most on the facing side of V's bounding-box centre and the bounding box's projected area
-/// largest (a flat mesh is seen face on), side views preferred on ties; +z when there is nothing
-/// to show.
+/// most on the facing side of V's bounding-box centre, side views preferred on ties; a flat mesh
+/// (bounding box thinner than 15 % of its largest side) face on; +z when there is nothing to show.
 Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V);
 
 /// uv: #cut-vertices by 2. Both sides of every seam pair (same colour) and every mirror side, as
