@@ -1,4 +1,5 @@
 #include "orbifold/embeddings/tutte_fixed_boundary.h"
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -33,6 +34,46 @@ Eigen::Vector2d boundary_point(BoundaryShape b, double t) {
     default: return {-1, -u};
   }
 }
+/// Curve parameter in [0, 1) of every loop vertex (loop order): arc length over the whole loop,
+/// or with corners, corner k at k/4 and arc length in between. Rotates `loop` to start at the
+/// first corner. Throws InputError for corners off the loop or out of the loop's order.
+std::vector<double> boundary_parameters(const TriMesh& mesh, std::vector<int>& loop, const std::vector<int>& corners) {
+  const size_t n = loop.size();
+  auto len = [&](size_t i) { return (mesh.V.row(loop[(i + 1) % n]) - mesh.V.row(loop[i])).norm(); };
+  std::vector<double> t(n, 0.0);
+  if (corners.empty()) {
+    std::vector<double> s(n + 1, 0.0);
+    for (size_t i = 0; i < n; ++i) s[i + 1] = s[i] + len(i);
+    for (size_t i = 0; i < n; ++i) t[i] = s[i] / s.back();
+    return t;
+  }
+  std::vector<size_t> at;
+  for (int c : corners) {
+    const auto it = std::find(loop.begin(), loop.end(), c);
+    if (it == loop.end())
+      throw InputError("square corner " + std::to_string(c) + " is not a boundary vertex of the disk");
+    at.push_back(static_cast<size_t>(it - loop.begin()));
+  }
+  const size_t shift = at[0];
+  std::rotate(loop.begin(), loop.begin() + static_cast<std::ptrdiff_t>(shift), loop.end());
+  for (size_t& a : at) a = (a + n - shift) % n;
+  for (size_t k = 1; k < 4; ++k)
+    if (at[k] <= at[k - 1])
+      throw InputError("square corners " + std::to_string(corners[0]) + ", " + std::to_string(corners[1]) + ", " +
+                       std::to_string(corners[2]) + ", " + std::to_string(corners[3]) +
+                       " are not in the boundary loop's order (interior on the left)");
+  for (size_t k = 0; k < 4; ++k) {
+    const size_t b = at[k], e = k + 1 < 4 ? at[k + 1] : n;
+    double total = 0;
+    for (size_t i = b; i < e; ++i) total += len(i);
+    double run = 0;
+    for (size_t i = b; i < e; ++i) {
+      t[i] = (k + (total > 0 ? run / total : 0.0)) / 4.0;
+      run += len(i);
+    }
+  }
+  return t;
+}
 }  // namespace
 
 const char* to_string(BoundaryShape b) {
@@ -59,6 +100,17 @@ const std::vector<BoundaryShape>& all_boundary_shapes() {
 bool TutteOptions::valid(std::string* why) const {
   auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
   if (!(max_residual > 0) || !std::isfinite(max_residual)) return fail("max_residual must be a positive number");
+  if (!square_corners.empty()) {
+    if (boundary != BoundaryShape::Square) return fail("square_corners are only used with the square boundary");
+    if (square_corners.size() != 4)
+      return fail("square_corners: expected 4 boundary vertices, found " + std::to_string(square_corners.size()));
+    for (size_t i = 0; i < 4; ++i) {
+      if (square_corners[i] < 0) return fail("square_corners: negative vertex id " + std::to_string(square_corners[i]));
+      for (size_t j = 0; j < i; ++j)
+        if (square_corners[i] == square_corners[j])
+          return fail("square_corners: vertex " + std::to_string(square_corners[i]) + " given twice");
+    }
+  }
   if (weights == WeightType::MeanValue && needs_symmetric(solver))
     return fail(std::string("mean-value weights give a non-symmetric system; solver '") + to_string(solver) +
                 "' needs a symmetric one (use umfpack, eigen-lu or auto)");
@@ -74,7 +126,7 @@ nlohmann::json to_json(const TutteOptions& o) {
           {"boundary", to_string(o.boundary)},       {"solver", to_string(o.solver)},
           {"cg_tolerance", o.cg_tolerance},          {"amg_min_unknowns", o.amg_min_unknowns},
           {"ordering", to_string(o.ordering)},       {"memory_budget_mb", o.memory_budget_mb},
-          {"max_residual", o.max_residual}};
+          {"max_residual", o.max_residual},          {"square_corners", o.square_corners}};
 }
 
 std::vector<int> disk_boundary_loop(const TriMesh& mesh) {
@@ -111,7 +163,7 @@ ParameterizationResult tutte_fixed_boundary(const TriMesh& mesh, const TutteOpti
   r.method = "tutte-fixed-boundary";
   r.options = to_json(opt);
   auto t0 = Clock::now();
-  const std::vector<int> loop = disk_boundary_loop(mesh);
+  std::vector<int> loop = disk_boundary_loop(mesh);
   const EdgeTopology topo(mesh);
   r.times.validate = seconds_since(t0);
 
@@ -120,12 +172,10 @@ ParameterizationResult tutte_fixed_boundary(const TriMesh& mesh, const TutteOpti
   const int nv = mesh.num_vertices();
   std::vector<char> pinned(nv, 0);
   RowMat2d pos = RowMat2d::Zero(nv, 2);
-  std::vector<double> s(loop.size() + 1, 0.0);
-  for (size_t i = 0; i < loop.size(); ++i)
-    s[i + 1] = s[i] + (mesh.V.row(loop[(i + 1) % loop.size()]) - mesh.V.row(loop[i])).norm();
+  const std::vector<double> t = boundary_parameters(mesh, loop, opt.square_corners);
   for (size_t i = 0; i < loop.size(); ++i) {
     pinned[loop[i]] = 1;
-    pos.row(loop[i]) = boundary_point(opt.boundary, s[i] / s.back()).transpose();
+    pos.row(loop[i]) = boundary_point(opt.boundary, t[i]).transpose();
   }
   const ConstraintFrames fr = pinned_frames(pinned, pos);
   const CopyMaps copies = identity_copy_maps(fr);

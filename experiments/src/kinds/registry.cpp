@@ -9,6 +9,7 @@ ExperimentKind measure_kind();
 ExperimentKind map_kind();
 ExperimentKind pattern_kind();
 ExperimentKind quads_kind();
+ExperimentKind compare_kind();
 
 const std::vector<ExperimentKind>& experiment_kinds() {
   static const std::vector<ExperimentKind> kinds = {
@@ -17,6 +18,7 @@ const std::vector<ExperimentKind>& experiment_kinds() {
       map_kind(),
       pattern_kind(),
       quads_kind(),
+      compare_kind(),
   };
   return kinds;
 }

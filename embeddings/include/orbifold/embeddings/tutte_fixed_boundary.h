@@ -24,6 +24,11 @@ struct TutteOptions {
   WeightType weights = WeightType::MeanValue;  ///< positive for any mesh: bijective on a convex boundary
   NegativeWeightPolicy negative_weights = NegativeWeightPolicy::Clamp;
   BoundaryShape boundary = BoundaryShape::Circle;  ///< unit circle, or the square [-1, 1]^2
+  /// Square only: 4 boundary vertices (mesh ids, in the boundary loop's order) pinned to the
+  /// corners (-1,-1), (1,-1), (1,1), (-1,1); the vertices between two corners go onto that side
+  /// by arc length. Empty: the whole loop by arc length from its first vertex (corners wherever
+  /// a quarter of the length falls).
+  std::vector<int> square_corners;
   LinearSolver solver = LinearSolver::Auto;
   double cg_tolerance = 1e-12;
   int amg_min_unknowns = 8000;  ///< auto: AMG-CG from this many unknowns (symmetric weights only)
@@ -45,7 +50,8 @@ std::vector<int> disk_boundary_loop(const TriMesh& mesh);
 
 /// Fixed-boundary Tutte map of a disk. Result: method "tutte-fixed-boundary", uv #V by 2 (the
 /// mesh is not cut: uv_faces = mesh.F), harmonic_residual relative to the sum of weights times
-/// the boundary's diameter. Throws MeshError (not a disk), InputError (bad options), SolverError.
+/// the boundary's diameter. Throws MeshError (not a disk), InputError (bad options; square
+/// corners that are not boundary vertices or not in the loop's order), SolverError.
 ParameterizationResult tutte_fixed_boundary(const TriMesh& mesh, const TutteOptions& options = {});
 
 }  // namespace orb
