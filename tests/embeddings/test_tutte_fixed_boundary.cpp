@@ -1,5 +1,6 @@
 // Fixed-boundary Tutte: the second method built from the solver's parts.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include "orbifold/core/errors.h"
@@ -104,6 +105,60 @@ TEST(TutteFixedBoundary, SquareBoundaryByArcLength) {
     const Eigen::Vector2d q = r.uv.row(loop[(i + 1) % loop.size()]);
     EXPECT_NEAR((q - p).lpNorm<1>(), 8.0 / 48, 1e-12);  // equal steps along the perimeter
   }
+}
+
+TEST(TutteFixedBoundary, SquareCornersAtGivenVerticesAndEachSideByArcLength) {
+  const TriMesh m = make_disk(6, 0.25, 0.2, 3);  // noisy boundary: unequal edge lengths
+  const std::vector<int> loop = disk_boundary_loop(m);
+  const size_t n = loop.size();
+  // Corners at uneven loop positions, starting away from the loop's first vertex.
+  const std::vector<size_t> at = {3, 9, 20, n - 5};
+  TutteOptions o;
+  o.boundary = BoundaryShape::Square;
+  for (size_t a : at) o.square_corners.push_back(loop[a]);
+  const ParameterizationResult r = tutte_fixed_boundary(m, o);
+  ASSERT_TRUE(r.usable()) << r.message;
+  const Eigen::Vector2d corner[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_LT((Eigen::Vector2d(r.uv.row(loop[at[k]])) - corner[k]).norm(), 1e-14) << "corner " << k;
+    // Between corner k and k+1: on side k, at the 3D arc-length fraction of that stretch.
+    const size_t b = at[k], e = k + 1 < 4 ? at[k + 1] : at[0] + n;
+    double total = 0;
+    for (size_t i = b; i < e; ++i) total += (m.V.row(loop[(i + 1) % n]) - m.V.row(loop[i % n])).norm();
+    double run = 0;
+    for (size_t i = b; i < e; ++i) {
+      const Eigen::Vector2d expect = corner[k] + (run / total) * (corner[(k + 1) % 4] - corner[k]);
+      EXPECT_LT((Eigen::Vector2d(r.uv.row(loop[i % n])) - expect).norm(), 1e-12) << "side " << k << " vertex " << i;
+      run += (m.V.row(loop[(i + 1) % n]) - m.V.row(loop[i % n])).norm();
+    }
+  }
+  EXPECT_EQ(r.options["square_corners"].get<std::vector<int>>(), o.square_corners);
+}
+
+TEST(TutteFixedBoundary, SquareCornersOffTheBoundaryOrOutOfOrderAreNamed) {
+  const TriMesh m = make_disk(5);
+  const std::vector<int> loop = disk_boundary_loop(m);
+  TutteOptions o;
+  o.boundary = BoundaryShape::Square;
+  o.square_corners = {loop[0], loop[10], loop[5], loop[15]};
+  std::string msg = test::message_of<InputError>([&] { tutte_fixed_boundary(m, o); });
+  EXPECT_NE(msg.find("not in the boundary loop's order"), std::string::npos) << msg;
+  int interior = -1;
+  for (int v = 0; v < m.num_vertices() && interior < 0; ++v)
+    if (std::find(loop.begin(), loop.end(), v) == loop.end()) interior = v;
+  o.square_corners = {loop[0], loop[5], loop[10], interior};
+  msg = test::message_of<InputError>([&] { tutte_fixed_boundary(m, o); });
+  EXPECT_NE(msg.find("is not a boundary vertex"), std::string::npos) << msg;
+  std::string why;
+  o.square_corners = {loop[0], loop[5], loop[10]};
+  EXPECT_FALSE(o.valid(&why));
+  EXPECT_NE(why.find("expected 4"), std::string::npos) << why;
+  o.square_corners = {loop[0], loop[5], loop[5], loop[10]};
+  EXPECT_FALSE(o.valid(&why));
+  o.square_corners = {loop[0], loop[5], loop[10], loop[15]};
+  o.boundary = BoundaryShape::Circle;
+  EXPECT_FALSE(o.valid(&why));
+  EXPECT_NE(why.find("only used with the square"), std::string::npos) << why;
 }
 
 TEST(TutteFixedBoundary, WrongTopologyAndBadOptionsAreNamed) {
