@@ -47,7 +47,8 @@ void write_histogram_png(const std::vector<HistogramSeries>& series, const Histo
   plot::Axis xa{h0.lo, h0.hi, false}, ya;
   if (opt.log_counts) {
     if (!(top > 0)) top = 1, low = 1;
-    ya = {std::pow(10.0, std::floor(std::log10(low))), std::pow(10.0, std::ceil(std::log10(top * 1.05))), true};
+    // The axis starts a decade below the smallest positive count, so that every bar has a height.
+    ya = {std::pow(10.0, std::floor(std::log10(low)) - 1), std::pow(10.0, std::ceil(std::log10(top * 1.05))), true};
     if (!(ya.lo < ya.hi)) ya.hi = ya.lo * 10;
   } else {
     ya = {0.0, top > 0 ? top * 1.08 : 1.0, false};
