@@ -15,7 +15,7 @@ using namespace orb;
 
 namespace {
 
-struct Run {
+struct MethodRun {
   TriMesh mesh;
   const WallpaperGroup* g;
   std::vector<int> marks;
@@ -24,8 +24,8 @@ struct Run {
   TriMesh cut;
 };
 
-Run run_on(const TriMesh& m, const std::string& group, EmbedOptions opt = {}) {
-  Run r{m, &find_group(group), {}, opt, {}, {}};
+MethodRun run_on(const TriMesh& m, const std::string& group, EmbedOptions opt = {}) {
+  MethodRun r{m, &find_group(group), {}, opt, {}, {}};
   r.marks = suggest_marks(r.mesh, *r.g);
   r.orb = embed(r.mesh, *r.g, r.marks, r.opt);
   r.cut = cut_disk_mesh(r.mesh, r.orb);
@@ -46,7 +46,7 @@ TEST(ComparisonMethods, TableNamesAreUniqueAndFound) {
 
 TEST(ComparisonMethods, FixedSquarePutsTheTileCornersOnTheSquareCornersAndDistortsMoreThanOrbifold) {
   for (std::uint64_t seed : {1, 2}) {
-    const Run r = run_on(make_bumpy_blob(3, 0.3, seed), "442");
+    const MethodRun r = run_on(make_bumpy_blob(3, 0.3, seed), "442");
     ASSERT_TRUE(r.orb.usable()) << r.orb.message;
     const MethodInput in{r.mesh, *r.g, r.marks, r.opt, r.orb, r.cut};
     const ParameterizationResult sq = find_comparison_method("fixed-square").run(in);
@@ -76,7 +76,7 @@ TEST(ComparisonMethods, FixedSquarePutsTheTileCornersOnTheSquareCornersAndDistor
 }
 
 TEST(ComparisonMethods, OrbifoldMethodIsTheOrbifoldResult) {
-  const Run r = run_on(make_bumpy_blob(2, 0.3, 4), "333");
+  const MethodRun r = run_on(make_bumpy_blob(2, 0.3, 4), "333");
   const MethodInput in{r.mesh, *r.g, r.marks, r.opt, r.orb, r.cut};
   const ParameterizationResult o = find_comparison_method("orbifold").run(in);
   EXPECT_EQ(o.method, "orbifold-tutte");
@@ -88,7 +88,7 @@ TEST(AffineFix, LowersTheLscmEnergyOfAnUnfixedType4MapToItsMinimum) {
   EmbedOptions opt;
   opt.shape_fix = false;
   opt.tile_shape << 1.0, 0.7, 0.0, 1.6;  // a deliberately bad parallelogram
-  const Run r = run_on(make_bumpy_blob(3, 0.3, 2), "2222", opt);
+  const MethodRun r = run_on(make_bumpy_blob(3, 0.3, 2), "2222", opt);
   ASSERT_TRUE(r.orb.usable()) << r.orb.message;
   const AffineFixResult fix = lscm_affine_fix(r.cut.V, r.cut.F, r.orb.uv, r.orb.uv_faces);
   EXPECT_NEAR(fix.L.determinant(), 1.0, 1e-12);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <cairo.h>
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
+#include <Eigen/QR>
 #include "orbifold/analysis/histogram_plot.h"
 #include "orbifold/analysis/line_plot.h"
 #include "orbifold/core/errors.h"

@@ -2,6 +2,7 @@
 // follows its masks and smooths (a sphere's vertices get closer to a sphere).
 #include <gtest/gtest.h>
 #include <cmath>
+#include <Eigen/Geometry>
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/report.h"

@@ -2,6 +2,8 @@
 // the method folder's statistics; every method folder has its map, picture, histogram and PLY;
 // the overlaid histograms share their bins; bad method lists are ConfigErrors naming the key.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -113,6 +115,38 @@ TEST(CompareKind, BadMethodListsNameTheKey) {
   j["levels"] = 3;  // a refinement key
   msg = test::message_of<ConfigError>([&] { parse_experiment(j, {"c.json", ""}); });
   EXPECT_NE(msg.find("levels: unknown key"), std::string::npos) << msg;
+}
+
+}  // namespace
+
+namespace {
+
+int run_cli(const std::string& args, std::string* err, const test::TempDir& dir) {
+  const std::string errf = dir / "stderr.txt";
+  const int st = std::system((std::string(ORB_CLI) + " " + args + " > /dev/null 2> " + errf).c_str());
+  std::ifstream in(errf);
+  std::stringstream s;
+  s << in.rdbuf();
+  *err = s.str();
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+TEST(CompareVerb, WritesTheKindsFolderAndNamesBadMethods) {
+  test::TempDir dir("orb_compare_cli");
+  std::string err;
+  ASSERT_EQ(run_cli("generate bumpy_blob -p subdivisions=2 --out " + (dir / "m.obj"), &err, dir), 0) << err;
+  EXPECT_EQ(run_cli("compare " + (dir / "m.obj") + " --group 333 --methods orbifold,fixed-circle --no-png --out " +
+                        (dir / "c"), &err, dir), 0) << err;
+  const auto rows = read_csv(dir / "c/compare.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][0], "orbifold");
+  EXPECT_EQ(rows[2][0], "fixed-circle");
+  EXPECT_FALSE(fs::exists(dir / "c/histograms.png"));
+  EXPECT_TRUE(fs::exists(dir / "c/histograms.csv"));
+  EXPECT_EQ(read_json(dir / "c/config.resolved.json")["kind"], "compare");
+  EXPECT_EQ(run_cli("compare " + (dir / "m.obj") + " --methods orbifold,bff --out " + (dir / "d"), &err, dir), 2);
+  EXPECT_NE(err.find("unknown method 'bff'"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "d"));
 }
 
 }  // namespace

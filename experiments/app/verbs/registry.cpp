@@ -9,6 +9,7 @@ Verb groups_verb(CLI::App& app);
 Verb embed_verb(CLI::App& app);
 Verb run_verb(CLI::App& app);
 Verb measure_verb(CLI::App& app);
+Verb compare_verb(CLI::App& app);
 Verb options_verb(CLI::App& app);
 Verb generate_verb(CLI::App& app);
 Verb map_verb(CLI::App& app);
@@ -22,6 +23,7 @@ std::vector<Verb> add_verbs(CLI::App& app) {
       embed_verb(app),
       run_verb(app),
       measure_verb(app),
+      compare_verb(app),
       options_verb(app),
       generate_verb(app),
       map_verb(app),
