@@ -3,7 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <system_error>
+#include "orbifold/analysis/face_ply.h"
 #include "orbifold/analysis/histogram.h"
+#include "orbifold/analysis/histogram_plot.h"
 #include "orbifold/analysis/render.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
@@ -73,6 +75,14 @@ void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, c
   PictureOptions po;
   po.title = "conformal distortion, area-weighted mean " + std::to_string(m.conformal.weighted_mean).substr(0, 6);
   write_picture(pic, po, dir + "/layout.png", "");
+  {
+    constexpr int kBins = 40;
+    const double hi = std::max(m.conformal.max, 1.0) * (1 + 1e-12) + 1e-12;
+    HistogramPlotOptions ho;
+    ho.title = po.title;
+    write_histogram_png({{"", histogram(m.faces.conformal, kBins, 1.0, hi)}}, ho, dir + "/conformal_histogram.png");
+  }
+  write_text_file_atomic(dir + "/faces.ply", face_measures_ply(layout.V, layout.F, m.faces));
   nlohmann::json j;
   j["status"] = measure_status(m);
   j["faces"] = m.faces.conformal.size();
@@ -81,10 +91,8 @@ void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, c
   j["distortion"] = m.distortion_json();
   j["measures"] = measures_to_json(m.faces);
   j["git_revision"] = git_revision();
-  j["outputs"] = {{"written", {"faces.csv", "conformal_histogram.csv", "layout.png", "summary.json"}},
-                  {"skipped",
-                   {{"conformal_histogram.png", "no histogram plot helper exists yet (analysis/histogram.h bins only); the "
-                                                "histogram is in conformal_histogram.csv"}}}};
+  j["outputs"] = {{"written", {"faces.csv", "faces.ply", "conformal_histogram.csv", "conformal_histogram.png", "layout.png",
+                               "summary.json"}}};
   for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
   write_text_file_atomic(dir + "/summary.json", j.dump(2) + "\n");
 }

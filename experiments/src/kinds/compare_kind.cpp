@@ -170,6 +170,7 @@ public:
         write_error_summary(mdir, d.name, d.rec.message, d.rec.exit_code, {{"compare_method", d.name}});
       }
       methods.push_back(mj);
+      if (d.ok) d.rec.seconds = d.seconds;  // the method's own time, not the folder's writing
       records.push_back(d.rec);
       if (progress) progress(i, n, d.rec);
     }

@@ -18,9 +18,9 @@ LayoutMeasurement measure_uv_layout(const TriMesh* mesh, const UvObj& layout);
 
 /// Writes into `dir` (created if missing): summary.json (status, faces, flips, the `distortion`
 /// block of embed's summary.json, every measure's statistics under `measures`, `extra`'s keys),
-/// faces.csv (every measure per face), conformal_histogram.csv (40 bins of K from 1 to the largest
-/// finite K, faces and 3D-area fraction per bin) and layout.png (the layout coloured by K).
-/// No histogram plot helper exists yet, so summary.json lists the histogram PNG as skipped.
+/// faces.csv and faces.ply (every measure per face; the PLY on the OBJ's own v lines and faces),
+/// conformal_histogram.csv (40 bins of K from 1 to the largest finite K, faces and 3D-area
+/// fraction per bin) and .png (the face counts) and layout.png (the layout coloured by K).
 /// Throws IOError.
 void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, const UvObj& layout,
                            const nlohmann::json& extra = nlohmann::json::object());
