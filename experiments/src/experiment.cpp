@@ -10,6 +10,7 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
 #include "orbifold/embeddings/option_table.h"
+#include "orbifold/experiments/in_place_folder.h"
 #include "orbifold/experiments/output_folder.h"
 #include "orbifold/experiments/version.h"
 
@@ -282,6 +283,15 @@ ExperimentSummary run_experiment_in(Experiment& e, const std::string& dir, const
 }
 
 ExperimentSummary run_experiment(Experiment& e, const std::string& out_dir, const RunExperimentOptions& o) {
+  const std::vector<std::string> in_place = e.in_place_names();
+  if (!in_place.empty()) {
+    // Kinds that resume from their folder (sweep) write into the target itself, not a staging copy.
+    InPlaceFolder folder(out_dir, o.force, in_place);
+    if (o.progress && !folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
+    ExperimentSummary sum = run_experiment_in(e, folder.path(), o);
+    sum.out_dir = folder.path();
+    return sum;
+  }
   OutputFolder folder(out_dir, o.force);
   if (o.progress && !folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
   ExperimentSummary sum = run_experiment_in(e, folder.path(), o);

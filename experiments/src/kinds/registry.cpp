@@ -10,6 +10,7 @@ ExperimentKind map_kind();
 ExperimentKind pattern_kind();
 ExperimentKind quads_kind();
 ExperimentKind compare_kind();
+ExperimentKind sweep_kind();
 
 const std::vector<ExperimentKind>& experiment_kinds() {
   static const std::vector<ExperimentKind> kinds = {
@@ -19,6 +20,7 @@ const std::vector<ExperimentKind>& experiment_kinds() {
       pattern_kind(),
       quads_kind(),
       compare_kind(),
+      sweep_kind(),
   };
   return kinds;
 }

@@ -52,6 +52,10 @@ public:
   /// {"figure": "Fig. 2", "title": "...", "mesh": "stand-in ...", "numbers": [{"what": "...",
   ///  "paper": 1.14 or "...", "ours": "RUN/summary.json:distortion.max", "note": "..."}]}.
   nlohmann::json paper;
+  /// Kinds that write into their folder as they go and resume from it (sweep) return the names
+  /// they write (files; folders with a trailing '/'): run_experiment then hands run() the target
+  /// itself, checked as an InPlaceFolder (in_place_folder.h), instead of a staging folder.
+  virtual std::vector<std::string> in_place_names() const { return {}; }
 };
 
 struct ExperimentKind {
