@@ -288,7 +288,13 @@ ExperimentSummary run_experiment(Experiment& e, const std::string& out_dir, cons
     // Kinds that resume from their folder (sweep) write into the target itself, not a staging copy.
     InPlaceFolder folder(out_dir, o.force, in_place);
     if (o.progress && !folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
-    ExperimentSummary sum = run_experiment_in(e, folder.path(), o);
+    ExperimentSummary sum;
+    try {
+      sum = run_experiment_in(e, folder.path(), o);
+    } catch (...) {
+      folder.discard_if_unused();  // e.g. inputs that name nothing: no empty folder left
+      throw;
+    }
     sum.out_dir = folder.path();
     return sum;
   }

@@ -72,6 +72,7 @@ InPlaceFolder::InPlaceFolder(const std::string& target, bool force, const std::v
   } else {
     fs::create_directories(t, ec);
     if (ec) throw IOError(target_ + ": cannot create folder (" + ec.message() + ")");
+    created_ = true;
   }
   const nlohmann::json j = {{"written_by", "orbifold"},
                             {"version", version_string()},
@@ -92,6 +93,16 @@ std::string InPlaceFolder::notice() const {
     return target_ + ": --force: adding orbifold's files beside " + std::to_string(foreign_entries_) +
            " other entries (none of them is touched)";
   return "";
+}
+
+void InPlaceFolder::discard_if_unused() noexcept {
+  if (!created_) return;
+  std::error_code ec;
+  const fs::path t(target_);
+  for (auto it = fs::directory_iterator(t, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (it->path().filename() != kManifestName) return;
+  fs::remove(t / kManifestName, ec);
+  fs::remove(t, ec);
 }
 
 }  // namespace orb

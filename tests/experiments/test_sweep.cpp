@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -528,6 +529,41 @@ TEST(SweepRun, KeepOutputsWritesOneFolderPerMeshAndRun) {
   }
   EXPECT_EQ(with_embedding, 1);
   EXPECT_EQ(with_error, 1);
+}
+
+/// Runs the CLI (arguments quoted); returns the exit code, stdout+stderr in *out.
+int cli(const std::vector<std::string>& args, const TempDir& t, std::string* out) {
+  std::string cmd = std::string("'") + ORB_CLI + "'";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " > '" + (t / "cli.txt") + "' 2>&1";
+  const int st = std::system(cmd.c_str());
+  *out = slurp(t / "cli.txt");
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+}
+
+TEST(SweepCli, ShardsMergeAndExitCodes) {
+  TempDir t("sweep_cli");
+  make_dataset(t / "data");
+  std::string out;
+  ASSERT_EQ(cli({"sweep", t / "data", "--group", "auto", "--jobs", "2", "--out", t / "all"}, t, &out), 0) << out;
+  EXPECT_NE(out.find("7 meshes listed, 7 in shard 1/1 (0 already done, 7 run now), 7 rows: 5 ok"), std::string::npos) << out;
+  for (const char* k : {"1", "2"})
+    ASSERT_EQ(cli({"sweep", t / "data", "--shard", std::string(k) + "/2", "--out", t / ("s" + std::string(k))}, t, &out), 0)
+        << out;
+  ASSERT_EQ(cli({"sweep-merge", t / "s1", t / "s2", "--out", t / "merged"}, t, &out), 0) << out;
+  EXPECT_EQ(rows_without_time(merge_sweep_rows({t / "merged"})), rows_without_time(merge_sweep_rows({t / "all"})));
+  ASSERT_EQ(cli({"sweep", t / "data", "--out", t / "all"}, t, &out), 0) << out;
+  EXPECT_NE(out.find("(7 already done, 0 run now)"), std::string::npos) << out;
+  // Bad values exit 2 before any folder is made; a mistyped option exits 1.
+  EXPECT_EQ(cli({"sweep", t / "data", "--shard", "3/2", "--out", t / "x"}, t, &out), 2);
+  EXPECT_NE(out.find("--shard 3/2"), std::string::npos) << out;
+  EXPECT_EQ(cli({"sweep", t / "nothing", "--out", t / "x"}, t, &out), 2);
+  EXPECT_NE(out.find("no such file or folder"), std::string::npos) << out;
+  EXPECT_EQ(cli({"sweep", t / "data", "--group", "p99", "--out", t / "x"}, t, &out), 2);
+  EXPECT_FALSE(fs::exists(t / "x"));
+  EXPECT_EQ(cli({"sweep", t / "data", "--jobz", "2", "--out", t / "x"}, t, &out), 1);
+  EXPECT_EQ(cli({"sweep-merge", t / "data", "--out", t / "x"}, t, &out), 2);
+  EXPECT_NE(out.find("holds no sweep"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ Verb generate_verb(CLI::App& app);
 Verb map_verb(CLI::App& app);
 Verb pattern_verb(CLI::App& app);
 Verb quads_verb(CLI::App& app);
+Verb sweep_verb(CLI::App& app);
+Verb sweep_merge_verb(CLI::App& app);
 
 std::vector<Verb> add_verbs(CLI::App& app) {
   return {
@@ -29,6 +31,8 @@ std::vector<Verb> add_verbs(CLI::App& app) {
       map_verb(app),
       pattern_verb(app),
       quads_verb(app),
+      sweep_verb(app),
+      sweep_merge_verb(app),
   };
 }
 

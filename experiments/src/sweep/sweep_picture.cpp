@@ -135,7 +135,8 @@ void distortion_panel(cairo_t* cr, const std::vector<SweepRow>& rows, double x0,
     const double x = lo + (hi - lo) * t / 4;
     text(cr, px0 + (px1 - px0 - bw) * t / 4, py1 + 16, fmt("%.3g", x), 11, 0.5);
   }
-  text(cr, px1 - bw / 2, py1 + 16, ">", 11, 0.5);
+  if (count[static_cast<size_t>(bins)] > 0)  // the overflow bar: values above the last tick
+    text(cr, px1 - bw / 2, py1 - (py1 - py0) * count[static_cast<size_t>(bins)] / top - 4, ">", 11, 0.5);
   text(cr, px0 - 6, py0 + 10, std::to_string(top), 11, 1);
   text(cr, px0 - 6, py1, "0", 11, 1);
   text(cr, (px0 + px1) / 2, py1 + 36,

@@ -95,7 +95,7 @@ std::vector<SweepRow> sweep_one_mesh(const std::string& mesh_path, const SweepCo
       } else if (r.group == kAutoGroup) {
         const char* name = auto_group_name(rep.surface);
         if (!name)
-          throw MeshError("group auto: no wallpaper group for a " + rep.topology_string() +
+          throw MeshError("group auto: no wallpaper group for this topology: " + rep.topology_string() +
                           " (orbifolds: sphere, disk, torus, annulus, Moebius band, Klein bottle, projective plane)");
         g = find_group(name);
       } else {

@@ -102,7 +102,8 @@ void check_paper_block(const nlohmann::json& paper);
 /// config.resolved.json and meta.json there (meta.json carries the paper block).
 ExperimentSummary run_experiment_in(Experiment& e, const std::string& dir, const RunExperimentOptions& o = {});
 
-/// Runs `e` into `out_dir` (an OutputFolder: staged, manifest, never touches other files) and
+/// Runs `e` into `out_dir` (an OutputFolder: staged, manifest, never touches other files; an
+/// InPlaceFolder for kinds with in_place_names()) and
 /// writes config.resolved.json and meta.json beside the runs. Throws when nothing could be run.
 ExperimentSummary run_experiment(Experiment& e, const std::string& out_dir, const RunExperimentOptions& o = {});
 

@@ -20,10 +20,13 @@ public:
   const std::string& path() const { return target_; }  ///< write here
   bool resumed() const { return resumed_; }            ///< it held an earlier output of this kind
   std::string notice() const;  ///< one line for stderr about an existing target ("" if new)
+  /// When the work failed before writing anything: removes the folder again if this object
+  /// created it and it holds only the manifest (nothing else is ever removed).
+  void discard_if_unused() noexcept;
 
 private:
   std::string target_;
-  bool resumed_ = false;
+  bool resumed_ = false, created_ = false;
   int foreign_entries_ = 0;
 };
 
