@@ -26,8 +26,10 @@ TEST(ExperimentKinds, RegistryNamesAreUniqueAndFound) {
     EXPECT_TRUE(names.insert(k.name).second) << k.name;
     EXPECT_FALSE(k.description.empty()) << k.name;
     EXPECT_EQ(&find_experiment_kind(k.name), &k);
-    // Every kind reports its own name once parsed.
-    EXPECT_EQ(k.parse(json{{"kind", k.name}}, {})->kind(), k.name);
+    // Every kind reports its own name once parsed (with the keys a kind has no default for).
+    json cfg = {{"kind", k.name}};
+    if (k.name == "sweep") cfg["inputs"] = "meshes/";  // a sweep has no default dataset
+    EXPECT_EQ(k.parse(cfg, {})->kind(), k.name);
   }
   EXPECT_TRUE(names.count("embed"));
 }
