@@ -1,0 +1,71 @@
+#include "orbifold/analysis/cetm_options.h"
+#include <cmath>
+#include <utility>
+#include "orbifold/core/errors.h"
+
+namespace orb {
+namespace {
+const std::vector<std::pair<CetmMinimizer, const char*>> kMinimizers = {{CetmMinimizer::Newton, "newton"},
+                                                                       {CetmMinimizer::Ceres, "ceres"}};
+}  // namespace
+
+const char* to_string(CetmMinimizer m) {
+  for (const auto& [k, n] : kMinimizers)
+    if (k == m) return n;
+  ORB_ASSERT(false, "unknown CetmMinimizer");
+  return "";
+}
+
+CetmMinimizer cetm_minimizer_from_string(const std::string& s) {
+  std::string names;
+  for (const auto& [k, n] : kMinimizers) {
+    if (s == n) return k;
+    names += names.empty() ? n : std::string(", ") + n;
+  }
+  throw InputError("unknown cetm_solver '" + s + "' (valid: " + names + ")");
+}
+
+const std::vector<CetmMinimizer>& all_cetm_minimizers() {
+  static const std::vector<CetmMinimizer> v = [] {
+    std::vector<CetmMinimizer> r;
+    for (const auto& kn : kMinimizers) r.push_back(kn.first);
+    return r;
+  }();
+  return v;
+}
+
+bool CetmOptions::valid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(angle_tolerance > 0) || !std::isfinite(angle_tolerance))
+    return fail("angle_tolerance must be a positive number");
+  if (max_iterations < 1) return fail("max_iterations must be at least 1");
+  if (!(armijo > 0 && armijo < 0.5)) return fail("armijo must lie in (0, 0.5)");
+  if (max_halvings < 1) return fail("max_halvings must be at least 1");
+  if (!(cg_tolerance > 0)) return fail("cg_tolerance must be positive");
+  if (amg_min_unknowns < 0) return fail("amg_min_unknowns must be >= 0");
+  if (!(memory_budget_mb >= 0)) return fail("memory_budget_mb must be >= 0");
+  if (!(max_layout_residual > 0)) return fail("max_layout_residual must be positive");
+  std::string amg_why;
+  if (!amg.valid(&amg_why)) return fail("amg: " + amg_why);
+  return true;
+}
+
+nlohmann::json to_json(const CetmOptions& o) {
+  return {{"cetm_solver", to_string(o.minimizer)},
+          {"angle_tolerance", o.angle_tolerance},
+          {"max_iterations", o.max_iterations},
+          {"armijo", o.armijo},
+          {"max_halvings", o.max_halvings},
+          {"solver", to_string(o.solver)},
+          {"cg_tolerance", o.cg_tolerance},
+          {"amg_min_unknowns", o.amg_min_unknowns},
+          {"ordering", to_string(o.ordering)},
+          {"memory_budget_mb", o.memory_budget_mb},
+          {"max_layout_residual", o.max_layout_residual},
+          {"split_boundary_chords", o.split_boundary_chords}};
+}
+
+}  // namespace orb
