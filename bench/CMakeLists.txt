@@ -34,3 +34,8 @@ set_target_properties(orbifold_map_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${C
 add_executable(orbifold_render_bench render_bench.cpp)
 target_link_libraries(orbifold_render_bench PRIVATE orb_analysis orb_process)
 set_target_properties(orbifold_render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# CETM against the orbifold-Tutte embedding (time, iterations, distortion): README "CETM"
+add_executable(orbifold_bench_cetm cetm_bench.cpp)
+target_link_libraries(orbifold_bench_cetm PRIVATE orb_analysis orb_process nlohmann_json::nlohmann_json)
+set_target_properties(orbifold_bench_cetm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

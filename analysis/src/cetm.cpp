@@ -41,27 +41,18 @@ bool cetm_supports(const WallpaperGroup& group, std::string* why) {
   return true;
 }
 
-CetmResult cetm(const TriMesh& input, const WallpaperGroup& group, const std::vector<int>& marks,
-                const CetmOptions& opt) {
+namespace {
+
+void check_options(const WallpaperGroup& group, const CetmOptions& opt) {
   std::string why;
   if (!opt.valid(&why)) throw InputError("CETM options: " + why);
   if (!cetm_supports(group, &why)) throw InputError(why);
-  const auto t_all = Clock::now();
+}
+
+/// Solve, lay out and measure on the cut mesh of r.cut (mesh: the mesh it was cut from).
+void solve_on_cut(const TriMesh& mesh, const WallpaperGroup& group, const CetmOptions& opt, CetmResult& r) {
   auto t0 = Clock::now();
-  CetmResult r;
-  r.method = "cetm";
-  r.options = to_json(opt);
-  r.group_conway = group.conway;
-  r.minimizer = to_string(opt.minimizer);
-  TriMesh mesh = input;
-  const MeshReport rep = check_topology(mesh, group);
-  if (opt.split_boundary_chords && rep.boundary_edges > 0) r.added_vertices = split_boundary_chords(mesh);
   const EdgeTopology topo(mesh);
-  r.times.validate = since(t0);
-  t0 = Clock::now();
-  r.cut = make_orbifold_cut(mesh, topo, group, marks);
-  r.times.cut = since(t0);
-  t0 = Clock::now();
   r.target = cetm_target_angles(mesh, topo, group, r.cut);
   const CetmProblem problem = cetm_problem(mesh, r.target);
   r.times.assemble = since(t0);
@@ -98,7 +89,6 @@ CetmResult cetm(const TriMesh& input, const WallpaperGroup& group, const std::ve
   r.distortion_mean = d.mean;
   r.distortion_max = d.max;
   r.times.measure = since(t0);
-  if (r.added_vertices > 0) r.refined_mesh = mesh;
 
   std::ostringstream msg;
   msg.precision(3);
@@ -120,6 +110,51 @@ CetmResult cetm(const TriMesh& input, const WallpaperGroup& group, const std::ve
     msg << r.flipped_faces << " flipped and " << r.degenerate_faces << " degenerate faces in the layout";
   }
   r.message = msg.str();
+}
+
+CetmResult fresh_result(const WallpaperGroup& group, const CetmOptions& opt) {
+  CetmResult r;
+  r.method = "cetm";
+  r.options = to_json(opt);
+  r.group_conway = group.conway;
+  r.minimizer = to_string(opt.minimizer);
+  return r;
+}
+
+}  // namespace
+
+CetmResult cetm(const TriMesh& input, const WallpaperGroup& group, const std::vector<int>& marks,
+                const CetmOptions& opt) {
+  check_options(group, opt);
+  const auto t_all = Clock::now();
+  auto t0 = Clock::now();
+  CetmResult r = fresh_result(group, opt);
+  TriMesh mesh = input;
+  const MeshReport rep = check_topology(mesh, group);
+  if (opt.split_boundary_chords && rep.boundary_edges > 0) r.added_vertices = split_boundary_chords(mesh);
+  r.times.validate = since(t0);
+  t0 = Clock::now();
+  {
+    const EdgeTopology topo(mesh);
+    r.cut = make_orbifold_cut(mesh, topo, group, marks);
+  }
+  r.times.cut = since(t0);
+  solve_on_cut(mesh, group, opt, r);
+  if (r.added_vertices > 0) r.refined_mesh = std::move(mesh);
+  r.times.total = since(t_all);
+  return r;
+}
+
+CetmResult cetm_on_cut(const TriMesh& mesh, const WallpaperGroup& group, const OrbifoldCut& cut, const CetmOptions& opt) {
+  check_options(group, opt);
+  const auto t_all = Clock::now();
+  if (cut.cut.F.rows() != mesh.num_faces() || static_cast<int>(cut.kind.size()) != mesh.num_vertices())
+    throw InputError("CETM: the cut has " + std::to_string(cut.cut.F.rows()) + " faces and " +
+                     std::to_string(cut.kind.size()) + " vertices, the mesh " + std::to_string(mesh.num_faces()) +
+                     " and " + std::to_string(mesh.num_vertices()) + ": a cut of another mesh");
+  CetmResult r = fresh_result(group, opt);
+  r.cut = cut;
+  solve_on_cut(mesh, group, opt, r);
   r.times.total = since(t_all);
   return r;
 }

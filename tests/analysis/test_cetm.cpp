@@ -9,6 +9,7 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/embed.h"
 #include "orbifold/embeddings/frames.h"
 #include "mesh_fixtures.h"
 
@@ -236,4 +237,19 @@ TEST(Cetm, TriangleInequalityViolationsAreReportedWithTheirFaces) {
   EXPECT_EQ(broken, r.violated_faces);
   EXPECT_GE(r.degenerate_faces + r.flipped_faces, 1);
   EXPECT_EQ(r.to_json()["cetm"]["violated_faces"].size(), r.violated_faces.size());
+}
+
+TEST(Cetm, OnTheOrbifoldEmbeddingsCutSharesItsCutDisk) {
+  const TriMesh mesh = mesh_of(SurfaceType::Disk, 2);
+  const WallpaperGroup& g = find_group("*442");
+  const std::vector<int> marks = suggest_marks(mesh, g);
+  const EmbedResult e = embed(mesh, g, marks);
+  const CetmResult c = cetm_on_cut(e.mesh(mesh), g, e.cut);
+  expect_cetm_invariants(e.mesh(mesh), g, c);
+  EXPECT_EQ(c.uv_faces, e.uv_faces);
+  EXPECT_EQ(c.uv.rows(), e.uv.rows());
+  // The same answer as from the marks (which cut the same way).
+  const CetmResult m = cetm(mesh, g, marks);
+  EXPECT_LT((m.uv - c.uv).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_THROW(cetm_on_cut(make_disk(5, 0.1, 0.2, 1), g, e.cut), InputError);
 }

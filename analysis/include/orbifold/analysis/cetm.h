@@ -58,5 +58,10 @@ bool cetm_supports(const WallpaperGroup& group, std::string* why = nullptr);
 /// edges), SolverError (a Newton system cannot be factored).
 CetmResult cetm(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
                 const CetmOptions& options = {});
+/// The same on a given orbifold cut (e.g. an EmbedResult's cut, so both maps share their cut
+/// disk): mesh is the mesh the cut was made on (EmbedResult::mesh(input)); chords are not split
+/// here. Throws InputError (options, group, a cut of another mesh) and as above.
+CetmResult cetm_on_cut(const TriMesh& mesh, const WallpaperGroup& group, const OrbifoldCut& cut,
+                const CetmOptions& options = {});
 
 }  // namespace orb
