@@ -64,6 +64,7 @@ struct Row {
   std::string method, status, solver;
   double seconds = 0, solve_seconds = 0, mean_k = 0, max_k = 0, angle_error = 0;
   int iterations = 0;
+  int violated = 0;  // faces breaking the triangle inequality (CETM)
 };
 
 template <class Fn>
@@ -99,14 +100,15 @@ int main(int argc, char** argv) {
         o.minimizer = m;
         const orb::CetmResult r = orb::cetm(mesh, g, marks, o);
         return Row{std::string("cetm-") + orb::to_string(m), orb::to_string(r.status), r.solver, r.times.total,
-                   r.times.solve, r.distortion_mean, r.distortion_max, r.max_angle_error, r.iterations};
+                   r.times.solve, r.distortion_mean, r.distortion_max, r.max_angle_error, r.iterations,
+                   static_cast<int>(r.violated_faces.size())};
       }));
     const double base = rows[0].seconds;
     std::printf("mesh: %s, %d vertices, group %s, marks", a.mesh.empty() ? "icosphere_near" : a.mesh.c_str(),
                 mesh.num_vertices(), g.conway.c_str());
     for (int m : marks) std::printf(" %d", m);
-    std::printf("\n\n| method | status | iterations | total s | solve s | total / orbifold | mean K | max K | angle error |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("\n\n| method | status | iterations | total s | solve s | total / orbifold | mean K | max K | angle error | violated faces |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     nlohmann::json out = {{"mesh", a.mesh.empty() ? "icosphere_near" : a.mesh},
                           {"vertices", mesh.num_vertices()},
                           {"group", g.conway},
@@ -114,12 +116,12 @@ int main(int argc, char** argv) {
                           {"repeat", a.repeat},
                           {"rows", nlohmann::json::array()}};
     for (const Row& r : rows) {
-      std::printf("| %s | %s | %d | %.3f | %.3f | %.2f | %.4f | %.3g | %.2e |\n", r.method.c_str(), r.status.c_str(),
-                  r.iterations, r.seconds, r.solve_seconds, r.seconds / base, r.mean_k, r.max_k, r.angle_error);
+      std::printf("| %s | %s | %d | %.3f | %.3f | %.2f | %.4g | %.3g | %.2e | %d |\n", r.method.c_str(), r.status.c_str(),
+                  r.iterations, r.seconds, r.solve_seconds, r.seconds / base, r.mean_k, r.max_k, r.angle_error, r.violated);
       out["rows"].push_back({{"method", r.method},       {"status", r.status},   {"solver", r.solver},
                              {"iterations", r.iterations}, {"seconds", r.seconds}, {"solve_seconds", r.solve_seconds},
                              {"ratio_to_orbifold", r.seconds / base}, {"mean_K", r.mean_k}, {"max_K", r.max_k},
-                             {"max_angle_error", r.angle_error}});
+                             {"max_angle_error", r.angle_error}, {"violated_faces", r.violated}});
     }
     if (!a.json.empty()) {
       std::ofstream f(a.json);

@@ -62,6 +62,7 @@ void solve_on_cut(const TriMesh& mesh, const WallpaperGroup& group, const CetmOp
   r.converged = m.converged;
   r.iterations = m.iterations;
   r.halvings = m.halvings;
+  r.regularized = m.regularized;
   r.max_angle_error = m.max_angle_error;
   r.energy = m.energy;
   r.error_history = m.error_history;
@@ -175,6 +176,7 @@ nlohmann::json CetmResult::to_json() const {
                {"converged", converged},
                {"iterations", iterations},
                {"line_search_halvings", halvings},
+               {"regularized_steps", regularized},
                {"max_angle_error", max_angle_error},
                {"energy", energy},
                {"error_history", error_history},

@@ -54,10 +54,30 @@ CetmMinimization cetm_newton(const CetmProblem& p, const CetmOptions& o, int gau
     Eigen::VectorXd gf(nv - 1);
     for (int v = 0, k = 0; v < nv; ++v)
       if (v != gauge) gf[k++] = ev.gradient[v];
-    LinearSystemSolver solver;
-    solver.setup(drop_gauge(ev.hessian, gauge), lo);
-    const Eigen::VectorXd df = solver.solve(-gf);
-    r.solver = solver.description();
+    // The Hessian is positive semidefinite; faces past the triangle inequality contribute nothing,
+    // which can leave it singular. Then H + delta I (delta relative to the mean diagonal, raised
+    // 100-fold per failure): still a descent direction, counted in `regularized`.
+    const SpMat Hf = drop_gauge(ev.hessian, gauge);
+    Eigen::VectorXd df;
+    for (double delta = 0;;) {
+      try {
+        LinearSystemSolver solver;
+        SpMat K = Hf;
+        if (delta > 0) {
+          SpMat I(K.rows(), K.cols());
+          I.setIdentity();
+          K += (delta * Hf.diagonal().cwiseAbs().mean()) * I;
+        }
+        solver.setup(std::move(K), lo);
+        df = solver.solve(-gf);
+        r.solver = solver.description();
+        break;
+      } catch (const SolverError& e) {
+        delta = delta == 0 ? 1e-10 : delta * 100;
+        if (delta > 1e-2) throw SolverError(std::string("CETM Newton: ") + e.what());
+        ++r.regularized;
+      }
+    }
     Eigen::VectorXd d = Eigen::VectorXd::Zero(nv);
     for (int v = 0, k = 0; v < nv; ++v)
       if (v != gauge) d[v] = df[k++];

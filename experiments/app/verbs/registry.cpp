@@ -12,6 +12,7 @@ Verb measure_verb(CLI::App& app);
 Verb compare_verb(CLI::App& app);
 Verb options_verb(CLI::App& app);
 Verb generate_verb(CLI::App& app);
+Verb cetm_verb(CLI::App& app);
 Verb map_verb(CLI::App& app);
 Verb pattern_verb(CLI::App& app);
 Verb quads_verb(CLI::App& app);
@@ -28,6 +29,7 @@ std::vector<Verb> add_verbs(CLI::App& app) {
       compare_verb(app),
       options_verb(app),
       generate_verb(app),
+      cetm_verb(app),
       map_verb(app),
       pattern_verb(app),
       quads_verb(app),

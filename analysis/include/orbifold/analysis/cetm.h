@@ -27,6 +27,7 @@ struct CetmResult : ParameterizationResult {
   bool converged = false;
   int iterations = 0;
   int halvings = 0;                ///< Newton line-search halvings
+  int regularized = 0;             ///< Newton steps solved with H + delta I (H singular)
   double max_angle_error = 0;      ///< max_i |Theta_i - target_i| (radians)
   double energy = 0;
   std::vector<double> error_history;

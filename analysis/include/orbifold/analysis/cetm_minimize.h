@@ -15,6 +15,7 @@ struct CetmMinimization {
   bool converged = false;         ///< max_angle_error <= options.angle_tolerance
   int iterations = 0;             ///< Newton steps / Ceres iterations taken
   int halvings = 0;               ///< Newton: line-search step halvings in total
+  int regularized = 0;            ///< Newton: factorizations retried as H + delta I (H singular)
   double max_angle_error = 0;     ///< max_i |Theta_i - target_i| at u (radians)
   double energy = 0;              ///< E(u)
   std::vector<double> error_history;  ///< max angle error at the start and after every iteration
@@ -26,8 +27,9 @@ struct CetmMinimization {
 
 /// Newton from u = 0: step d = -H^-1 g on the vertices but the gauge, Armijo backtracking (steps
 /// halved up to options.max_halvings times; a step within the energy's rounding error counts as a
-/// decrease). Throws SolverError when a Hessian cannot be factored (e.g. a vertex whose faces all
-/// violate the triangle inequality), InputError on invalid options.
+/// decrease). A Hessian that cannot be factored (singular: faces past the triangle inequality add
+/// nothing) is retried as H + delta I. Throws SolverError when even delta = 1e-2 (relative to the
+/// mean diagonal) fails, InputError on invalid options.
 CetmMinimization cetm_newton(const CetmProblem& p, const CetmOptions& options, int gauge_vertex = 0);
 /// Ceres' Levenberg-Marquardt on the residuals Theta_i(u) - target_i, one residual block per
 /// vertex over its one-ring's scale factors. Throws InputError on invalid options.
