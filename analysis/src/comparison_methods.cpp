@@ -1,6 +1,7 @@
 #include "orbifold/analysis/comparison_methods.h"
 #include <cmath>
 #include "orbifold/analysis/affine_fix.h"
+#include "orbifold/analysis/cetm.h"
 #include "orbifold/embeddings/measure.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/embeddings/tutte_fixed_boundary.h"
@@ -96,6 +97,20 @@ Eigen::Matrix2d affine_fix_of(const ParameterizationResult& r) {
   return L;
 }
 
+/// CETM on the orbifold result's cut (analysis/cetm.h) with the given minimizer.
+ParameterizationResult cetm_method(const MethodInput& in, CetmMinimizer m) {
+  CetmOptions o;
+  o.minimizer = m;
+  return cetm_on_cut(in.orbifold.mesh(in.mesh), in.group, in.orbifold.cut, o);
+}
+
+/// The tile as laid out by a method that places the tile's vertices itself (CETM's own shape).
+std::vector<Eigen::Vector2d> corner_outline(const MethodInput& in, const ParameterizationResult& r) {
+  std::vector<Eigen::Vector2d> out;
+  for (int c : tile_corner_vertices(in.orbifold)) out.push_back(r.uv.row(c).transpose());
+  return out;
+}
+
 }  // namespace
 
 const std::vector<ComparisonMethod>& comparison_methods() {
@@ -112,6 +127,10 @@ const std::vector<ComparisonMethod>& comparison_methods() {
        "the orbifold result after the type (iv) LSCM affine fix (analysis/affine_fix.h); with shape_fix false: Fig 11",
        orbifold_affine_fix,
        [](const MethodInput& in, const ParameterizationResult& r) { return tile_outline(in, affine_fix_of(r)); }},
+      {"cetm", "CETM (Springborn et al. 2008, analysis/cetm.h) on the same cut, Newton; Fig 12",
+       [](const MethodInput& in) { return cetm_method(in, CetmMinimizer::Newton); }, corner_outline},
+      {"cetm-ceres", "CETM on the same cut with Ceres as the minimizer",
+       [](const MethodInput& in) { return cetm_method(in, CetmMinimizer::Ceres); }, corner_outline},
   };
   return methods;
 }

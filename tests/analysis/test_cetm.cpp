@@ -6,6 +6,7 @@
 #include <map>
 #include "orbifold/analysis/cetm.h"
 #include "orbifold/analysis/cetm_energy.h"
+#include "orbifold/analysis/comparison_methods.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/embeddings/auto_marks.h"
@@ -252,4 +253,31 @@ TEST(Cetm, OnTheOrbifoldEmbeddingsCutSharesItsCutDisk) {
   const CetmResult m = cetm(mesh, g, marks);
   EXPECT_LT((m.uv - c.uv).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_THROW(cetm_on_cut(make_disk(5, 0.1, 0.2, 1), g, e.cut), InputError);
+}
+
+TEST(Cetm, ComparisonMethodsMapTheOrbifoldCutDisk) {
+  const TriMesh mesh = mesh_of(SurfaceType::Sphere, 4);
+  const WallpaperGroup& g = find_group("2222");
+  const std::vector<int> marks = suggest_marks(mesh, g);
+  const EmbedOptions opt;
+  const EmbedResult e = embed(mesh, g, marks, opt);
+  const TriMesh disk = cut_disk_mesh(mesh, e);
+  const MethodInput in{mesh, g, marks, opt, e, disk};
+  for (const char* name : {"cetm", "cetm-ceres"}) {
+    SCOPED_TRACE(name);
+    const ComparisonMethod& m = find_comparison_method(name);
+    const ParameterizationResult r = m.run(in);
+    ASSERT_TRUE(r.usable()) << r.message;
+    EXPECT_EQ(r.method, "cetm");
+    EXPECT_EQ(r.uv_faces, e.uv_faces);
+    EXPECT_LE(r.harmonic_residual, 1e-10);  // the max angle error
+    // The outline is where the layout put the tile's vertices: the tile mapped by CETM's own shape.
+    const std::vector<Eigen::Vector2d> o = m.outline(in, r);
+    ASSERT_EQ(o.size(), e.tile.vertices.size());
+    const CetmResult c = cetm_on_cut(mesh, g, e.cut, CetmOptions{});
+    const Tile t = mapped_tile(g.tiles.at(e.cut.tile_index), c.shape_map);
+    const std::vector<int> corners = tile_corner_vertices(e);
+    for (size_t k = 0; k < o.size(); ++k)
+      EXPECT_LT((o[k] - t.vertices[e.cut.tile_vertex[corners[k]]].pos).norm(), 1e-8) << k;
+  }
 }
