@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace orb::test {
 
@@ -43,6 +44,12 @@ public:
   TempDir& operator=(const TempDir&) = delete;
   const std::filesystem::path& path() const { return p_; }
   std::string operator/(const std::string& name) const { return (p_ / name).string(); }
+  /// The names in the folder (any order).
+  std::vector<std::string> entries() const {
+    std::vector<std::string> out;
+    for (const auto& e : std::filesystem::directory_iterator(p_)) out.push_back(e.path().filename().string());
+    return out;
+  }
 
 private:
   std::filesystem::path p_;

@@ -8,47 +8,10 @@
 
 namespace orb {
 
-namespace {
-struct MeasureName { FaceMeasure m; const char* name; };
-const MeasureName kMeasureNames[] = {{FaceMeasure::Conformal, "conformal"},
-                                     {FaceMeasure::AreaLog, "area_log"},
-                                     {FaceMeasure::Dirichlet, "dirichlet"},
-                                     {FaceMeasure::Lscm, "lscm"},
-                                     {FaceMeasure::SymmetricDirichlet, "symmetric_dirichlet"}};
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
-
-const char* to_string(FaceMeasure m) {
-  for (const auto& e : kMeasureNames) if (e.m == m) return e.name;
-  ORB_ASSERT(false, "measure missing from table");
-}
-FaceMeasure face_measure_from_string(const std::string& s) {
-  std::string names;
-  for (const auto& e : kMeasureNames) {
-    if (s == e.name) return e.m;
-    names += names.empty() ? e.name : std::string(", ") + e.name;
-  }
-  throw InputError("unknown face measure '" + s + "' (valid: " + names + ")");
-}
-const std::vector<FaceMeasure>& all_face_measures() {
-  static const std::vector<FaceMeasure> v = [] {
-    std::vector<FaceMeasure> r;
-    for (const auto& e : kMeasureNames) r.push_back(e.m);
-    return r;
-  }();
-  return v;
-}
-
-const Eigen::VectorXd& FaceMeasures::of(FaceMeasure m) const {
-  switch (m) {
-    case FaceMeasure::Conformal: return conformal;
-    case FaceMeasure::AreaLog: return area_log;
-    case FaceMeasure::Dirichlet: return dirichlet;
-    case FaceMeasure::Lscm: return lscm;
-    case FaceMeasure::SymmetricDirichlet: return symmetric_dirichlet;
-  }
-  ORB_ASSERT(false, "measure missing from switch");
+const Eigen::VectorXd& FaceMeasures::of(const std::string& name) const {
+  const int k = measure_index(name);
+  ORB_ASSERT(k < static_cast<int>(values.size()), "FaceMeasures has fewer measures than the table");
+  return values[k];
 }
 
 FaceMeasures face_measures(const RowMat3d& V, const RowMat3i& F3, const RowMat2d& uv, const RowMat3i& Fuv) {
@@ -62,35 +25,25 @@ FaceMeasures face_measures(const RowMat3d& V, const RowMat3i& F3, const RowMat2d
   const int nf = static_cast<int>(F3.rows());
   FaceMeasures m;
   m.area3d = face_areas(V, F3);
-  m.conformal.resize(nf);
-  m.area_log.resize(nf);
-  m.dirichlet.resize(nf);
-  m.lscm.resize(nf);
-  m.symmetric_dirichlet.resize(nf);
-  std::vector<double> det(nf);
+  std::vector<FaceMap> faces(nf);
   double total3 = 0, total_uv = 0;
   for (int f = 0; f < nf; ++f) {
-    const Eigen::Matrix2d J = face_jacobian(V, F3, uv, Fuv, f);
-    m.conformal[f] = conformal_distortion(J);
-    m.dirichlet[f] = J.squaredNorm();
-    m.lscm[f] = std::pow(J(0, 0) - J(1, 1), 2) + std::pow(J(0, 1) + J(1, 0), 2);
-    det[f] = J.determinant();
-    if (!J.allFinite()) {
-      m.symmetric_dirichlet[f] = kInf;
-      det[f] = kNaN;
-    } else if (det[f] > 0) {
-      // |J^-1|_F^2 = |J|_F^2 / det^2 for a 2x2 matrix.
-      m.symmetric_dirichlet[f] = m.dirichlet[f] * (1.0 + 1.0 / (det[f] * det[f]));
-    } else {
-      m.symmetric_dirichlet[f] = kInf;
-    }
-    if (std::isfinite(det[f])) {
-      total3 += m.area3d[f];
-      total_uv += det[f] * m.area3d[f];
+    FaceMap& fm = faces[f];
+    fm.J = face_jacobian(V, F3, uv, Fuv, f);
+    fm.det = fm.J.allFinite() ? fm.J.determinant() : std::numeric_limits<double>::quiet_NaN();
+    fm.area3d = m.area3d[f];
+    if (std::isfinite(fm.det)) {
+      total3 += fm.area3d;
+      total_uv += fm.det * fm.area3d;
     }
   }
-  for (int f = 0; f < nf; ++f)
-    m.area_log[f] = det[f] > 0 && total_uv > 0 ? std::log(det[f] * total3 / total_uv) : kNaN;
+  const double scale = total_uv > 0 ? total3 / total_uv : std::numeric_limits<double>::quiet_NaN();
+  const auto& table = measure_table();
+  m.values.assign(table.size(), Eigen::VectorXd(nf));
+  for (int f = 0; f < nf; ++f) {
+    faces[f].area_scale = scale;
+    for (size_t k = 0; k < table.size(); ++k) m.values[k][f] = table[k].per_face(faces[f]);
+  }
   return m;
 }
 
@@ -134,7 +87,9 @@ nlohmann::json MeasureStats::to_json() const {
 
 nlohmann::json measures_to_json(const FaceMeasures& m) {
   nlohmann::json j = nlohmann::json::object();
-  for (FaceMeasure k : all_face_measures()) j[to_string(k)] = measure_stats(m.of(k), m.area3d).to_json();
+  const auto& table = measure_table();
+  for (size_t k = 0; k < table.size() && k < m.values.size(); ++k)
+    j[table[k].name] = measure_stats(m.values[k], m.area3d).to_json();
   return j;
 }
 

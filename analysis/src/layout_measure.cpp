@@ -59,7 +59,7 @@ LayoutMeasurement measure_layout(const RowMat3d& V, const RowMat3i& F3, const Ro
     throw InputError(std::to_string(flat_uv.size()) + " degenerate (zero-area) faces in the UV layout: " +
                      face_list(flat_uv));
   m.faces = face_measures(V, F3, uv, Fuv);
-  m.conformal = measure_stats(m.faces.conformal, m.faces.area3d);
+  m.conformal = measure_stats(m.faces.of("conformal"), m.faces.area3d);
   return m;
 }
 
@@ -73,11 +73,11 @@ nlohmann::json LayoutMeasurement::distortion_json() const {
 
 std::string LayoutMeasurement::faces_csv() const {
   std::string s = "face,area_3d";
-  for (FaceMeasure k : all_face_measures()) s += std::string(",") + to_string(k);
+  for (const MeasureDef& d : measure_table()) s += std::string(",") + d.name;
   s += "\n";
   for (Eigen::Index f = 0; f < faces.area3d.size(); ++f) {
     s += std::to_string(f) + "," + num(faces.area3d[f]);
-    for (FaceMeasure k : all_face_measures()) s += "," + num(faces.of(k)[f]);
+    for (const Eigen::VectorXd& v : faces.values) s += "," + num(v[f]);
     s += "\n";
   }
   return s;

@@ -4,36 +4,19 @@
 #include <cmath>
 #include <filesystem>
 #include "orbifold/core/errors.h"
+#include "orbifold/core/name_table.h"
 #include "orbifold/groups/group_elements.h"
 
 namespace orb {
 
-const std::vector<PatternKind>& all_pattern_kinds() {
-  static const std::vector<PatternKind> k = {PatternKind::Stripes, PatternKind::Squares, PatternKind::Triangles,
-                                             PatternKind::Hexagons, PatternKind::Checker, PatternKind::Image};
-  return k;
-}
+namespace {
+constexpr NameEntry<PatternKind> kPatternNames[] = {
+    {PatternKind::Stripes, "stripes"},   {PatternKind::Squares, "squares"}, {PatternKind::Triangles, "triangles"},
+    {PatternKind::Hexagons, "hexagons"}, {PatternKind::Checker, "checker"}, {PatternKind::Image, "image"}};
+}  // namespace
 
-const char* to_string(PatternKind k) {
-  switch (k) {
-    case PatternKind::Stripes: return "stripes";
-    case PatternKind::Squares: return "squares";
-    case PatternKind::Triangles: return "triangles";
-    case PatternKind::Hexagons: return "hexagons";
-    case PatternKind::Checker: return "checker";
-    case PatternKind::Image: return "image";
-  }
-  return "?";
-}
-
-PatternKind pattern_kind_from_string(const std::string& s) {
-  std::string names;
-  for (PatternKind k : all_pattern_kinds()) {
-    if (s == to_string(k)) return k;
-    names += (names.empty() ? "" : ", ") + std::string(to_string(k));
-  }
-  throw InputError("unknown pattern '" + s + "' (expected one of: " + names + ")");
-}
+ORB_DEFINE_NAME_TABLE(PatternKind, "pattern", kPatternNames, all_pattern_kinds)
+PatternKind pattern_kind_from_string(const std::string& s) { return value_of<PatternKind>(s); }
 
 Rgb RgbRaster::at(int x, int y) const {
   const size_t i = 3 * (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x));

@@ -94,6 +94,34 @@ inline int corner_of(const TriMesh& m, int f, int v) {
     if (m.F(f, k) == v) return 3 * f + k;
   ORB_ASSERT(false, "vertex not in face");
 }
+/// Depth-first walk over the faces, component by component from the lowest face id, across the
+/// interior edges not flagged in `blocked` (#E). visit(f, k, e, g, g_seen) is called for every
+/// crossing of side k (edge e) of a reached face f into face g; a new g is reached after it.
+template <class Visit>
+void for_each_face_crossing(const TriMesh& m, const EdgeTopology& topo, const std::vector<char>& blocked, Visit visit) {
+  const int nf = m.num_faces();
+  std::vector<char> seen(nf, 0);
+  std::vector<int> stack;
+  for (int f0 = 0; f0 < nf; ++f0) {
+    if (seen[f0]) continue;
+    seen[f0] = 1;
+    stack.push_back(f0);
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const int e = topo.face_edge[3 * f + k];
+        if (blocked[e] || topo.is_boundary(e)) continue;
+        const int g = topo.edge_face[e][0] == f ? topo.edge_face[e][1] : topo.edge_face[e][0];
+        visit(f, k, e, g, static_cast<bool>(seen[g]));
+        if (!seen[g]) {
+          seen[g] = 1;
+          stack.push_back(g);
+        }
+      }
+    }
+  }
+}
 }  // namespace
 
 CutMesh cut_along_edges(const TriMesh& m, const EdgeTopology& topo, const std::vector<char>& is_cut, bool orient) {
@@ -118,36 +146,20 @@ CutMesh cut_along_edges(const TriMesh& m, const EdgeTopology& topo, const std::v
   }
   cm.flipped.assign(nf, 0);
   if (orient) {
-    std::vector<char> seen(nf, 0);
-    std::vector<int> stack;
-    for (int f0 = 0; f0 < nf; ++f0) {
-      if (seen[f0]) continue;
-      seen[f0] = 1;
-      stack.push_back(f0);
-      while (!stack.empty()) {
-        const int f = stack.back();
-        stack.pop_back();
-        for (int k = 0; k < 3; ++k) {
-          const int e = topo.face_edge[3 * f + k];
-          if (is_cut[e] || topo.is_boundary(e)) continue;
-          const int g = topo.edge_face[e][0] == f ? topo.edge_face[e][1] : topo.edge_face[e][0];
-          const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
-          const int kg = corner_of(m, g, a) % 3;
-          const bool same_dir = m.F(g, (kg + 1) % 3) == b;  // g also runs a -> b
-          const char want = cm.flipped[f] ^ static_cast<char>(same_dir);
-          if (!seen[g]) {
-            seen[g] = 1;
-            cm.flipped[g] = want;
-            stack.push_back(g);
-          } else if (cm.flipped[g] != want) {
-            std::ostringstream s;
-            s << "the cut surface is not orientable (faces " << f << " and " << g << " across edge " << a
-              << "-" << b << ")";
-            throw MeshError(s.str());
-          }
-        }
+    for_each_face_crossing(m, topo, is_cut, [&](int f, int k, int, int g, bool g_seen) {
+      const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
+      const int kg = corner_of(m, g, a) % 3;
+      const bool same_dir = m.F(g, (kg + 1) % 3) == b;  // g also runs a -> b
+      const char want = cm.flipped[f] ^ static_cast<char>(same_dir);
+      if (!g_seen) {
+        cm.flipped[g] = want;
+      } else if (cm.flipped[g] != want) {
+        std::ostringstream s;
+        s << "the cut surface is not orientable (faces " << f << " and " << g << " across edge " << a << "-" << b
+          << ")";
+        throw MeshError(s.str());
       }
-    }
+    });
     for (int f = 0; f < nf; ++f)
       if (cm.flipped[f]) std::swap(cm.F(f, 1), cm.F(f, 2));
   }
@@ -270,26 +282,9 @@ std::vector<std::vector<int>> homology_cycles(const TriMesh& m, const EdgeTopolo
   std::vector<char> in_tree(ne, 0), in_cotree(ne, 0);
   for (int v = 0; v < nv; ++v) if (parent_edge[v] >= 0) in_tree[parent_edge[v]] = 1;
   // Dual spanning tree over faces through edges not in the tree.
-  std::vector<char> seen(nf, 0);
-  std::vector<int> stack;
-  for (int f0 = 0; f0 < nf; ++f0) {
-    if (seen[f0]) continue;
-    seen[f0] = 1;
-    stack.push_back(f0);
-    while (!stack.empty()) {
-      const int f = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k) {
-        const int e = topo.face_edge[3 * f + k];
-        if (in_tree[e] || topo.is_boundary(e)) continue;
-        const int g = topo.edge_face[e][0] == f ? topo.edge_face[e][1] : topo.edge_face[e][0];
-        if (seen[g]) continue;
-        seen[g] = 1;
-        in_cotree[e] = 1;
-        stack.push_back(g);
-      }
-    }
-  }
+  for_each_face_crossing(m, topo, in_tree, [&](int, int, int e, int, bool g_seen) {
+    if (!g_seen) in_cotree[e] = 1;
+  });
   std::vector<std::vector<int>> cycles;
   for (int e = 0; e < ne; ++e) {
     if (in_tree[e] || in_cotree[e] || topo.is_boundary(e)) continue;

@@ -131,14 +131,7 @@ void check_faces(const TriMesh& m, const std::string& path) {
 }
 
 void append_ascii_body(std::string& s, const TriMesh& m) {
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-    append_double(s, m.V(i, 0));
-    s += ' ';
-    append_double(s, m.V(i, 1));
-    s += ' ';
-    append_double(s, m.V(i, 2));
-    s += '\n';
-  }
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) append_numbers_line(s, "", m.V.row(i).data(), 3);
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
     s += '3';
     for (int k = 0; k < 3; ++k) {

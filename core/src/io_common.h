@@ -135,5 +135,14 @@ void check_faces(const TriMesh& m, const std::string& path);
 
 /// The vertex lines "x y z" and face lines "3 a b c" shared by OFF and ascii PLY.
 void append_ascii_body(std::string& s, const TriMesh& m);
+/// Appends `prefix`, the n numbers x[0..n-1] separated by spaces, and a newline (a vertex line).
+inline void append_numbers_line(std::string& s, const char* prefix, const double* x, int n) {
+  s += prefix;
+  for (int k = 0; k < n; ++k) {
+    if (k) s += ' ';
+    append_double(s, x[k]);
+  }
+  s += '\n';
+}
 
 }  // namespace orb::io_detail

@@ -154,23 +154,9 @@ void write_obj(const std::string& path, const TriMesh& m, const RowMat2d* uv, co
             (uv ? static_cast<size_t>(uv->rows()) * 30 + static_cast<size_t>(m.F.rows()) * 24 : 0));
   detail::advise_huge_pages(s.data(), s.capacity());
   s += "# orbifold\n";
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-    s += "v ";
-    append_double(s, m.V(i, 0));
-    s += ' ';
-    append_double(s, m.V(i, 1));
-    s += ' ';
-    append_double(s, m.V(i, 2));
-    s += '\n';
-  }
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) append_numbers_line(s, "v ", m.V.row(i).data(), 3);
   if (uv)
-    for (Eigen::Index i = 0; i < uv->rows(); ++i) {
-      s += "vt ";
-      append_double(s, (*uv)(i, 0));
-      s += ' ';
-      append_double(s, (*uv)(i, 1));
-      s += '\n';
-    }
+    for (Eigen::Index i = 0; i < uv->rows(); ++i) append_numbers_line(s, "vt ", uv->row(i).data(), 2);
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
     s += 'f';
     for (int k = 0; k < 3; ++k) {

@@ -107,7 +107,9 @@ struct BinaryPly {
     pos += sizeof(T);
     return v;
   }
-  double real(PlyType t, const What& w) {
+  /// A value of type t as a double; with `integral`, floating-point types are refused (rejected at
+  /// header time already, so this is a bug guard).
+  double number(PlyType t, const What& w, bool integral) {
     need(ply_size(t), w);
     switch (t) {
       case PlyType::I8: return raw<std::int8_t>();
@@ -116,24 +118,14 @@ struct BinaryPly {
       case PlyType::U16: return raw<std::uint16_t>();
       case PlyType::I32: return raw<std::int32_t>();
       case PlyType::U32: return raw<std::uint32_t>();
-      case PlyType::F32: return raw<float>();
-      case PlyType::F64: return raw<double>();
+      case PlyType::F32: if (!integral) return raw<float>(); break;
+      case PlyType::F64: if (!integral) return raw<double>(); break;
     }
+    fail_at(pos, w.str(), "a floating-point type");
     return 0;
   }
-  long long integer(PlyType t, const What& w) {
-    need(ply_size(t), w);
-    switch (t) {
-      case PlyType::I8: return raw<std::int8_t>();
-      case PlyType::U8: return raw<std::uint8_t>();
-      case PlyType::I16: return raw<std::int16_t>();
-      case PlyType::U16: return raw<std::uint16_t>();
-      case PlyType::I32: return raw<std::int32_t>();
-      case PlyType::U32: return raw<std::uint32_t>();
-      default: fail_at(pos, w.str(), "a floating-point type");  // rejected at header time already
-    }
-    return 0;
-  }
+  double real(PlyType t, const What& w) { return number(t, w, false); }
+  long long integer(PlyType t, const What& w) { return static_cast<long long>(number(t, w, true)); }
   void skip(const PlyProperty& p) {
     if (!p.is_list) {
       need(ply_size(p.type), What{"property ", 0, &p.name});

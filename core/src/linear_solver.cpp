@@ -11,24 +11,12 @@ namespace orb {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-struct FormName { LinearSystem::Form f; const char* name; };
-const FormName kFormNames[] = {{LinearSystem::Form::Whole, "whole"},
-                               {LinearSystem::Form::Split, "split"},
-                               {LinearSystem::Form::Complex, "complex"}};
+constexpr NameEntry<LinearSystem::Form> kFormNames[] = {{LinearSystem::Form::Whole, "whole"},
+                                                         {LinearSystem::Form::Split, "split"},
+                                                         {LinearSystem::Form::Complex, "complex"}};
 }  // namespace
 
-const char* to_string(LinearSystem::Form f) {
-  for (const auto& e : kFormNames) if (e.f == f) return e.name;
-  ORB_ASSERT(false, "system form missing from table");
-}
-const std::vector<LinearSystem::Form>& all_system_forms() {
-  static const std::vector<LinearSystem::Form> v = [] {
-    std::vector<LinearSystem::Form> r;
-    for (const auto& e : kFormNames) r.push_back(e.f);
-    return r;
-  }();
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(LinearSystem::Form, "system form", kFormNames, all_system_forms)
 
 int LinearSystem::size() const {
   return form == Form::Whole ? static_cast<int>(K.rows())

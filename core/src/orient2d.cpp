@@ -63,10 +63,9 @@ inline double approx_det(const Eigen::Vector2d& a, const Eigen::Vector2d& b, con
   return l - r;
 }
 
-struct OrientationName { TriangleOrientation o; const char* name; };
-const OrientationName kOrientationNames[] = {{TriangleOrientation::Positive, "positive"},
-                                             {TriangleOrientation::Collapsed, "collapsed"},
-                                             {TriangleOrientation::Flipped, "flipped"}};
+constexpr NameEntry<TriangleOrientation> kOrientationNames[] = {{TriangleOrientation::Positive, "positive"},
+                                                                {TriangleOrientation::Collapsed, "collapsed"},
+                                                                {TriangleOrientation::Flipped, "flipped"}};
 
 }  // namespace
 
@@ -79,18 +78,7 @@ int orient2d_sign(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eige
   return exact_sign(a, b, c);
 }
 
-const char* to_string(TriangleOrientation o) {
-  for (const auto& e : kOrientationNames) if (e.o == o) return e.name;
-  ORB_ASSERT(false, "face orientation missing from table");
-}
-const std::vector<TriangleOrientation>& all_triangle_orientations() {
-  static const std::vector<TriangleOrientation> v = [] {
-    std::vector<TriangleOrientation> out;
-    for (const auto& e : kOrientationNames) out.push_back(e.o);
-    return out;
-  }();
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(TriangleOrientation, "triangle orientation", kOrientationNames, all_triangle_orientations)
 
 TriangleOrientation classify_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                               double min_size) {

@@ -17,10 +17,7 @@ namespace orb {
 
 namespace {
 
-const struct {
-  SurfaceType type;
-  const char* name;
-} kSurfaceTable[] = {
+constexpr NameEntry<SurfaceType> kSurfaceNames[] = {
     {SurfaceType::Sphere, "sphere"},
     {SurfaceType::Disk, "disk"},
     {SurfaceType::Torus, "torus"},
@@ -445,20 +442,8 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
 
 }  // namespace
 
-const char* to_string(SurfaceType t) {
-  for (const auto& e : kSurfaceTable)
-    if (e.type == t) return e.name;
-  return "other";
-}
-
-const std::vector<SurfaceType>& all_surface_types() {
-  static const std::vector<SurfaceType> all = [] {
-    std::vector<SurfaceType> v;
-    for (const auto& e : kSurfaceTable) v.push_back(e.type);
-    return v;
-  }();
-  return all;
-}
+ORB_DEFINE_NAME_TABLE(SurfaceType, "topology", kSurfaceNames, all_surface_types)
+SurfaceType surface_type_from_string(const std::string& s) { return value_of<SurfaceType>(s); }
 
 MeshReport make_report(const PolyMesh& m) {
   if (m.face_start.empty()) throw MeshError((m.source.empty() ? "mesh" : m.source) + ": face_start is empty");

@@ -12,29 +12,22 @@
 namespace orb {
 
 namespace {
-struct SolverName { LinearSolver s; const char* name; };
-const SolverName kSolverNames[] = {{LinearSolver::Auto, "auto"},         {LinearSolver::Cholmod, "cholmod"},
-                                   {LinearSolver::EigenLDLT, "ldlt"},    {LinearSolver::UmfpackLU, "umfpack"},
-                                   {LinearSolver::EigenLU, "eigen-lu"},  {LinearSolver::ConjugateGradient, "cg"},
-                                   {LinearSolver::AmgCG, "amg"}};
+constexpr NameEntry<LinearSolver> kSolverNames[] = {
+    {LinearSolver::Auto, "auto"},        {LinearSolver::Cholmod, "cholmod"},
+    {LinearSolver::EigenLDLT, "ldlt"},   {LinearSolver::UmfpackLU, "umfpack"},
+    {LinearSolver::EigenLU, "eigen-lu"}, {LinearSolver::ConjugateGradient, "cg"},
+    {LinearSolver::AmgCG, "amg"}};
+constexpr NameEntry<Ordering> kOrderingNames[] = {{Ordering::Auto, "auto"},
+                                                  {Ordering::AMD, "amd"},
+                                                  {Ordering::METIS, "metis"},
+                                                  {Ordering::CholmodDefault, "cholmod-default"}};
 }  // namespace
 
-const char* to_string(LinearSolver s) {
-  for (const auto& e : kSolverNames) if (e.s == s) return e.name;
-  ORB_ASSERT(false, "solver missing from table");
-}
-LinearSolver linear_solver_from_string(const std::string& s) {
-  for (const auto& e : kSolverNames) if (s == e.name) return e.s;
-  std::string all;
-  for (const auto& e : kSolverNames) all += std::string(all.empty() ? "" : ", ") + e.name;
-  throw InputError("unknown linear solver '" + s + "' (expected one of " + all + ")");
-}
-const std::vector<LinearSolver>& all_linear_solvers() {
-  static const std::vector<LinearSolver> v = {LinearSolver::Auto, LinearSolver::Cholmod, LinearSolver::EigenLDLT,
-                                              LinearSolver::UmfpackLU, LinearSolver::EigenLU,
-                                              LinearSolver::ConjugateGradient, LinearSolver::AmgCG};
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(LinearSolver, "linear solver", kSolverNames, all_linear_solvers)
+LinearSolver linear_solver_from_string(const std::string& s) { return value_of<LinearSolver>(s); }
+ORB_DEFINE_NAME_TABLE(Ordering, "ordering", kOrderingNames, all_orderings)
+Ordering ordering_from_string(const std::string& s) { return value_of<Ordering>(s); }
+
 bool needs_symmetric(LinearSolver s) {
   return s == LinearSolver::Cholmod || s == LinearSolver::EigenLDLT || s == LinearSolver::ConjugateGradient ||
          s == LinearSolver::AmgCG;
@@ -91,23 +84,6 @@ LinearSolver SparseSolve::kind() const { return impl_->kind; }
 void SparseSolve::set_ordering(Ordering o) { impl_->ordering = o; }
 void SparseSolve::set_amg_options(const AmgOptions& o) { impl_->amg_options = o; }
 
-namespace {
-struct OrderingName { Ordering o; const char* name; };
-const OrderingName kOrderingNames[] = {{Ordering::Auto, "auto"}, {Ordering::AMD, "amd"}, {Ordering::METIS, "metis"},
-                                       {Ordering::CholmodDefault, "cholmod-default"}};
-}  // namespace
-const char* to_string(Ordering o) {
-  for (const auto& e : kOrderingNames) if (e.o == o) return e.name;
-  ORB_ASSERT(false, "ordering missing from table");
-}
-Ordering ordering_from_string(const std::string& s) {
-  for (const auto& e : kOrderingNames) if (s == e.name) return e.o;
-  throw InputError("unknown ordering '" + s + "' (expected auto, amd, metis or cholmod-default)");
-}
-const std::vector<Ordering>& all_orderings() {
-  static const std::vector<Ordering> v = {Ordering::Auto, Ordering::AMD, Ordering::METIS, Ordering::CholmodDefault};
-  return v;
-}
 void configure_cholmod_ordering(void* ptr, Ordering o, long n) {
   cholmod_common& c = *static_cast<cholmod_common*>(ptr);
   if (o == Ordering::CholmodDefault) return;

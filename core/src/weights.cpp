@@ -6,51 +6,23 @@
 namespace orb {
 
 namespace {
-struct WeightName { WeightType t; const char* name; };
-const WeightName kWeightNames[] = {{WeightType::Uniform, "uniform"}, {WeightType::Cotan, "cotan"},
-                                   {WeightType::MeanValue, "mvc"}};
-struct PolicyName { NegativeWeightPolicy p; const char* name; };
-const PolicyName kPolicyNames[] = {{NegativeWeightPolicy::Keep, "keep"},
-                                   {NegativeWeightPolicy::Clamp, "clamp"},
-                                   {NegativeWeightPolicy::Authors, "authors"},
-                                   {NegativeWeightPolicy::Floor, "floor"},
-                                   {NegativeWeightPolicy::MeanValueFallback, "mvc"}};
+constexpr NameEntry<WeightType> kWeightNames[] = {
+    {WeightType::Uniform, "uniform"}, {WeightType::Cotan, "cotan"}, {WeightType::MeanValue, "mvc"}};
+constexpr NameEntry<NegativeWeightPolicy> kPolicyNames[] = {{NegativeWeightPolicy::Keep, "keep"},
+                                                            {NegativeWeightPolicy::Clamp, "clamp"},
+                                                            {NegativeWeightPolicy::Authors, "authors"},
+                                                            {NegativeWeightPolicy::Floor, "floor"},
+                                                            {NegativeWeightPolicy::MeanValueFallback, "mvc"}};
 }  // namespace
 
-const char* to_string(WeightType w) {
-  for (const auto& e : kWeightNames) if (e.t == w) return e.name;
-  ORB_ASSERT(false, "weight type missing from table");
-}
+ORB_DEFINE_NAME_TABLE(WeightType, "weights", kWeightNames, all_weight_types)
 WeightType weight_type_from_string(const std::string& s) {
-  for (const auto& e : kWeightNames) if (s == e.name) return e.t;
-  if (s == "cot" || s == "cotangent") return WeightType::Cotan;
+  if (s == "cot" || s == "cotangent") return WeightType::Cotan;  // aliases
   if (s == "mean-value" || s == "meanvalue") return WeightType::MeanValue;
-  throw InputError("unknown weights '" + s + "' (expected uniform, cotan or mvc)");
+  return value_of<WeightType>(s);
 }
-const std::vector<WeightType>& all_weight_types() {
-  static const std::vector<WeightType> v = {WeightType::Uniform, WeightType::Cotan, WeightType::MeanValue};
-  return v;
-}
-const char* to_string(NegativeWeightPolicy p) {
-  for (const auto& e : kPolicyNames) if (e.p == p) return e.name;
-  ORB_ASSERT(false, "policy missing from table");
-}
-NegativeWeightPolicy negative_policy_from_string(const std::string& s) {
-  std::string names;
-  for (const auto& e : kPolicyNames) {
-    if (s == e.name) return e.p;
-    names += (names.empty() ? "" : ", ") + std::string(e.name);
-  }
-  throw InputError("unknown negative-weight policy '" + s + "' (expected one of " + names + ")");
-}
-const std::vector<NegativeWeightPolicy>& all_negative_policies() {
-  static const std::vector<NegativeWeightPolicy> v = [] {
-    std::vector<NegativeWeightPolicy> out;
-    for (const auto& e : kPolicyNames) out.push_back(e.p);
-    return out;
-  }();
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(NegativeWeightPolicy, "negative-weight policy", kPolicyNames, all_negative_policies)
+NegativeWeightPolicy negative_policy_from_string(const std::string& s) { return value_of<NegativeWeightPolicy>(s); }
 
 namespace {
 void fill(const TriMesh& m, const EdgeTopology& topo, WeightType type, FaceWeights& W) {

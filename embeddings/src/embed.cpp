@@ -81,6 +81,9 @@ struct OrbifoldSolver::Impl {
   // The last solve's reference positions and shape (warm start of the next solve).
   std::vector<Eigen::Vector2d> last_uref;
   Eigen::Matrix2d last_D = Eigen::Matrix2d::Identity();
+  // The 3D half of every cut face's Jacobian and the 3D face areas: the same for every solve.
+  std::vector<Eigen::Matrix2d> face_bases;
+  Eigen::VectorXd face_area3;
 
   GluedEquations equations() const { return GluedEquations{*topo, W, corner_cut}; }
   // A policy that can flip keeps the request, to rebuild with kFlipFreePolicy (flip_fallback).
@@ -168,14 +171,14 @@ struct OrbifoldSolver::Impl {
     return reconstruct_copies(frames, orbifold_copy_maps(oc, frames, D), z);
   }
 
-  /// Residuals of every equation family, flips, area, distortion.
-  void measure(EmbedResult& r, const Eigen::Matrix2d& D) const {
+  /// Residuals of every equation family, flips, area, distortion (from the faces' Jacobians J).
+  void measure(EmbedResult& r, const Eigen::Matrix2d& D, const std::vector<Eigen::Matrix2d>& J) const {
     r.residuals = orbifold_residuals(oc, equations(), frames, r.uv, r.tile, D);
     r.harmonic_residual = r.residuals.harmonic;
     const FaceOrientation o = face_orientation(oc.cut.F, r.uv, tile_diameter(r.tile));
     r.flipped_faces += o.flipped;
     r.degenerate_faces += o.degenerate;
-    const FaceDistortion d = face_conformal_distortion(mesh.V, faces_in_mesh_ids(oc.cut), r.uv, oc.cut.F);
+    const FaceDistortion d = face_conformal_distortion(J, face_area3);
     r.distortion = d.per_face;
     r.distortion_mean = d.mean;
     r.distortion_max = d.max;
@@ -207,19 +210,30 @@ struct OrbifoldSolver::Impl {
       if (oc.reference_copy[v] >= 0) last_uref[v] = r.uv.row(oc.reference_copy[v]).transpose();
     r.times.solve = t_frames + seconds_since(t0);
     r.shape_map = D;
+    // One Jacobian per face serves the shape fix and the distortion (after the fix L: L J).
+    t0 = Clock::now();
+    if (face_bases.empty() && oc.cut.F.rows() > 0) {
+      const RowMat3i F3 = faces_in_mesh_ids(oc.cut);
+      face_bases = face_jacobian_bases(mesh.V, F3);
+      face_area3 = face_areas(mesh.V, F3);
+    }
+    std::vector<Eigen::Matrix2d> J = face_jacobians(face_bases, r.uv, oc.cut.F);
     {
       // Without a fix (turned off, none for the group, or a re-solve with a given shape) the
       // identity comes back with the result's own energy, so the energy is always reported.
-      t0 = Clock::now();
       const ShapeFix kind = allow_fix && opt.shape_fix ? group.shape_fix : ShapeFix::None;
       ShapeFixEnergy e;
       const Eigen::Matrix2d L =
-          lscm_shape_map(mesh.V, faces_in_mesh_ids(oc.cut), r.uv, oc.cut.F, kind, &e, opt.shape_fix_weights);
+          lscm_shape_map(J, opt.shape_fix_weights == ShapeFixWeights::Area
+                                ? face_area3
+                                : Eigen::VectorXd::Ones(face_area3.size()).eval(),
+                         kind, &e);
       r.lscm_before = e.before;
       r.lscm_after = e.after;
       if (kind != ShapeFix::None) {
         r.uv = (r.uv * L.transpose()).eval();
         r.shape_map = L * D;
+        for (Eigen::Matrix2d& j : J) j = (L * j).eval();
       }
       r.times.shape_fix = seconds_since(t0);
     }
@@ -227,7 +241,7 @@ struct OrbifoldSolver::Impl {
     r.cut = oc;
     r.uv_faces = oc.cut.F;
     t0 = Clock::now();
-    measure(r, r.shape_map);
+    measure(r, r.shape_map, J);
     r.times.measure = seconds_since(t0);
   }
 

@@ -6,6 +6,15 @@
 namespace orb {
 
 namespace {
+/// nv vertices, every one fixed at the origin (no unknowns yet).
+ConstraintFrames fixed_at_origin(int nv) {
+  ConstraintFrames fr;
+  fr.k.assign(nv, 0);
+  fr.offset.assign(nv, -1);
+  fr.P.assign(nv, Eigen::Matrix2d::Zero());
+  fr.q.assign(nv, Eigen::Vector2d::Zero());
+  return fr;
+}
 void set_axes(ConstraintFrames& fr) {
   fr.axis.assign(fr.n, -1);
   for (int v = 0; v < fr.num_vertices(); ++v)
@@ -36,11 +45,7 @@ Tile mapped_tile(const Tile& tile, const Eigen::Matrix2d& D) {
 ConstraintFrames orbifold_frames(const OrbifoldCut& oc, int nv, const Eigen::Matrix2d& D) {
   ORB_ASSERT(static_cast<int>(oc.kind.size()) == nv && static_cast<int>(oc.reference_copy.size()) == nv,
              "orbifold_frames: vertex count does not match the cut");
-  ConstraintFrames fr;
-  fr.k.assign(nv, 0);
-  fr.offset.assign(nv, -1);
-  fr.P.assign(nv, Eigen::Matrix2d::Zero());
-  fr.q.assign(nv, Eigen::Vector2d::Zero());
+  ConstraintFrames fr = fixed_at_origin(nv);
   const Tile t = mapped_tile(oc.tile, D);
   // Pins by mesh vertex.
   std::vector<std::vector<Eigen::Vector2d>> pin_dirs(nv);
@@ -123,11 +128,7 @@ ConstraintFrames pinned_frames(const std::vector<char>& pinned, const RowMat2d& 
   if (pos.rows() != nv)
     throw InputError("pinned_frames: " + std::to_string(pos.rows()) + " positions for " + std::to_string(nv) +
                      " vertices");
-  ConstraintFrames fr;
-  fr.k.assign(nv, 0);
-  fr.offset.assign(nv, -1);
-  fr.P.assign(nv, Eigen::Matrix2d::Zero());
-  fr.q.assign(nv, Eigen::Vector2d::Zero());
+  ConstraintFrames fr = fixed_at_origin(nv);
   int n = 0;
   for (int v = 0; v < nv; ++v) {
     if (pinned[v]) {

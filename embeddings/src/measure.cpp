@@ -58,12 +58,16 @@ FaceOrientation face_orientation(const RowMat3i& F, const RowMat2d& uv, double s
 FaceDistortion face_conformal_distortion(const RowMat3d& V, const RowMat3i& F3, const RowMat2d& uv,
                                          const RowMat3i& Fuv) {
   ORB_ASSERT(F3.rows() == Fuv.rows(), "3D and plane faces differ in number");
+  return face_conformal_distortion(face_jacobians(face_jacobian_bases(V, F3), uv, Fuv), face_areas(V, F3));
+}
+
+FaceDistortion face_conformal_distortion(const std::vector<Eigen::Matrix2d>& J, const Eigen::VectorXd& area3) {
+  ORB_ASSERT(static_cast<Eigen::Index>(J.size()) == area3.size(), "Jacobians and areas differ in number");
   FaceDistortion d;
-  const Eigen::VectorXd area3 = face_areas(V, F3);
-  d.per_face.resize(Fuv.rows());
+  d.per_face.resize(area3.size());
   double wsum = 0, mean = 0, mx = 0;
-  for (int f = 0; f < Fuv.rows(); ++f) {
-    const double k = conformal_distortion(face_jacobian(V, F3, uv, Fuv, f));
+  for (Eigen::Index f = 0; f < area3.size(); ++f) {
+    const double k = conformal_distortion(J[f]);
     d.per_face[f] = k;
     mx = std::max(mx, k);
     if (std::isfinite(k)) { mean += area3[f] * k; wsum += area3[f]; }

@@ -10,8 +10,7 @@
 namespace orb {
 
 namespace {
-struct KindName { VertexKind k; const char* name; };
-const KindName kKindNames[] = {{VertexKind::Free, "free"}, {VertexKind::Sliding, "sliding"}, {VertexKind::Fixed, "fixed"}};
+constexpr NameEntry<VertexKind> kKindNames[] = {{VertexKind::Free, "free"}, {VertexKind::Sliding, "sliding"}, {VertexKind::Fixed, "fixed"}};
 
 std::vector<char> boundary_vertices(const TriMesh& m, const EdgeTopology& topo) {
   std::vector<char> b(m.num_vertices(), 0);
@@ -24,14 +23,7 @@ bool is_mark(RoleKind k) { return k == RoleKind::Cone || k == RoleKind::Corner; 
 
 }  // namespace
 
-const char* to_string(VertexKind k) {
-  for (const auto& e : kKindNames) if (e.k == k) return e.name;
-  ORB_ASSERT(false, "vertex kind missing from table");
-}
-const std::vector<VertexKind>& all_vertex_kinds() {
-  static const std::vector<VertexKind> v = {VertexKind::Free, VertexKind::Sliding, VertexKind::Fixed};
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(VertexKind, "vertex kind", kKindNames, all_vertex_kinds)
 
 void validate_marks(const TriMesh& m, const EdgeTopology& topo, const WallpaperGroup& group,
                     const std::vector<int>& marks) {

@@ -6,25 +6,13 @@
 namespace orb {
 
 namespace {
-struct StatusName { MapStatus s; const char* name; };
-const StatusName kStatusNames[] = {{MapStatus::Ok, "ok"},
+constexpr NameEntry<MapStatus> kStatusNames[] = {{MapStatus::Ok, "ok"},
                                    {MapStatus::InaccurateSolve, "inaccurate-solve"},
                                    {MapStatus::FlippedFaces, "flipped-faces"}};
 double finite_or(double x, double alt) { return std::isfinite(x) ? x : alt; }
 }  // namespace
 
-const char* to_string(MapStatus s) {
-  for (const auto& e : kStatusNames) if (e.s == s) return e.name;
-  ORB_ASSERT(false, "status missing from table");
-}
-const std::vector<MapStatus>& all_map_statuses() {
-  static const std::vector<MapStatus> v = [] {
-    std::vector<MapStatus> r;
-    for (const auto& e : kStatusNames) r.push_back(e.s);
-    return r;
-  }();
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(MapStatus, "map status", kStatusNames, all_map_statuses)
 
 double StageTimes::sum() const {
   return validate + cut + weights + assemble + analyze + factorize + solve + shape_fix + measure;

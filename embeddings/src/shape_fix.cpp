@@ -7,40 +7,30 @@
 namespace orb {
 
 namespace {
-struct WeightsName { ShapeFixWeights w; const char* name; };
-const WeightsName kWeightsNames[] = {{ShapeFixWeights::Area, "area"}, {ShapeFixWeights::Uniform, "uniform"}};
+constexpr NameEntry<ShapeFixWeights> kWeightsNames[] = {{ShapeFixWeights::Area, "area"}, {ShapeFixWeights::Uniform, "uniform"}};
 }  // namespace
 
-const char* to_string(ShapeFixWeights w) {
-  for (const auto& e : kWeightsNames) if (e.w == w) return e.name;
-  ORB_ASSERT(false, "shape-fix weights missing from table");
-}
-ShapeFixWeights shape_fix_weights_from_string(const std::string& s) {
-  std::string names;
-  for (const auto& e : kWeightsNames) {
-    if (s == e.name) return e.w;
-    names += names.empty() ? e.name : std::string(", ") + e.name;
-  }
-  throw InputError("unknown shape-fix weights '" + s + "' (valid: " + names + ")");
-}
-const std::vector<ShapeFixWeights>& all_shape_fix_weights() {
-  static const std::vector<ShapeFixWeights> v = [] {
-    std::vector<ShapeFixWeights> r;
-    for (const auto& e : kWeightsNames) r.push_back(e.w);
-    return r;
-  }();
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(ShapeFixWeights, "shape-fix weights", kWeightsNames, all_shape_fix_weights)
+ShapeFixWeights shape_fix_weights_from_string(const std::string& s) { return value_of<ShapeFixWeights>(s); }
 
 Eigen::Matrix2d lscm_shape_map(const std::vector<Eigen::Matrix2d>& J, const Eigen::VectorXd& area, ShapeFix kind,
                                ShapeFixEnergy* energy) {
+  if (kind == ShapeFix::None) {
+    // Only the identity's energy: sum_f area_f LSCM(J_f) / |vec I|^2, without the 4x4 form.
+    if (energy) {
+      double e = 0;
+      for (size_t f = 0; f < J.size(); ++f) {
+        const Eigen::Matrix2d& j = J[f];
+        if (!j.allFinite() || !std::isfinite(area[f])) continue;
+        e += area[f] * ((j(0, 0) - j(1, 1)) * (j(0, 0) - j(1, 1)) + (j(0, 1) + j(1, 0)) * (j(0, 1) + j(1, 0)));
+      }
+      *energy = {e / 2, e / 2};
+    }
+    return Eigen::Matrix2d::Identity();
+  }
   const Eigen::Matrix4d Q = lscm_quadratic_form(J, area);
   const Eigen::Vector4d id(1, 0, 0, 1);
   const double e0 = id.dot(Q * id) / id.squaredNorm();
-  if (kind == ShapeFix::None) {
-    if (energy) *energy = {e0, e0};
-    return Eigen::Matrix2d::Identity();
-  }
   Eigen::Vector4d l;
   if (kind == ShapeFix::Affine) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(Q);

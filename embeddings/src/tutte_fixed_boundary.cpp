@@ -15,8 +15,7 @@ namespace orb {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-struct ShapeName { BoundaryShape b; const char* name; };
-const ShapeName kShapeNames[] = {{BoundaryShape::Circle, "circle"}, {BoundaryShape::Square, "square"}};
+constexpr NameEntry<BoundaryShape> kShapeNames[] = {{BoundaryShape::Circle, "circle"}, {BoundaryShape::Square, "square"}};
 constexpr double kPi = 3.14159265358979323846;
 
 /// Point at arc-length fraction t in [0, 1) of the boundary curve, CCW: the unit circle from
@@ -76,26 +75,8 @@ std::vector<double> boundary_parameters(const TriMesh& mesh, std::vector<int>& l
 }
 }  // namespace
 
-const char* to_string(BoundaryShape b) {
-  for (const auto& e : kShapeNames) if (e.b == b) return e.name;
-  ORB_ASSERT(false, "boundary shape missing from table");
-}
-BoundaryShape boundary_shape_from_string(const std::string& s) {
-  std::string names;
-  for (const auto& e : kShapeNames) {
-    if (s == e.name) return e.b;
-    names += names.empty() ? e.name : std::string(", ") + e.name;
-  }
-  throw InputError("unknown boundary shape '" + s + "' (valid: " + names + ")");
-}
-const std::vector<BoundaryShape>& all_boundary_shapes() {
-  static const std::vector<BoundaryShape> v = [] {
-    std::vector<BoundaryShape> r;
-    for (const auto& e : kShapeNames) r.push_back(e.b);
-    return r;
-  }();
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(BoundaryShape, "boundary shape", kShapeNames, all_boundary_shapes)
+BoundaryShape boundary_shape_from_string(const std::string& s) { return value_of<BoundaryShape>(s); }
 
 bool TutteOptions::valid(std::string* why) const {
   auto fail = [&](const std::string& m) { if (why) *why = m; return false; };

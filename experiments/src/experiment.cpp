@@ -12,6 +12,7 @@
 #include "orbifold/embeddings/option_table.h"
 #include "orbifold/experiments/in_place_folder.h"
 #include "orbifold/experiments/output_folder.h"
+#include "orbifold/experiments/outputs.h"
 #include "orbifold/experiments/version.h"
 
 namespace fs = std::filesystem;
@@ -44,6 +45,22 @@ RunRecord run_guarded(const std::string& name, const std::function<RunRecord()>&
   r.name = name;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+std::vector<RunRecord> run_each(const std::string& dir, int n, const std::function<std::string(int)>& name,
+                                const std::function<RunRecord(int, const std::string& run_dir)>& run_one,
+                                const std::function<nlohmann::json(int)>& error_extra, const ProgressFn& progress) {
+  std::vector<RunRecord> records;
+  for (int i = 0; i < n; ++i) {
+    const std::string run_name = name(i), run_dir = dir + "/" + run_name;
+    RunRecord rec = run_guarded(run_name, [&] { return run_one(i, run_dir); });
+    if (rec.status == "error")
+      write_error_summary(run_dir, rec.name, rec.message, rec.exit_code,
+                          error_extra ? error_extra(i) : nlohmann::json::object());
+    records.push_back(rec);
+    if (progress) progress(i, n, rec);
+  }
+  return records;
 }
 
 const ExperimentKind& find_experiment_kind(const std::string& name) {

@@ -45,8 +45,8 @@ namespace {
 std::string histogram_csv(const LayoutMeasurement& m) {
   constexpr int kBins = 40;
   const double hi = std::max(m.conformal.max, 1.0) * (1 + 1e-12) + 1e-12;  // the max falls in the last bin
-  const Histogram faces = histogram(m.faces.conformal, kBins, 1.0, hi);
-  const Histogram area = histogram(m.faces.conformal, kBins, 1.0, hi, m.faces.area3d);
+  const Histogram faces = histogram(m.faces.of("conformal"), kBins, 1.0, hi);
+  const Histogram area = histogram(m.faces.of("conformal"), kBins, 1.0, hi, m.faces.area3d);
   double total = 0;
   for (double a : area.counts) total += a;
   std::string s = "k_lo,k_hi,faces,area_fraction\n";
@@ -71,7 +71,7 @@ void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, c
   Picture pic;
   pic.uv = &layout.uv;
   pic.F = &layout.Fuv;
-  pic.face_value = m.faces.conformal;
+  pic.face_value = m.faces.of("conformal");
   PictureOptions po;
   po.title = "conformal distortion, area-weighted mean " + std::to_string(m.conformal.weighted_mean).substr(0, 6);
   write_picture(pic, po, dir + "/layout.png", "");
@@ -85,7 +85,7 @@ void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, c
   write_text_file_atomic(dir + "/faces.ply", face_measures_ply(layout.V, layout.F, m.faces));
   nlohmann::json j;
   j["status"] = measure_status(m);
-  j["faces"] = m.faces.conformal.size();
+  j["faces"] = m.faces.of("conformal").size();
   j["uv_vertices"] = layout.uv.rows();
   j["flipped_faces"] = m.flipped_faces;
   j["distortion"] = m.distortion_json();

@@ -16,20 +16,11 @@ namespace orb {
 
 namespace {
 
-/// Relative paths (generic form) of every regular file under root, sorted.
-std::vector<std::string> files_under(const fs::path& root) {
+/// Relative paths (generic form) of every regular file (dirs: every folder) under root, sorted.
+std::vector<std::string> entries_under(const fs::path& root, bool dirs) {
   std::vector<std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) out.push_back(fs::relative(e.path(), root).generic_string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-/// Relative paths of every folder under root, sorted.
-std::vector<std::string> dirs_under(const fs::path& root) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_directory()) out.push_back(fs::relative(e.path(), root).generic_string());
+    if (dirs ? e.is_directory() : e.is_regular_file()) out.push_back(fs::relative(e.path(), root).generic_string());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -118,8 +109,8 @@ std::string OutputFolder::notice() const {
 void OutputFolder::commit() {
   ORB_ASSERT(!committed_, "OutputFolder committed twice");
   const fs::path t(target_), s(stage_);
-  const std::vector<std::string> files = files_under(s);
-  std::vector<std::string> new_dirs = dirs_under(s);
+  const std::vector<std::string> files = entries_under(s, false);
+  std::vector<std::string> new_dirs = entries_under(s, true);
   std::error_code ec;
   auto write_manifest = [&](const fs::path& dir, const std::vector<std::string>& dirs) {
     const nlohmann::json j = {{"written_by", "orbifold"},

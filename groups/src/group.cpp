@@ -11,43 +11,13 @@ namespace orb {
 
 namespace {
 
-template <class E>
-struct NameTable {
-  E value;
-  const char* name;
-};
-
-const NameTable<RoleKind> kRoleKinds[] = {{RoleKind::Cone, "cone"},
-                                          {RoleKind::Corner, "corner"},
-                                          {RoleKind::Base, "base"},
-                                          {RoleKind::BoundaryPoint, "boundary_point"}};
-const NameTable<SideKind> kSideKinds[] = {{SideKind::Paired, "paired"}, {SideKind::Mirror, "mirror"}};
-const NameTable<ShapeFix> kShapeFixes[] = {
+constexpr NameEntry<RoleKind> kRoleKinds[] = {{RoleKind::Cone, "cone"},
+                                              {RoleKind::Corner, "corner"},
+                                              {RoleKind::Base, "base"},
+                                              {RoleKind::BoundaryPoint, "boundary_point"}};
+constexpr NameEntry<SideKind> kSideKinds[] = {{SideKind::Paired, "paired"}, {SideKind::Mirror, "mirror"}};
+constexpr NameEntry<ShapeFix> kShapeFixes[] = {
     {ShapeFix::None, "none"}, {ShapeFix::Affine, "affine"}, {ShapeFix::Diagonal, "diagonal"}};
-
-template <class E, size_t N>
-const char* lookup_name(const NameTable<E> (&table)[N], E v, const char* what) {
-  for (const auto& e : table)
-    if (e.value == v) return e.name;
-  ORB_ASSERT(false, std::string("to_string: ") + what + " value out of range");
-  return "";
-}
-
-template <class E, size_t N>
-E lookup_value(const NameTable<E> (&table)[N], const std::string& s, const char* what) {
-  for (const auto& e : table)
-    if (s == e.name) return e.value;
-  std::string valid;
-  for (const auto& e : table) valid += std::string(valid.empty() ? "" : ", ") + e.name;
-  throw InputError("unknown " + std::string(what) + " '" + s + "' (valid: " + valid + ")");
-}
-
-template <class E, size_t N>
-std::vector<E> all_values(const NameTable<E> (&table)[N]) {
-  std::vector<E> v;
-  for (const auto& e : table) v.push_back(e.value);
-  return v;
-}
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -62,26 +32,12 @@ std::string join_ints(const std::vector<int>& v) {
 
 }  // namespace
 
-const char* to_string(RoleKind k) { return lookup_name(kRoleKinds, k, "RoleKind"); }
-const std::vector<RoleKind>& all_role_kinds() {
-  static const std::vector<RoleKind> v = all_values(kRoleKinds);
-  return v;
-}
-RoleKind role_kind_from_string(const std::string& s) { return lookup_value(kRoleKinds, s, "role kind"); }
-
-const char* to_string(SideKind k) { return lookup_name(kSideKinds, k, "SideKind"); }
-const std::vector<SideKind>& all_side_kinds() {
-  static const std::vector<SideKind> v = all_values(kSideKinds);
-  return v;
-}
-SideKind side_kind_from_string(const std::string& s) { return lookup_value(kSideKinds, s, "side kind"); }
-
-const char* to_string(ShapeFix s) { return lookup_name(kShapeFixes, s, "ShapeFix"); }
-const std::vector<ShapeFix>& all_shape_fixes() {
-  static const std::vector<ShapeFix> v = all_values(kShapeFixes);
-  return v;
-}
-ShapeFix shape_fix_from_string(const std::string& s) { return lookup_value(kShapeFixes, s, "shape fix"); }
+ORB_DEFINE_NAME_TABLE(RoleKind, "role kind", kRoleKinds, all_role_kinds)
+RoleKind role_kind_from_string(const std::string& s) { return value_of<RoleKind>(s); }
+ORB_DEFINE_NAME_TABLE(SideKind, "side kind", kSideKinds, all_side_kinds)
+SideKind side_kind_from_string(const std::string& s) { return value_of<SideKind>(s); }
+ORB_DEFINE_NAME_TABLE(ShapeFix, "shape fix", kShapeFixes, all_shape_fixes)
+ShapeFix shape_fix_from_string(const std::string& s) { return value_of<ShapeFix>(s); }
 
 double Tile::area() const {
   double a = 0.0;
@@ -135,21 +91,19 @@ std::vector<Role> WallpaperGroup::marks() const {
 }
 
 const Role& WallpaperGroup::role(const std::string& name) const {
-  for (const Role& r : roles)
-    if (r.name == name) return r;
-  std::string valid;
-  for (const Role& r : roles) valid += (valid.empty() ? "" : ", ") + r.name;
-  throw InputError("group " + conway + " (" + iuc + ") has no role '" + name + "' (roles: " +
-                   (valid.empty() ? "none" : valid) + ")");
+  try {
+    return find_named(roles, name, "role");
+  } catch (const InputError& e) {
+    throw InputError("group " + conway + " (" + iuc + "): " + e.what());
+  }
 }
 
 const Tile& WallpaperGroup::tile(const std::string& name) const {
-  for (const Tile& t : tiles)
-    if (t.name == name) return t;
-  std::string valid;
-  for (const Tile& t : tiles) valid += (valid.empty() ? "" : ", ") + t.name;
-  throw InputError("group " + conway + " (" + iuc + ") has no tile '" + name + "' (tiles: " +
-                   (valid.empty() ? "none" : valid) + ")");
+  try {
+    return find_named(tiles, name, "tile");
+  } catch (const InputError& e) {
+    throw InputError("group " + conway + " (" + iuc + "): " + e.what());
+  }
 }
 
 std::string WallpaperGroup::marks_string() const {

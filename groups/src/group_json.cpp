@@ -343,15 +343,6 @@ private:
   std::string source_;
 };
 
-SurfaceType surface_from_string(const std::string& s) {
-  std::string valid;
-  for (SurfaceType t : all_surface_types()) {
-    if (s == to_string(t)) return t;
-    valid += (valid.empty() ? "" : ", ") + std::string(to_string(t));
-  }
-  throw InputError("unknown topology '" + s + "' (valid: " + valid + ")");
-}
-
 }  // namespace
 
 WallpaperGroup group_from_json(const json& j, const std::string& source) {
@@ -364,7 +355,7 @@ WallpaperGroup group_from_json(const json& j, const std::string& source) {
   G.conway = R.string(R.need(j, "", "conway"), "conway");
   if (const json* v = R.opt(j, "paper_type")) G.paper_type = R.integer(*v, "paper_type");
   if (const json* v = R.opt(j, "description")) G.description = R.string(*v, "description");
-  G.topology = R.enumeration<SurfaceType>(R.need(j, "", "topology"), "topology", surface_from_string);
+  G.topology = R.enumeration<SurfaceType>(R.need(j, "", "topology"), "topology", surface_type_from_string);
 
   const json& roles = R.array(R.need(j, "", "roles"), "roles", "an array of roles");
   for (size_t i = 0; i < roles.size(); ++i) {

@@ -26,10 +26,10 @@ void bind_analysis(py::module_& m) {
         d["distortion"] = to_python(lm.distortion_json());
         d["measures"] = to_python(orb::measures_to_json(lm.faces));
         d["flipped_faces"] = lm.flipped_faces;
-        for (orb::FaceMeasure k : orb::all_face_measures()) {
-          Eigen::VectorXd x = lm.faces.of(k);
+        for (size_t k = 0; k < lm.faces.values.size(); ++k) {
+          Eigen::VectorXd x = lm.faces.values[k];
           const py::ssize_t n = x.size();
-          d[orb::to_string(k)] = owning(std::move(x), {n});
+          d[orb::measure_table()[k].name] = owning(std::move(x), {n});
         }
         const py::ssize_t n = lm.faces.area3d.size();
         d["area3d"] = owning(std::move(lm.faces.area3d), {n});

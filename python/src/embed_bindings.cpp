@@ -204,10 +204,10 @@ void bind_embed(py::module_& m) {
               fm = orb::face_measures(t.V, orb::faces_in_mesh_ids(p.r.cut.cut), p.r.uv, p.r.cut.cut.F);
             }
             py::dict d;
-            for (orb::FaceMeasure k : orb::all_face_measures()) {
-              Eigen::VectorXd v = fm.of(k);
+            for (size_t k = 0; k < fm.values.size(); ++k) {
+              Eigen::VectorXd v = fm.values[k];
               const py::ssize_t n = v.size();
-              d[orb::to_string(k)] = owning(std::move(v), {n});
+              d[orb::measure_table()[k].name] = owning(std::move(v), {n});
             }
             const py::ssize_t n = fm.area3d.size();
             d["area3d"] = owning(std::move(fm.area3d), {n});

@@ -1,9 +1,14 @@
 // Per-face distortion measures against hand-computed values, and their statistics.
 #include <gtest/gtest.h>
 #include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include "orbifold/analysis/distortion_measures.h"
+#include "orbifold/analysis/layout_measure.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
+#include "test_helpers.h"
 
 using namespace orb;
 
@@ -26,9 +31,43 @@ Mapped affine_image(const Eigen::Matrix2d& M) {
 }
 
 TEST(DistortionMeasures, TableNamesEveryMeasure) {
-  for (FaceMeasure k : all_face_measures()) EXPECT_EQ(face_measure_from_string(to_string(k)), k);
-  EXPECT_EQ(all_face_measures().size(), 5u);
-  EXPECT_THROW(face_measure_from_string("stretch"), InputError);
+  // Every row has a unique name, a function and a description; face_measures fills one column per
+  // row and the statistics and the CSV name every row.
+  const auto& table = measure_table();
+  std::set<std::string> names;
+  for (size_t k = 0; k < table.size(); ++k) {
+    EXPECT_TRUE(names.insert(table[k].name).second) << table[k].name;
+    EXPECT_NE(table[k].per_face, nullptr);
+    EXPECT_GT(std::string(table[k].description).size(), 10u) << table[k].name;
+    EXPECT_EQ(measure_index(table[k].name), static_cast<int>(k));
+  }
+  EXPECT_EQ(std::string(table.front().name), "conformal");
+  const std::string err = test::message_of<InputError>([] { measure_index("stretch"); });
+  EXPECT_NE(err.find("unknown measure 'stretch'"), std::string::npos) << err;
+  for (const auto& d : table) EXPECT_NE(err.find(d.name), std::string::npos) << err;
+  const Mapped m = affine_image(Eigen::Matrix2d::Identity());
+  const FaceMeasures fm = face_measures(m.V, m.F, m.uv, m.F);
+  ASSERT_EQ(fm.values.size(), table.size());
+  const nlohmann::json j = measures_to_json(fm);
+  for (const auto& d : table) {
+    EXPECT_EQ(fm.of(d.name).size(), m.F.rows());
+    EXPECT_TRUE(j.contains(d.name)) << d.name;
+  }
+  EXPECT_EQ(j.size(), table.size());
+  std::string header = "face,area_3d";
+  for (const auto& d : table) header += std::string(",") + d.name;
+  const std::string csv = measure_layout(m.V, m.F, m.uv, m.F).faces_csv();
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), header);
+}
+
+TEST(DistortionMeasures, ReadmeListsEveryMeasure) {
+  std::ifstream in(std::string(ORB_SOURCE_DIR) + "/README.md");
+  ASSERT_TRUE(in) << "README.md not found";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  for (const auto& d : measure_table())
+    EXPECT_NE(ss.str().find(std::string("| `") + d.name + "` | " + d.description + " |"), std::string::npos)
+        << "README.md has no row | `" << d.name << "` | " << d.description << " |";
 }
 
 TEST(DistortionMeasures, IsometryIsUndistorted) {
@@ -38,11 +77,11 @@ TEST(DistortionMeasures, IsometryIsUndistorted) {
   const Mapped m = affine_image(R);
   const FaceMeasures fm = face_measures(m.V, m.F, m.uv, m.F);
   for (int f = 0; f < m.F.rows(); ++f) {
-    EXPECT_NEAR(fm.conformal[f], 1.0, 1e-9);
-    EXPECT_NEAR(fm.area_log[f], 0.0, 1e-12);
-    EXPECT_NEAR(fm.dirichlet[f], 2.0, 1e-12);
-    EXPECT_NEAR(fm.lscm[f], 0.0, 1e-12);
-    EXPECT_NEAR(fm.symmetric_dirichlet[f], 4.0, 1e-12);
+    EXPECT_NEAR(fm.of("conformal")[f], 1.0, 1e-9);
+    EXPECT_NEAR(fm.of("area_log")[f], 0.0, 1e-12);
+    EXPECT_NEAR(fm.of("dirichlet")[f], 2.0, 1e-12);
+    EXPECT_NEAR(fm.of("lscm")[f], 0.0, 1e-12);
+    EXPECT_NEAR(fm.of("symmetric_dirichlet")[f], 4.0, 1e-12);
   }
 }
 
@@ -53,12 +92,12 @@ TEST(DistortionMeasures, KnownAffineMapGivesItsSingularValues) {
   const Mapped m = affine_image(M);
   const FaceMeasures fm = face_measures(m.V, m.F, m.uv, m.F);
   for (int f = 0; f < m.F.rows(); ++f) {
-    EXPECT_NEAR(fm.conformal[f], 6.0, 1e-9);
+    EXPECT_NEAR(fm.of("conformal")[f], 6.0, 1e-9);
     // Every face is scaled by det = 1.5, so after normalizing the totals: no area distortion.
-    EXPECT_NEAR(fm.area_log[f], 0.0, 1e-12);
-    EXPECT_NEAR(fm.dirichlet[f], 9.25, 1e-9);
-    EXPECT_NEAR(fm.lscm[f], (3.0 - 0.5) * (3.0 - 0.5), 1e-9);
-    EXPECT_NEAR(fm.symmetric_dirichlet[f], 9.25 + 1.0 / 9 + 4.0, 1e-9);
+    EXPECT_NEAR(fm.of("area_log")[f], 0.0, 1e-12);
+    EXPECT_NEAR(fm.of("dirichlet")[f], 9.25, 1e-9);
+    EXPECT_NEAR(fm.of("lscm")[f], (3.0 - 0.5) * (3.0 - 0.5), 1e-9);
+    EXPECT_NEAR(fm.of("symmetric_dirichlet")[f], 9.25 + 1.0 / 9 + 4.0, 1e-9);
   }
 }
 
@@ -74,13 +113,13 @@ TEST(DistortionMeasures, AreaDistortionOfTwoFacesScaledDifferently) {
   Fuv << 0, 1, 2, 3, 4, 5;
   const FaceMeasures fm = face_measures(V, F, uv, Fuv);
   // Totals: 3D 1, plane 0.5 + 2 = 2.5; normalized shares 0.5/2.5 vs 0.5, 2/2.5 vs 0.5.
-  EXPECT_NEAR(fm.area_log[0], std::log(0.2 / 0.5), 1e-12);
-  EXPECT_NEAR(fm.area_log[1], std::log(0.8 / 0.5), 1e-12);
+  EXPECT_NEAR(fm.of("area_log")[0], std::log(0.2 / 0.5), 1e-12);
+  EXPECT_NEAR(fm.of("area_log")[1], std::log(0.8 / 0.5), 1e-12);
   // A flipped face: NaN area distortion, infinite conformal and symmetric Dirichlet.
   uv.row(1).swap(uv.row(2));
   const FaceMeasures flip = face_measures(V, F, uv, Fuv);
-  EXPECT_TRUE(std::isnan(flip.area_log[0]));
-  EXPECT_TRUE(std::isinf(flip.symmetric_dirichlet[0]));
+  EXPECT_TRUE(std::isnan(flip.of("area_log")[0]));
+  EXPECT_TRUE(std::isinf(flip.of("symmetric_dirichlet")[0]));
   EXPECT_THROW(face_measures(V, F, uv, RowMat3i(Fuv.topRows(1))), InputError);
 }
 

@@ -14,6 +14,7 @@
 
 #include "orbifold/analysis/render.h"
 #include "orbifold/core/errors.h"
+#include "test_helpers.h"
 
 namespace fs = std::filesystem;
 using orb::Picture;
@@ -21,29 +22,10 @@ using orb::PictureOptions;
 
 namespace {
 
-// A fresh folder per test, removed afterwards.
-class TempDir {
-public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("orb_render_" + std::string(info->name()) + "_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(path_)) out.push_back(e.path().filename().string());
-    return out;
-  }
-
-private:
-  fs::path path_;
+// A fresh folder per test (tests/test_helpers.h), removed afterwards.
+struct TempDir : orb::test::TempDir {
+  TempDir() : orb::test::TempDir("orb_render") {}
+  std::string file(const std::string& name) const { return *this / name; }
 };
 
 struct Rgb8 {

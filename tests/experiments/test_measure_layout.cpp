@@ -165,11 +165,11 @@ TEST(MeasureLayout, AffineImageOfPlanarMeshHasKEqualToSingularValueRatio) {
   const UvObj layout = read_uv_obj(t / "layout.obj");
   for (const TriMesh* mesh : std::vector<const TriMesh*>{&d, nullptr}) {
     const LayoutMeasurement lm = measure_uv_layout(mesh, layout);
-    for (int f = 0; f < d.F.rows(); ++f) EXPECT_NEAR(lm.faces.conformal[f], K, 1e-12 * K) << f;
+    for (int f = 0; f < d.F.rows(); ++f) EXPECT_NEAR(lm.faces.of("conformal")[f], K, 1e-12 * K) << f;
     EXPECT_NEAR(lm.distortion_json().at("max").get<double>(), K, 1e-12 * K);
     EXPECT_NEAR(lm.distortion_json().at("area_weighted_mean").get<double>(), K, 1e-12 * K);
     // An affine map scales every area by det M: the normalized log area ratio vanishes.
-    EXPECT_LT(lm.faces.area_log.cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(lm.faces.of("area_log").cwiseAbs().maxCoeff(), 1e-12);
   }
   // A reflection flips every face; the faces are counted and K is unchanged.
   const RowMat2d mirrored = (uv * Eigen::Vector2d(-1, 1).asDiagonal()).eval();

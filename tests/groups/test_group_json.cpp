@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "groups/group_test_util.h"
+#include "test_helpers.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/groups/group.h"
 #include "orbifold/groups/group_json.h"
@@ -206,8 +207,9 @@ TEST(GroupJson, OptionalKeysAndExpressionStrings) {
 
 // ------------------------------------------------------------------ files
 
-std::string temp_file(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + name;
+/// Writes `text` to `name` in the test's folder (removed with it).
+std::string temp_file(const test::TempDir& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir / name;
   std::ofstream(path) << text;
   return path;
 }
@@ -230,10 +232,11 @@ TEST(GroupFile, HandWritten442AlternativeTilePasses) {
 }
 
 TEST(GroupFile, FailingGroupIsRejectedWithItsFailures) {
+  const test::TempDir dir("orb_group_json");
   json j = base442();
   j["tiles"][0]["sides"][1]["g"] = json{{"A", {{0, -1}, {1, 0}}}, {"t", {2, 0}}};  // +90 about (1,1)
   j["tiles"][0]["sides"][2]["g"] = json{{"A", {{0, 1}, {-1, 0}}}, {"t", {0, 2}}};
-  const std::string path = temp_file("orb_bad_442.json", j.dump());
+  const std::string path = temp_file(dir, "orb_bad_442.json", j.dump());
   try {
     load_group_file(path);
     FAIL();
@@ -242,35 +245,33 @@ TEST(GroupFile, FailingGroupIsRejectedWithItsFailures) {
     EXPECT_NE(m.find(path + ": group 442 (p4) fails verification: "), std::string::npos) << m;
     EXPECT_NE(m.find("side 1 -> 2: g maps endpoint (1,0) to (2,1), expected (0,1)"), std::string::npos) << m;
   }
-  std::remove(path.c_str());
 }
 
 TEST(GroupFile, BadJsonAndMissingFile) {
-  const std::string path = temp_file("orb_broken.json", "{\"iuc\": \"p4\",\n \"conway\": }");
+  const test::TempDir dir("orb_group_json");
+  const std::string path = temp_file(dir, "orb_broken.json", "{\"iuc\": \"p4\",\n \"conway\": }");
   try {
     load_group_file(path);
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(path + ": invalid JSON (byte "), std::string::npos) << e.what();
   }
-  std::remove(path.c_str());
-  EXPECT_THROW(load_group_file(testing::TempDir() + "orb_no_such_group.json"), IOError);
+  EXPECT_THROW(load_group_file(dir / "orb_no_such_group.json"), IOError);
   // group_from_json errors carry the file name
-  const std::string p2 = temp_file("orb_unknown_key.json", "{\"iuc\": \"p4\", \"colour\": 1}");
+  const std::string p2 = temp_file(dir, "orb_unknown_key.json", "{\"iuc\": \"p4\", \"colour\": 1}");
   try {
     load_group_file(p2);
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(p2 + ": colour: unknown key"), std::string::npos) << e.what();
   }
-  std::remove(p2.c_str());
 }
 
 TEST(GroupFile, ExportedBuiltinLoadsAgain) {
-  const std::string path = temp_file("orb_export_22x.json", group_to_json(find_group("22x")).dump(2));
+  const test::TempDir dir("orb_group_json");
+  const std::string path = temp_file(dir, "orb_export_22x.json", group_to_json(find_group("22x")).dump(2));
   const WallpaperGroup g = load_group_file(path);
   test::expect_same_group(find_group("22x"), g);
-  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -10,11 +10,60 @@
 #include "orbifold/experiments/embed_experiment.h"
 #include "orbifold/embeddings/option_table.h"
 #include "orbifold/groups/group_json.h"
+#include "orbifold/groups/registry.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace orb {
+
+namespace {
+
+/// The groups named by "groups": "all" (every built-in and registered group, all_groups()
+/// order) or {"topology": T} (those whose orbifold has topology T, core/report.h names).
+std::vector<const WallpaperGroup*> select_groups(const json& v, const std::string& path) {
+  const char* expected = "expected \"all\" or {\"topology\": \"disk\"} (a topology: ";
+  std::vector<const WallpaperGroup*> out;
+  if (v.is_string() && v.get<std::string>() == "all") return all_groups();
+  if (!v.is_object() || v.size() != 1 || !v.contains("topology") || !v.at("topology").is_string())
+    throw ConfigError(path + ": " + expected + name_table<SurfaceType>().names() + "), found " + v.dump());
+  SurfaceType t;
+  try {
+    t = surface_type_from_string(v.at("topology").get<std::string>());
+  } catch (const InputError& e) {
+    throw ConfigError(path + ".topology: " + e.what());
+  }
+  for (const WallpaperGroup* g : all_groups())
+    if (g->topology == t) out.push_back(g);
+  if (out.empty()) throw ConfigError(path + ".topology: no group has topology '" + to_string(t) + "'");
+  return out;
+}
+
+/// One run per group over the top-level settings `base`: named after the Conway symbol with '*'
+/// as 's' (*442 -> s442), or after the IUC name when that is taken (a registered alternative
+/// tile of a built-in group); the group by the name find_group finds it under.
+std::vector<RunConfig> runs_for_groups(const std::vector<const WallpaperGroup*>& groups, const RunConfig& base) {
+  auto folder_name = [](std::string s) {
+    for (char& ch : s)
+      if (ch == '*') ch = 's';
+      else if (ch == '/' || ch == ' ') ch = '_';
+    return s;
+  };
+  std::vector<RunConfig> runs;
+  std::set<std::string> names;
+  for (const WallpaperGroup* g : groups) {
+    RunConfig r = base;
+    r.group = &find_group(g->conway) == g ? g->conway : g->iuc;
+    r.group_file.clear();
+    r.name = folder_name(g->conway);
+    if (!names.insert(r.name).second) r.name = folder_name(g->iuc);
+    names.insert(r.name);
+    runs.push_back(r);
+  }
+  return runs;
+}
+
+}  // namespace
 
 ExperimentConfig parse_embed_experiment(const json& j, const ExperimentSource& src) {
   using namespace detail;
@@ -23,7 +72,7 @@ ExperimentConfig parse_embed_experiment(const json& j, const ExperimentSource& s
   c.name = fs::path(src.file).stem().string();
   try {
     expect_object(j, "");
-    std::vector<std::string> top = {"kind", "description", "mesh", "outputs", "runs"};
+    std::vector<std::string> top = {"kind", "description", "mesh", "outputs", "runs", "groups"};
     for (const auto& k : run_config_keys()) top.push_back(k);
     check_known_keys(run_option_table(), j, "", top);
     read_string(j, "", "name", c.name);
@@ -40,7 +89,12 @@ ExperimentConfig parse_embed_experiment(const json& j, const ExperimentSource& s
     RunConfig base;
     base.name = "run";
     read_run_config(j, "", base);  // a single-run experiment's run is named after it
-    if (j.contains("runs")) {
+    if (j.contains("groups")) {
+      if (j.contains("runs")) throw ConfigError("groups: give either \"groups\" or \"runs\", not both");
+      if (j.contains("group") || j.contains("group_file"))
+        throw ConfigError("groups: give either \"groups\" or \"group\"/\"group_file\", not both");
+      c.runs = runs_for_groups(select_groups(j.at("groups"), "groups"), base);
+    } else if (j.contains("runs")) {
       const json& rs = j.at("runs");
       if (!rs.is_array() || rs.empty()) throw ConfigError("runs: expected a non-empty list of run objects");
       std::set<std::string> names;
@@ -95,34 +149,27 @@ public:
     const TriMesh mesh = load_mesh_source(c_.mesh, c_.source_dir);
     meta["mesh"] = {{"vertices", mesh.num_vertices()}, {"faces", mesh.num_faces()}};
     meta["load_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
-    std::vector<RunRecord> records;
-    const int n = static_cast<int>(c_.runs.size());
-    for (int i = 0; i < n; ++i) {
-      const RunConfig& r = c_.runs[static_cast<size_t>(i)];
-      const std::string run_dir = dir + "/" + r.name;
-      std::vector<int> marks = r.marks;
-      RunRecord rec = run_guarded(r.name, [&] {
-        const WallpaperGroup g =
-            r.group_file.empty() ? find_group(r.group) : load_group_file(resolve_path(r.group_file, c_.source_dir));
-        if (marks.empty() && !g.marks().empty()) {
-          check_topology(mesh, g);
-          marks = suggest_marks(mesh, g);
-        }
-        resolved_.runs[static_cast<size_t>(i)].marks = marks;
-        const EmbedResult res = embed(mesh, g, marks, r.embed);
-        write_embedding_outputs(run_dir, mesh, g, res, r.embed, c_.outputs, {{"run", r.name}, {"marks", marks}});
-        RunRecord ok;
-        ok.status = to_string(res.status);
-        ok.message = res.message;
-        ok.exit_code = res.usable() ? 0 : 4;
-        ok.extra = {{"distortion_mean", res.distortion_mean}, {"flipped_faces", res.flipped_faces}};
-        return ok;
-      });
-      if (rec.status == "error") write_error_summary(run_dir, rec.name, rec.message, rec.exit_code, {{"marks", marks}});
-      records.push_back(rec);
-      if (progress) progress(i, n, rec);
-    }
-    return records;
+    return run_each(
+        dir, static_cast<int>(c_.runs.size()), [&](int i) { return c_.runs[static_cast<size_t>(i)].name; },
+        [&](int i, const std::string& run_dir) {
+          const RunConfig& r = c_.runs[static_cast<size_t>(i)];
+          std::vector<int>& marks = resolved_.runs[static_cast<size_t>(i)].marks;  // as chosen
+          const WallpaperGroup g =
+              r.group_file.empty() ? find_group(r.group) : load_group_file(resolve_path(r.group_file, c_.source_dir));
+          if (marks.empty() && !g.marks().empty()) {
+            check_topology(mesh, g);
+            marks = suggest_marks(mesh, g);
+          }
+          const EmbedResult res = embed(mesh, g, marks, r.embed);
+          write_embedding_outputs(run_dir, mesh, g, res, r.embed, c_.outputs, {{"run", r.name}, {"marks", marks}});
+          RunRecord ok;
+          ok.status = to_string(res.status);
+          ok.message = res.message;
+          ok.exit_code = res.usable() ? 0 : 4;
+          ok.extra = {{"distortion_mean", res.distortion_mean}, {"flipped_faces", res.flipped_faces}};
+          return ok;
+        },
+        [&](int i) { return nlohmann::json{{"marks", resolved_.runs[static_cast<size_t>(i)].marks}}; }, progress);
   }
 
 private:

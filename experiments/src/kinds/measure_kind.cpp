@@ -84,28 +84,22 @@ public:
       mesh = load_mesh_source(c_.mesh, c_.source_dir);
       meta["mesh"] = {{"vertices", mesh.num_vertices()}, {"faces", mesh.num_faces()}};
     }
-    std::vector<RunRecord> records;
-    const int n = static_cast<int>(c_.layouts.size());
-    for (int i = 0; i < n; ++i) {
-      const auto& [name, uv] = c_.layouts[static_cast<size_t>(i)];
-      const std::string run_dir = dir + "/" + name;
-      RunRecord rec = run_guarded(name, [&] {
-        const std::string uv_path = resolve_path(uv, c_.source_dir);
-        const UvObj layout = read_uv_obj(uv_path);
-        const LayoutMeasurement m = measure_uv_layout(c_.has_mesh ? &mesh : nullptr, layout);
-        write_measure_outputs(run_dir, m, layout,
-                              {{"run", name}, {"uv", uv}, {"geometry_from", c_.has_mesh ? "mesh" : "uv_obj"}});
-        RunRecord ok;
-        ok.status = measure_status(m);
-        ok.message = m.flipped_faces ? std::to_string(m.flipped_faces) + " flipped UV faces" : "";
-        ok.extra = {{"distortion_mean", m.conformal.weighted_mean}, {"flipped_faces", m.flipped_faces}};
-        return ok;
-      });
-      if (rec.status == "error") write_error_summary(run_dir, rec.name, rec.message, rec.exit_code, {{"uv", uv}});
-      records.push_back(rec);
-      if (progress) progress(i, n, rec);
-    }
-    return records;
+    return run_each(
+        dir, static_cast<int>(c_.layouts.size()), [&](int i) { return c_.layouts[static_cast<size_t>(i)].first; },
+        [&](int i, const std::string& run_dir) {
+          const auto& [name, uv] = c_.layouts[static_cast<size_t>(i)];
+          const std::string uv_path = resolve_path(uv, c_.source_dir);
+          const UvObj layout = read_uv_obj(uv_path);
+          const LayoutMeasurement m = measure_uv_layout(c_.has_mesh ? &mesh : nullptr, layout);
+          write_measure_outputs(run_dir, m, layout,
+                                {{"run", name}, {"uv", uv}, {"geometry_from", c_.has_mesh ? "mesh" : "uv_obj"}});
+          RunRecord ok;
+          ok.status = measure_status(m);
+          ok.message = m.flipped_faces ? std::to_string(m.flipped_faces) + " flipped UV faces" : "";
+          ok.extra = {{"distortion_mean", m.conformal.weighted_mean}, {"flipped_faces", m.flipped_faces}};
+          return ok;
+        },
+        [&](int i) { return nlohmann::json{{"uv", c_.layouts[static_cast<size_t>(i)].second}}; }, progress);
   }
 
 private:

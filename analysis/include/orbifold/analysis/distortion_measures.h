@@ -1,30 +1,21 @@
 #pragma once
-// Per-face distortion measures of a planar map of a triangle mesh, and their statistics.
-// For a face with Jacobian J (2 by 2, singular values s1 >= s2; core/distortion.h face_jacobian):
-//   conformal            K = s1 / s2                        (1 for a similarity; inf if degenerate)
-//   area_log             log((A_uv / sum A_uv) / (A_3d / sum A_3d)), totals normalized (0: equiareal)
-//   dirichlet            |J|_F^2 = s1^2 + s2^2              (2 for an isometry)
-//   lscm                 (J00 - J11)^2 + (J01 + J10)^2      (0 for a similarity; core's LSCM(M))
-//   symmetric_dirichlet  |J|_F^2 + |J^-1|_F^2               (4 for an isometry; inf if degenerate)
-// Flipped faces (det J <= 0) give NaN area_log and inf conformal / symmetric_dirichlet.
+// Per-face distortion measures of a planar map of a triangle mesh (the rows of measure_table.h:
+// conformal K, area_log, dirichlet, lscm, symmetric_dirichlet, ...), and their statistics.
 #include <string>
 #include <vector>
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include "orbifold/analysis/measure_table.h"
 #include "orbifold/core/mesh.h"
 
 namespace orb {
 
-/// One measure of the table above.
-enum class FaceMeasure { Conformal, AreaLog, Dirichlet, Lscm, SymmetricDirichlet };
-const char* to_string(FaceMeasure m);  ///< "conformal", "area_log", "dirichlet", "lscm", "symmetric_dirichlet"
-FaceMeasure face_measure_from_string(const std::string& s);  ///< throws InputError listing the names
-const std::vector<FaceMeasure>& all_face_measures();
-
-/// Every measure per face (#F each) and the 3D face areas (#F).
+/// Every measure of measure_table() per face (#F each, in table order) and the 3D face areas (#F).
 struct FaceMeasures {
-  Eigen::VectorXd conformal, area_log, dirichlet, lscm, symmetric_dirichlet, area3d;
-  const Eigen::VectorXd& of(FaceMeasure m) const;
+  std::vector<Eigen::VectorXd> values;
+  Eigen::VectorXd area3d;
+  /// The values of the measure named `name`; throws InputError listing the measures.
+  const Eigen::VectorXd& of(const std::string& name) const;
 };
 
 /// Measures of the map from the 3D faces V/F3 (#F by 3 into V, #V by 3) to the plane faces
@@ -43,7 +34,7 @@ struct MeasureStats {
 /// Throws InputError if weights is non-empty and differs in size from values.
 MeasureStats measure_stats(const Eigen::VectorXd& values, const Eigen::VectorXd& weights = Eigen::VectorXd());
 
-/// Per measure the statistics weighted by the 3D areas: {"conformal": {...}, ...}.
+/// Per measure (table order) the statistics weighted by the 3D areas: {"conformal": {...}, ...}.
 nlohmann::json measures_to_json(const FaceMeasures& m);
 
 }  // namespace orb

@@ -10,12 +10,12 @@ namespace orb {
 /// The measures of one layout and its face census.
 struct LayoutMeasurement {
   FaceMeasures faces;       ///< every measure per face (#F)
-  MeasureStats conformal;   ///< statistics of faces.conformal, weighted by the 3D areas
+  MeasureStats conformal;   ///< statistics of faces.of("conformal"), weighted by the 3D areas
   int flipped_faces = 0;    ///< negative signed UV area (their K is still measured)
   /// The `distortion` block of embed's summary.json (area_weighted_mean, max; -1 for an infinite
   /// max) plus the other statistics of K (mean, median, p95, p99, min, count, nonfinite).
   nlohmann::json distortion_json() const;
-  /// Header `face,area_3d,<measure>...` (all_face_measures() order), one row per face.
+  /// Header `face,area_3d,<measure>...` (measure_table() order), one row per face.
   std::string faces_csv() const;
 };
 

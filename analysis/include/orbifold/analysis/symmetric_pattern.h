@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include "orbifold/analysis/colour_map.h"
 #include "orbifold/groups/group.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -17,6 +18,7 @@ const char* to_string(PatternKind k);  ///< "stripes", "squares", "triangles", "
 const std::vector<PatternKind>& all_pattern_kinds();
 /// Inverse of to_string; throws InputError listing the names.
 PatternKind pattern_kind_from_string(const std::string& s);
+template <> const NameTable<PatternKind>& name_table<PatternKind>();  ///< core/name_table.h
 
 /// An RGB raster, row-major from the top left (3 bytes per pixel).
 struct RgbRaster {

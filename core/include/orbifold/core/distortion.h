@@ -12,6 +12,13 @@ namespace orb {
 /// give a NaN matrix.
 Eigen::Matrix2d face_jacobian(const RowMat3d& V, const RowMat3i& F3, const RowMat2d& uv, const RowMat3i& Fuv, int f);
 
+/// The 3D half of face_jacobian for every face of V/F3 (#F; NaN for zero-area faces), computed once
+/// for many maps of the same faces: face_jacobians(bases, uv, Fuv)[f] == face_jacobian(V, F3, uv, Fuv, f).
+std::vector<Eigen::Matrix2d> face_jacobian_bases(const RowMat3d& V, const RowMat3i& F3);
+/// Jacobians (#F) of the map to uv/Fuv (#F by 3 into uv) from face_jacobian_bases (#F).
+std::vector<Eigen::Matrix2d> face_jacobians(const std::vector<Eigen::Matrix2d>& bases, const RowMat2d& uv,
+                                            const RowMat3i& Fuv);
+
 /// 3D face areas (#F).
 Eigen::VectorXd face_areas(const RowMat3d& V, const RowMat3i& F);
 

@@ -10,6 +10,7 @@
 #include <Eigen/Sparse>
 #include "orbifold/core/amg.h"
 #include "orbifold/core/sparse_solve.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -37,6 +38,7 @@ struct LinearSystem {
 };
 const char* to_string(LinearSystem::Form f);  ///< "whole", "split", "complex"
 const std::vector<LinearSystem::Form>& all_system_forms();
+template <> const NameTable<LinearSystem::Form>& name_table<LinearSystem::Form>();  ///< core/name_table.h
 
 struct LinearSystemSolverOptions {
   LinearSolver kind = LinearSolver::Auto;

@@ -3,6 +3,7 @@
 // filter first, exact expansion arithmetic only when the filter cannot decide).
 #include <Eigen/Core>
 #include <vector>
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -19,6 +20,7 @@ enum class TriangleOrientation {
 };
 const char* to_string(TriangleOrientation o);  ///< "positive", "collapsed", "flipped"
 const std::vector<TriangleOrientation>& all_triangle_orientations();
+template <> const NameTable<TriangleOrientation>& name_table<TriangleOrientation>();  ///< core/name_table.h
 
 /// Classifies (a, b, c): Flipped iff the exact orientation is negative; Collapsed iff it is
 /// non-negative and the rounded area is within the rounding error bound of its computation

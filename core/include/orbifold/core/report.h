@@ -3,14 +3,18 @@
 #include <string>
 #include <vector>
 #include "orbifold/core/mesh.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
 enum class SurfaceType { Sphere, Disk, Torus, Annulus, MobiusBand, KleinBottle, ProjectivePlane, Other };
 /// "sphere", "disk", "torus", "annulus", "mobius band", "klein bottle", "projective plane", "other".
 const char* to_string(SurfaceType t);
+/// Inverse of to_string(SurfaceType); throws InputError "unknown topology ..." listing the names.
+SurfaceType surface_type_from_string(const std::string& s);
 /// All values, for tests and listings.
 const std::vector<SurfaceType>& all_surface_types();
+template <> const NameTable<SurfaceType>& name_table<SurfaceType>();  ///< core/name_table.h
 
 struct MeshReport {
   std::string source;            ///< PolyMesh::source, for messages (empty for a TriMesh)

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -21,6 +22,7 @@ bool needs_symmetric(LinearSolver s);
 bool is_iterative(LinearSolver s);
 LinearSolver linear_solver_from_string(const std::string&);
 const std::vector<LinearSolver>& all_linear_solvers();
+template <> const NameTable<LinearSolver>& name_table<LinearSolver>();  ///< core/name_table.h
 
 /// Fill-reducing ordering for the Cholesky paths. Auto: AMD below 100K unknowns, METIS (nested
 /// dissection) above; CholmodDefault: CHOLMOD's own choice (tries AMD, then METIS if the fill is
@@ -29,6 +31,7 @@ enum class Ordering { Auto, AMD, METIS, CholmodDefault };
 const char* to_string(Ordering o);  ///< "auto", "amd", "metis", "cholmod-default"
 Ordering ordering_from_string(const std::string&);
 const std::vector<Ordering>& all_orderings();
+template <> const NameTable<Ordering>& name_table<Ordering>();  ///< core/name_table.h
 /// Configures a CHOLMOD common block for `o` and a matrix with n rows.
 void configure_cholmod_ordering(void* cholmod_common_ptr, Ordering o, long n);
 

@@ -4,6 +4,7 @@
 #include <vector>
 #include <Eigen/Dense>
 #include "orbifold/core/mesh.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -11,6 +12,7 @@ enum class WeightType { Uniform, Cotan, MeanValue };
 const char* to_string(WeightType w);                   ///< "uniform", "cotan", "mvc"
 WeightType weight_type_from_string(const std::string&);  ///< throws InputError listing the values
 const std::vector<WeightType>& all_weight_types();
+template <> const NameTable<WeightType>& name_table<WeightType>();  ///< core/name_table.h
 inline bool is_symmetric(WeightType w) { return w != WeightType::MeanValue; }
 
 /// What to do with negative cotan edge weights (measured in README "Negative cotan weights").
@@ -29,6 +31,7 @@ const char* to_string(NegativeWeightPolicy p);  ///< "keep", "clamp", "authors",
 /// Inverse of to_string(NegativeWeightPolicy); throws InputError listing the valid names.
 NegativeWeightPolicy negative_policy_from_string(const std::string&);
 const std::vector<NegativeWeightPolicy>& all_negative_policies();
+template <> const NameTable<NegativeWeightPolicy>& name_table<NegativeWeightPolicy>();  ///< core/name_table.h
 /// Policies whose weights can stay negative, so the map can flip (only Keep).
 inline bool can_flip(NegativeWeightPolicy p) { return p == NegativeWeightPolicy::Keep; }
 /// What a policy that can flip falls back to when the check finds a flip: positive weights.

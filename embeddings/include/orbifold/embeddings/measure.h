@@ -48,6 +48,8 @@ struct FaceDistortion {
 };
 FaceDistortion face_conformal_distortion(const RowMat3d& V, const RowMat3i& F3, const RowMat2d& uv,
                                          const RowMat3i& Fuv);
+/// The same from the per-face Jacobians J (#F, core/distortion.h face_jacobians) and 3D areas (#F).
+FaceDistortion face_conformal_distortion(const std::vector<Eigen::Matrix2d>& J, const Eigen::VectorXd& area3);
 
 /// Faces of a cut mesh in original vertex ids: F3(f, j) = cut.orig[cut.F(f, j)]. #F by 3.
 RowMat3i faces_in_mesh_ids(const CutMesh& cut);

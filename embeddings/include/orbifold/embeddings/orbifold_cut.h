@@ -8,6 +8,7 @@
 #include "orbifold/core/cut.h"
 #include "orbifold/core/mesh.h"
 #include "orbifold/groups/group.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -15,6 +16,7 @@ namespace orb {
 enum class VertexKind { Free, Sliding, Fixed };
 const char* to_string(VertexKind k);  ///< "free", "sliding", "fixed"
 const std::vector<VertexKind>& all_vertex_kinds();
+template <> const NameTable<VertexKind>& name_table<VertexKind>();  ///< core/name_table.h
 
 /// One pair of twin boundary segments: u(b[i]) = g(u(a[i])) for cut vertices a[i], b[i].
 struct SeamPair {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include "orbifold/core/mesh.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -15,6 +16,7 @@ namespace orb {
 enum class MapStatus { Ok, InaccurateSolve, FlippedFaces };
 const char* to_string(MapStatus s);  ///< "ok", "inaccurate-solve", "flipped-faces"
 const std::vector<MapStatus>& all_map_statuses();
+template <> const NameTable<MapStatus>& name_table<MapStatus>();  ///< core/name_table.h
 
 /// Seconds per stage (stages a method does not have stay 0).
 struct StageTimes {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include "orbifold/core/mesh.h"
 #include "orbifold/groups/group.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -16,6 +17,7 @@ enum class ShapeFixWeights { Area, Uniform };
 const char* to_string(ShapeFixWeights w);                      ///< "area", "uniform"
 ShapeFixWeights shape_fix_weights_from_string(const std::string& s);  ///< throws InputError
 const std::vector<ShapeFixWeights>& all_shape_fix_weights();
+template <> const NameTable<ShapeFixWeights>& name_table<ShapeFixWeights>();  ///< core/name_table.h
 
 /// LSCM energies of the identity and of the returned map (normalized by |vec L|^2).
 struct ShapeFixEnergy {

@@ -12,6 +12,7 @@
 #include "orbifold/core/sparse_solve.h"
 #include "orbifold/core/weights.h"
 #include "orbifold/embeddings/parameterization.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -19,6 +20,7 @@ enum class BoundaryShape { Circle, Square };
 const char* to_string(BoundaryShape b);  ///< "circle", "square"
 BoundaryShape boundary_shape_from_string(const std::string& s);  ///< throws InputError listing the values
 const std::vector<BoundaryShape>& all_boundary_shapes();
+template <> const NameTable<BoundaryShape>& name_table<BoundaryShape>();  ///< core/name_table.h
 
 struct TutteOptions {
   WeightType weights = WeightType::MeanValue;  ///< positive for any mesh: bijective on a convex boundary

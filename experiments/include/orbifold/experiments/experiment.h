@@ -29,6 +29,13 @@ RunRecord run_guarded(const std::string& name, const std::function<RunRecord()>&
 /// Called once per finished run: index (0-based), number of runs, the record.
 using ProgressFn = std::function<void(int, int, const RunRecord&)>;
 
+/// The run loop of every kind: runs 0..n-1 in order, run i as run_guarded(name(i), run_one(i,
+/// dir/name(i))); a failed run gets the error summary.json in its folder (with the keys of
+/// error_extra(i) added, may be null) and the others go on; progress (may be null) after each.
+std::vector<RunRecord> run_each(const std::string& dir, int n, const std::function<std::string(int)>& name,
+                                const std::function<RunRecord(int, const std::string& run_dir)>& run_one,
+                                const std::function<nlohmann::json(int)>& error_extra, const ProgressFn& progress);
+
 /// Where the experiment JSON came from (messages name `file`; relative paths resolve against `dir`).
 struct ExperimentSource {
   std::string file = "experiment.json";

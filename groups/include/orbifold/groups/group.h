@@ -9,6 +9,7 @@
 #include <vector>
 #include "orbifold/core/report.h"
 #include "orbifold/groups/isometry.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -23,6 +24,7 @@ const char* to_string(RoleKind k);  ///< "cone", "corner", "base", "boundary_poi
 const std::vector<RoleKind>& all_role_kinds();
 /// Inverse of to_string(RoleKind); throws InputError listing the valid names.
 RoleKind role_kind_from_string(const std::string& s);
+template <> const NameTable<RoleKind>& name_table<RoleKind>();  ///< core/name_table.h
 
 /// A named tile-vertex role. Marks (Cone/Corner) are listed by the user in the order of
 /// `mark_index` (the Conway-symbol order, e.g. 442: order-4, order-4, order-2).
@@ -39,6 +41,7 @@ const char* to_string(SideKind k);  ///< "paired", "mirror"
 const std::vector<SideKind>& all_side_kinds();
 /// Inverse of to_string(SideKind); throws InputError listing the valid names.
 SideKind side_kind_from_string(const std::string& s);
+template <> const NameTable<SideKind>& name_table<SideKind>();  ///< core/name_table.h
 
 struct TileVertex {
   std::string role;  ///< name of a Role; copies of one point share the role
@@ -87,6 +90,7 @@ const char* to_string(ShapeFix s);  ///< "none", "affine", "diagonal"
 const std::vector<ShapeFix>& all_shape_fixes();
 /// Inverse of to_string(ShapeFix); throws InputError listing the valid names.
 ShapeFix shape_fix_from_string(const std::string& s);
+template <> const NameTable<ShapeFix>& name_table<ShapeFix>();  ///< core/name_table.h
 
 struct WallpaperGroup {
   std::string iuc;        ///< "p4"
