@@ -49,8 +49,8 @@ TEST(SurfaceMap, SameMeshSameMarksIsTheIdentity) {
       ASSERT_LT(k, 3) << name << " vertex " << v << " mapped into a face that does not hold it";
       EXPECT_NEAR(p.bary(k), 1.0, 1e-9);
     }
-    EXPECT_NEAR(r.distortion.conformal.minCoeff(), 1.0, 1e-6) << name;
-    EXPECT_NEAR(r.distortion.conformal.maxCoeff(), 1.0, 1e-6) << name;
+    EXPECT_NEAR(r.distortion.of("conformal").minCoeff(), 1.0, 1e-6) << name;
+    EXPECT_NEAR(r.distortion.of("conformal").maxCoeff(), 1.0, 1e-6) << name;
   }
 }
 

@@ -51,7 +51,7 @@ int cmd_map(const MapArgs& a) {
               a.a.c_str(), a.b.c_str(), g.conway.c_str(), a.out.c_str(), to_string(r.status),
               A.num_vertices() - r.a_to_b.not_located - r.a_to_b.multiply_located, A.num_vertices(),
               B.num_vertices() - r.b_to_a.not_located - r.b_to_a.multiply_located, B.num_vertices(),
-              r.round_trip_a.median, r.round_trip_a.max, measure_stats(r.distortion.conformal, r.distortion.area3d).weighted_mean,
+              r.round_trip_a.median, r.round_trip_a.max, measure_stats(r.distortion.of("conformal"), r.distortion.area3d).weighted_mean,
               r.seconds_total);
   if (automatic) std::fprintf(stderr, "orbifold: marks chosen automatically on each mesh (they need not correspond)\n");
   if (r.status != MapStatus::Ok) {
