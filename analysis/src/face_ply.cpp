@@ -1,15 +1,20 @@
 #include "orbifold/analysis/face_ply.h"
 #include <cstdio>
+#include "orbifold/analysis/measure_table.h"
 #include "orbifold/core/errors.h"
 
 namespace orb {
 
 std::string face_measures_ply(const RowMat3d& V, const RowMat3i& F, const FaceMeasures& m, const RowMat2d* uv) {
   const Eigen::Index nf = F.rows();
-  for (FaceMeasure q : all_face_measures())
-    if (m.of(q).size() != nf)
-      throw InputError(std::string("face PLY: measure ") + to_string(q) + " has " + std::to_string(m.of(q).size()) +
-                       " values for " + std::to_string(nf) + " faces");
+  const auto& table = measure_table();
+  if (m.values.size() != table.size())
+    throw InputError("face PLY: " + std::to_string(m.values.size()) + " measures for a table of " +
+                     std::to_string(table.size()));
+  for (size_t q = 0; q < table.size(); ++q)
+    if (m.values[q].size() != nf)
+      throw InputError(std::string("face PLY: measure ") + table[q].name + " has " +
+                       std::to_string(m.values[q].size()) + " values for " + std::to_string(nf) + " faces");
   if (m.area3d.size() != nf) throw InputError("face PLY: area_3d has the wrong size");
   if (uv && uv->rows() != V.rows())
     throw InputError("face PLY: " + std::to_string(uv->rows()) + " UVs for " + std::to_string(V.rows()) + " vertices");
@@ -22,7 +27,7 @@ std::string face_measures_ply(const RowMat3d& V, const RowMat3i& F, const FaceMe
   s += "element vertex " + std::to_string(V.rows()) + "\nproperty double x\nproperty double y\nproperty double z\n";
   if (uv) s += "property double u\nproperty double v\n";
   s += "element face " + std::to_string(nf) + "\nproperty list uchar int vertex_indices\nproperty double area_3d\n";
-  for (FaceMeasure q : all_face_measures()) s += std::string("property double ") + to_string(q) + "\n";
+  for (const MeasureDef& d : table) s += std::string("property double ") + d.name + "\n";
   s += "end_header\n";
   char buf[96];
   for (Eigen::Index i = 0; i < V.rows(); ++i) {
@@ -37,8 +42,8 @@ std::string face_measures_ply(const RowMat3d& V, const RowMat3i& F, const FaceMe
   for (Eigen::Index f = 0; f < nf; ++f) {
     std::snprintf(buf, sizeof buf, "3 %d %d %d %.17g", F(f, 0), F(f, 1), F(f, 2), m.area3d[f]);
     s += buf;
-    for (FaceMeasure q : all_face_measures()) {
-      std::snprintf(buf, sizeof buf, " %.17g", m.of(q)[f]);
+    for (size_t q = 0; q < table.size(); ++q) {
+      std::snprintf(buf, sizeof buf, " %.17g", m.values[q][f]);
       s += buf;
     }
     s += "\n";

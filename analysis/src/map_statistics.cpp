@@ -17,11 +17,12 @@ MapStatistics map_statistics(const RowMat3d& V, const RowMat3i& F3, const Parame
                              const std::vector<char>& away) {
   MapStatistics s;
   s.faces = face_measures(V, F3, r.uv, r.uv_faces);
-  s.K = measure_stats(s.faces.conformal, s.faces.area3d);
-  if (!away.empty()) s.K_away = measure_stats_where(s.faces.conformal, s.faces.area3d, away);
+  s.K = measure_stats(s.faces.of("conformal"), s.faces.area3d);
+  if (!away.empty()) s.K_away = measure_stats_where(s.faces.of("conformal"), s.faces.area3d, away);
   double num = 0, den = 0;
-  for (Eigen::Index f = 0; f < s.faces.area_log.size(); ++f) {
-    const double a = s.faces.area_log[f], w = s.faces.area3d[f];
+  const Eigen::VectorXd& area_log = s.faces.of("area_log");
+  for (Eigen::Index f = 0; f < area_log.size(); ++f) {
+    const double a = area_log[f], w = s.faces.area3d[f];
     if (!std::isfinite(a)) continue;
     num += w * std::abs(a);
     den += w;

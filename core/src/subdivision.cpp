@@ -1,35 +1,17 @@
 #include "orbifold/core/subdivision.h"
 #include <cmath>
 #include "orbifold/core/errors.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
 namespace {
-struct SubdivisionName { Subdivision s; const char* name; };
-const SubdivisionName kNames[] = {{Subdivision::Midpoint, "midpoint"}, {Subdivision::Loop, "loop"}};
+constexpr NameEntry<Subdivision> kNames[] = {{Subdivision::Midpoint, "midpoint"}, {Subdivision::Loop, "loop"}};
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-const char* to_string(Subdivision s) {
-  for (const auto& e : kNames) if (e.s == s) return e.name;
-  ORB_ASSERT(false, "subdivision missing from table");
-}
-Subdivision subdivision_from_string(const std::string& s) {
-  std::string names;
-  for (const auto& e : kNames) {
-    if (s == e.name) return e.s;
-    names += names.empty() ? e.name : std::string(", ") + e.name;
-  }
-  throw InputError("unknown subdivision '" + s + "' (valid: " + names + ")");
-}
-const std::vector<Subdivision>& all_subdivisions() {
-  static const std::vector<Subdivision> v = [] {
-    std::vector<Subdivision> r;
-    for (const auto& e : kNames) r.push_back(e.s);
-    return r;
-  }();
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(Subdivision, "subdivision", kNames, all_subdivisions)
+Subdivision subdivision_from_string(const std::string& s) { return value_of<Subdivision>(s); }
 
 Subdivided subdivide(const TriMesh& m, Subdivision s) {
   const EdgeTopology t(m);  // throws MeshError for a non-manifold edge

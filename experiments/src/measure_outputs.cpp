@@ -80,7 +80,7 @@ void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, c
     const double hi = std::max(m.conformal.max, 1.0) * (1 + 1e-12) + 1e-12;
     HistogramPlotOptions ho;
     ho.title = po.title;
-    write_histogram_png({{"", histogram(m.faces.conformal, kBins, 1.0, hi)}}, ho, dir + "/conformal_histogram.png");
+    write_histogram_png({{"", histogram(m.faces.of("conformal"), kBins, 1.0, hi)}}, ho, dir + "/conformal_histogram.png");
   }
   write_text_file_atomic(dir + "/faces.ply", face_measures_ply(layout.V, layout.F, m.faces));
   nlohmann::json j;

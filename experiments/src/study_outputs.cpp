@@ -54,7 +54,7 @@ double histogram_k_max(const HistogramSettings& h, const std::vector<const MapSt
 }
 
 Histogram conformal_histogram(const MapStatistics& s, int bins, double k_max) {
-  return histogram(s.faces.conformal, bins, 1.0, k_max);
+  return histogram(s.faces.of("conformal"), bins, 1.0, k_max);
 }
 
 void write_study_outputs(const std::string& dir, const TriMesh& cut_mesh, const ParameterizationResult& r,
@@ -78,7 +78,7 @@ void write_study_outputs(const std::string& dir, const TriMesh& cut_mesh, const 
     Picture pic;
     pic.uv = &r.uv;
     pic.F = &r.uv_faces;
-    pic.face_value = s.faces.conformal;
+    pic.face_value = s.faces.of("conformal");
     pic.tile = mp.outline;
     pic.marks = mp.marks;
     PictureOptions po;

@@ -100,7 +100,7 @@ TEST(AffineFix, LowersTheLscmEnergyOfAnUnfixedType4MapToItsMinimum) {
   const auto energy = [&](const Eigen::Matrix2d& M) {
     const RowMat2d uv = r.orb.uv * M.transpose();
     const FaceMeasures fm = face_measures(r.cut.V, r.cut.F, uv, r.orb.uv_faces);
-    return fm.lscm.dot(fm.area3d) / (fm.area3d.sum() * M.squaredNorm());
+    return fm.of("lscm").dot(fm.area3d) / (fm.area3d.sum() * M.squaredNorm());
   };
   const double at = energy(fix.L);
   for (double e : {-0.02, 0.02})
@@ -112,13 +112,13 @@ TEST(AffineFix, LowersTheLscmEnergyOfAnUnfixedType4MapToItsMinimum) {
       EXPECT_GT(energy(D * fix.L), at) << k << " " << e;
     }
   // K before / after: the mean moves towards 1 (Fig 11).
-  EXPECT_LT(measure_stats(fix.after.conformal, fix.after.area3d).weighted_mean,
-            measure_stats(fix.before.conformal, fix.before.area3d).weighted_mean);
+  EXPECT_LT(measure_stats(fix.after.of("conformal"), fix.after.area3d).weighted_mean,
+            measure_stats(fix.before.of("conformal"), fix.before.area3d).weighted_mean);
   // The method of the table applies the same map.
   const MethodInput in{r.mesh, *r.g, r.marks, r.opt, r.orb, r.cut};
   const ParameterizationResult m = find_comparison_method("orbifold-affine-fix").run(in);
   EXPECT_LT((m.uv - fix.uv).cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_NEAR(m.distortion_mean, measure_stats(fix.after.conformal, fix.after.area3d).weighted_mean, 1e-12);
+  EXPECT_NEAR(m.distortion_mean, measure_stats(fix.after.of("conformal"), fix.after.area3d).weighted_mean, 1e-12);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sstream>
 #include "orbifold/analysis/face_ply.h"
+#include "orbifold/analysis/measure_table.h"
 #include "orbifold/analysis/geodesic_mask.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
@@ -67,9 +68,10 @@ TEST(FacePly, EveryMeasureIsAFacePropertyWithItsValue) {
     else if (line.rfind("element", 0) == 0) in_face = false;
     else if (in_face && line.rfind("property double ", 0) == 0) face_props.push_back(line.substr(16));
   }
-  ASSERT_EQ(face_props.size(), all_face_measures().size() + 1);
+  const auto& table = measure_table();
+  ASSERT_EQ(face_props.size(), table.size() + 1);
   EXPECT_EQ(face_props[0], "area_3d");
-  for (size_t i = 0; i < all_face_measures().size(); ++i) EXPECT_EQ(face_props[i + 1], to_string(all_face_measures()[i]));
+  for (size_t i = 0; i < table.size(); ++i) EXPECT_EQ(face_props[i + 1], table[i].name);
   for (int i = 0; i < m.num_vertices(); ++i) {
     double x, y, z, u, v;
     in >> x >> y >> z >> u >> v;
@@ -84,11 +86,11 @@ TEST(FacePly, EveryMeasureIsAFacePropertyWithItsValue) {
     double area;
     in >> area;
     EXPECT_DOUBLE_EQ(area, 0.5);
-    for (FaceMeasure q : all_face_measures()) {
+    for (size_t q = 0; q < table.size(); ++q) {
       double val;
       in >> val;
-      EXPECT_EQ(val, fm.of(q)[f]) << to_string(q);
-      if (q == FaceMeasure::Conformal) EXPECT_NEAR(val, 2.0, 1e-14);
+      EXPECT_EQ(val, fm.values[q][f]) << table[q].name;
+      if (std::string(table[q].name) == "conformal") EXPECT_NEAR(val, 2.0, 1e-14);
     }
   }
   EXPECT_TRUE(static_cast<bool>(in));

@@ -16,6 +16,7 @@
 #include "orbifold/core/orient2d.h"
 #include "orbifold/core/report.h"
 #include "orbifold/core/sparse_solve.h"
+#include "orbifold/core/subdivision.h"
 #include "orbifold/core/weights.h"
 #include "orbifold/embeddings/orbifold_cut.h"
 #include "orbifold/embeddings/parameterization.h"
@@ -78,19 +79,21 @@ std::set<std::string> check_every_table() {
   check_table<MapStatus>(c, "MapStatus", nullptr);
   check_table<VertexKind>(c, "VertexKind", nullptr);
   check_table<PatternKind>(c, "PatternKind", pattern_kind_from_string);
+  check_table<Subdivision>(c, "Subdivision", subdivision_from_string);
   return c;
 }
 
 }  // namespace
 
 TEST(NameTables, EveryTableOverEveryValue) {
-  EXPECT_EQ(check_every_table().size(), 15u);
+  EXPECT_EQ(check_every_table().size(), 16u);
 
   // The public list functions are the tables.
   EXPECT_EQ(all_weight_types(), all_values<WeightType>());
   EXPECT_EQ(all_linear_solvers(), all_values<LinearSolver>());
   EXPECT_EQ(all_role_kinds(), all_values<RoleKind>());
   EXPECT_EQ(all_map_statuses(), all_values<MapStatus>());
+  EXPECT_EQ(all_subdivisions(), all_values<Subdivision>());
   // Weights: the table's names plus the aliases; an unknown name lists the table.
   for (WeightType w : all_weight_types()) EXPECT_EQ(weight_type_from_string(to_string(w)), w);
   EXPECT_EQ(weight_type_from_string("cotangent"), WeightType::Cotan);

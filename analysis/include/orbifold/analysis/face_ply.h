@@ -8,7 +8,7 @@
 namespace orb {
 
 /// The PLY text: vertex x y z (and u v if uv is given: #V by 2, row i the UV of vertex i), face
-/// vertex_indices plus double properties area_3d and every measure of all_face_measures() by its
+/// vertex_indices plus double properties area_3d and every measure of measure_table() by its
 /// name (non-finite values written as inf / nan). V #V by 3, F #F by 3, m of #F faces.
 /// Throws InputError on a size mismatch or an index out of range.
 std::string face_measures_ply(const RowMat3d& V, const RowMat3i& F, const FaceMeasures& m,

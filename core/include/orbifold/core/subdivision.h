@@ -7,6 +7,7 @@
 #include <vector>
 #include <array>
 #include "orbifold/core/mesh.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -18,6 +19,7 @@ enum class Subdivision { Midpoint, Loop };
 const char* to_string(Subdivision s);  ///< "midpoint", "loop"
 Subdivision subdivision_from_string(const std::string& s);  ///< throws InputError listing the names
 const std::vector<Subdivision>& all_subdivisions();
+template <> const NameTable<Subdivision>& name_table<Subdivision>();  ///< core/name_table.h
 
 struct Subdivided {
   TriMesh mesh;
