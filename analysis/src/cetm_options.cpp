@@ -2,37 +2,15 @@
 #include <cmath>
 #include <utility>
 #include "orbifold/core/errors.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 namespace {
-const std::vector<std::pair<CetmMinimizer, const char*>> kMinimizers = {{CetmMinimizer::Newton, "newton"},
-                                                                       {CetmMinimizer::Ceres, "ceres"}};
+constexpr NameEntry<CetmMinimizer> kMinimizers[] = {{CetmMinimizer::Newton, "newton"}, {CetmMinimizer::Ceres, "ceres"}};
 }  // namespace
 
-const char* to_string(CetmMinimizer m) {
-  for (const auto& [k, n] : kMinimizers)
-    if (k == m) return n;
-  ORB_ASSERT(false, "unknown CetmMinimizer");
-  return "";
-}
-
-CetmMinimizer cetm_minimizer_from_string(const std::string& s) {
-  std::string names;
-  for (const auto& [k, n] : kMinimizers) {
-    if (s == n) return k;
-    names += names.empty() ? n : std::string(", ") + n;
-  }
-  throw InputError("unknown cetm_solver '" + s + "' (valid: " + names + ")");
-}
-
-const std::vector<CetmMinimizer>& all_cetm_minimizers() {
-  static const std::vector<CetmMinimizer> v = [] {
-    std::vector<CetmMinimizer> r;
-    for (const auto& kn : kMinimizers) r.push_back(kn.first);
-    return r;
-  }();
-  return v;
-}
+ORB_DEFINE_NAME_TABLE(CetmMinimizer, "cetm_solver", kMinimizers, all_cetm_minimizers)
+CetmMinimizer cetm_minimizer_from_string(const std::string& s) { return value_of<CetmMinimizer>(s); }
 
 bool CetmOptions::valid(std::string* why) const {
   auto fail = [&](const std::string& m) {

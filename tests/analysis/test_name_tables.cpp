@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include "orbifold/analysis/cetm_options.h"
 #include "orbifold/analysis/distortion_measures.h"
 #include "orbifold/analysis/symmetric_pattern.h"
 #include "orbifold/core/linear_solver.h"
@@ -80,13 +81,14 @@ std::set<std::string> check_every_table() {
   check_table<VertexKind>(c, "VertexKind", nullptr);
   check_table<PatternKind>(c, "PatternKind", pattern_kind_from_string);
   check_table<Subdivision>(c, "Subdivision", subdivision_from_string);
+  check_table<CetmMinimizer>(c, "CetmMinimizer", cetm_minimizer_from_string);
   return c;
 }
 
 }  // namespace
 
 TEST(NameTables, EveryTableOverEveryValue) {
-  EXPECT_EQ(check_every_table().size(), 16u);
+  EXPECT_EQ(check_every_table().size(), 17u);
 
   // The public list functions are the tables.
   EXPECT_EQ(all_weight_types(), all_values<WeightType>());
@@ -94,6 +96,7 @@ TEST(NameTables, EveryTableOverEveryValue) {
   EXPECT_EQ(all_role_kinds(), all_values<RoleKind>());
   EXPECT_EQ(all_map_statuses(), all_values<MapStatus>());
   EXPECT_EQ(all_subdivisions(), all_values<Subdivision>());
+  EXPECT_EQ(all_cetm_minimizers(), all_values<CetmMinimizer>());
   // Weights: the table's names plus the aliases; an unknown name lists the table.
   for (WeightType w : all_weight_types()) EXPECT_EQ(weight_type_from_string(to_string(w)), w);
   EXPECT_EQ(weight_type_from_string("cotangent"), WeightType::Cotan);

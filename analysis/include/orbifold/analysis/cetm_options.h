@@ -4,6 +4,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 #include "orbifold/core/amg.h"
+#include "orbifold/core/name_table.h"
 #include "orbifold/core/sparse_solve.h"
 
 namespace orb {
@@ -17,6 +18,7 @@ const char* to_string(CetmMinimizer m);  ///< "newton", "ceres"
 /// Inverse of to_string(CetmMinimizer); throws InputError listing the valid names.
 CetmMinimizer cetm_minimizer_from_string(const std::string& s);
 const std::vector<CetmMinimizer>& all_cetm_minimizers();
+template <> const NameTable<CetmMinimizer>& name_table<CetmMinimizer>();  ///< core/name_table.h
 
 struct CetmOptions {
   CetmMinimizer minimizer = CetmMinimizer::Newton;  ///< JSON "cetm_solver"
