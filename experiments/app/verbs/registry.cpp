@@ -10,6 +10,7 @@ Verb embed_verb(CLI::App& app);
 Verb run_verb(CLI::App& app);
 Verb measure_verb(CLI::App& app);
 Verb compare_verb(CLI::App& app);
+Verb study_verb(CLI::App& app);
 Verb options_verb(CLI::App& app);
 Verb generate_verb(CLI::App& app);
 Verb cetm_verb(CLI::App& app);
@@ -27,6 +28,7 @@ std::vector<Verb> add_verbs(CLI::App& app) {
       run_verb(app),
       measure_verb(app),
       compare_verb(app),
+      study_verb(app),
       options_verb(app),
       generate_verb(app),
       cetm_verb(app),

@@ -11,6 +11,7 @@ ExperimentKind pattern_kind();
 ExperimentKind quads_kind();
 ExperimentKind compare_kind();
 ExperimentKind sweep_kind();
+ExperimentKind refinement_kind();
 
 const std::vector<ExperimentKind>& experiment_kinds() {
   static const std::vector<ExperimentKind> kinds = {
@@ -21,6 +22,7 @@ const std::vector<ExperimentKind>& experiment_kinds() {
       quads_kind(),
       compare_kind(),
       sweep_kind(),
+      refinement_kind(),
   };
   return kinds;
 }
