@@ -1,4 +1,5 @@
 #include "orbifold/analysis/refinement_study.h"
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -68,7 +69,8 @@ nlohmann::json RefinementStudyResult::to_json() const {
     ls.push_back({{"level", l.level}, {"vertices", l.vertices}, {"faces", l.faces}, {"h", l.h}, {"status", l.status},
                   {"conformal", l.stats.K.to_json()}, {"conformal_away", l.stats.K_away.to_json()},
                   {"area_distortion_mean", l.stats.area_distortion_mean}, {"flipped_faces", l.stats.flipped_faces},
-                  {"map_change_L2", l.map_change_L2}, {"map_change_Linf", l.map_change_Linf}, {"seconds", l.seconds}});
+                  {"map_change_L2", l.map_change_L2}, {"map_change_Linf", l.map_change_Linf}, {"seconds", l.seconds},
+                  {"times", l.times.to_json()}});
   return {{"levels", ls},
           {"slopes", {{"mean_K_minus_1", number_or_null(slope_mean_K)},
                       {"mean_K_away_minus_1", number_or_null(slope_mean_K_away)},
@@ -76,41 +78,55 @@ nlohmann::json RefinementStudyResult::to_json() const {
           {"slopes_fit", "least squares of log(y) on log(h) over the levels with y > 0"}};
 }
 
-RefinementStudyResult refinement_study(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
-                                       const EmbedOptions& options, const RefinementOptions& ro,
-                                       const RefinementLevelFn& each_level) {
+RefinementStudy::RefinementStudy(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
+                                 const EmbedOptions& options, const RefinementOptions& ro)
+    : mesh_(mesh), group_(group), marks_(marks), options_(options), ro_(ro), level_mesh_(mesh) {
   std::string why;
   if (!ro.valid(&why)) throw InputError("refinement study: " + why);
+  radius_ = ro.away_radius * bounding_box_diagonal(mesh);
+}
+
+const RefinementLevel& RefinementStudy::run_level(int level, const RefinementLevelFn& each_level) {
   using Clock = std::chrono::steady_clock;
-  const int n0 = mesh.num_vertices();
-  const double radius = ro.away_radius * bounding_box_diagonal(mesh);
+  if (level < refined_to_ || level > ro_.levels || (!levels_.empty() && levels_.back().level >= level))
+    throw InputError("refinement study: level " + std::to_string(level) + " out of order or range (levels 0.." +
+                     std::to_string(ro_.levels) + ", each once, in increasing order)");
+  const auto t0 = Clock::now();
+  // Ids 0..#V_input-1 stay the input's vertices at every level.
+  for (; refined_to_ < level; ++refined_to_) level_mesh_ = subdivide(level_mesh_, ro_.subdivision).mesh;
+  const EmbedResult r = embed(level_mesh_, group_, marks_, options_);
+  const TriMesh& surface = r.mesh(level_mesh_);
+  const TriMesh cut = cut_disk_mesh(level_mesh_, r);
+  const std::vector<char> away = faces_away_from(surface, marks_, radius_);
+  RefinementLevel L;
+  L.level = level;
+  L.vertices = surface.num_vertices();
+  L.faces = surface.num_faces();
+  L.h = mean_edge_length(surface);
+  L.stats = map_statistics(cut.V, cut.F, r, away);
+  L.status = to_string(r.status);
+  L.times = r.times;
+  const int n0 = mesh_.num_vertices();
+  L.uv_input.resize(n0, 2);
+  for (int v = 0; v < n0; ++v) L.uv_input.row(v) = r.uv.row(r.cut.reference_copy[v]);
+  L.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (each_level) each_level(level, cut, r, L.stats);
+  finest_tile_ = r.tile;
+  levels_.push_back(std::move(L));
+  return levels_.back();
+}
+
+RefinementStudyResult RefinementStudy::finish() const {
   RefinementStudyResult out;
-  Tile finest_tile;
-  TriMesh level_mesh = mesh;
-  for (int level = 0; level <= ro.levels; ++level) {
-    const auto t0 = Clock::now();
-    if (level > 0) level_mesh = subdivide(level_mesh, ro.subdivision).mesh;  // ids 0..n0-1 stay the input's vertices
-    const EmbedResult r = embed(level_mesh, group, marks, options);
-    const TriMesh& surface = r.mesh(level_mesh);
-    const TriMesh cut = cut_disk_mesh(level_mesh, r);
-    const std::vector<char> away = faces_away_from(surface, marks, radius);
-    RefinementLevel L;
-    L.level = level;
-    L.vertices = surface.num_vertices();
-    L.faces = surface.num_faces();
-    L.h = mean_edge_length(surface);
-    L.stats = map_statistics(cut.V, cut.F, r, away);
-    L.status = to_string(r.status);
-    L.uv_input.resize(n0, 2);
-    for (int v = 0; v < n0; ++v) L.uv_input.row(v) = r.uv.row(r.cut.reference_copy[v]);
-    L.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (each_level) each_level(level, cut, r, L.stats);
-    if (level == ro.levels) finest_tile = r.tile;
-    out.levels.push_back(std::move(L));
+  out.levels = levels_;
+  if (out.levels.empty()) {
+    out.slope_mean_K = out.slope_mean_K_away = out.slope_map_change = std::numeric_limits<double>::quiet_NaN();
+    return out;
   }
   // Map change against the finest level, modulo the group of the finest tile.
-  const double diam = tile_diameter(finest_tile);
-  const std::vector<Isometry> elements = group_elements_near(finest_tile, 2.0 * diam);
+  const int n0 = mesh_.num_vertices();
+  const double diam = tile_diameter(finest_tile_);
+  const std::vector<Isometry> elements = group_elements_near(finest_tile_, 2.0 * diam);
   const RefinementLevel& fine = out.levels.back();
   for (RefinementLevel& L : out.levels) {
     double sum2 = 0, worst = 0;
@@ -133,6 +149,14 @@ RefinementStudyResult refinement_study(const TriMesh& mesh, const WallpaperGroup
   out.slope_mean_K_away = slope(h, ka);
   out.slope_map_change = slope(h, mc);
   return out;
+}
+
+RefinementStudyResult refinement_study(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
+                                       const EmbedOptions& options, const RefinementOptions& ro,
+                                       const RefinementLevelFn& each_level) {
+  RefinementStudy study(mesh, group, marks, options, ro);
+  for (int level = 0; level < study.num_levels(); ++level) study.run_level(level, each_level);
+  return study.finish();
 }
 
 }  // namespace orb

@@ -2,7 +2,9 @@
 // stays the input's), map_change and mean_K_away decrease monotonically on a smooth sphere, the
 // CSV has the columns, the slopes fit the rows, and distances are taken modulo the group.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <Eigen/Geometry>
 #include <sstream>
 #include "orbifold/analysis/refinement_study.h"
@@ -15,16 +17,53 @@ using namespace orb;
 
 namespace {
 
+/// Distance from p to the triangle (a, b, c): the nearest point by barycentric projection, else
+/// the nearest point on an edge.
+double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const Eigen::Vector3d q = p - n * (n.dot(p - a) / n.squaredNorm());  // projection on the plane
+  const double area = n.norm();
+  const double wa = (b - q).cross(c - q).dot(n) / (area * area), wb = (c - q).cross(a - q).dot(n) / (area * area);
+  if (wa >= 0 && wb >= 0 && wa + wb <= 1) return (p - q).norm();
+  auto seg = [&](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+    const double t = std::clamp((p - u).dot(v - u) / (v - u).squaredNorm(), 0.0, 1.0);
+    return (p - (u + t * (v - u))).norm();
+  };
+  return std::min({seg(a, b), seg(b, c), seg(c, a)});
+}
+
+/// Largest distance of a vertex of `fine` to the surface of `coarse` (brute force).
+double distance_to_surface(const TriMesh& fine, const TriMesh& coarse) {
+  double worst = 0;
+  for (int v = 0; v < fine.num_vertices(); ++v) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int f = 0; f < coarse.num_faces(); ++f)
+      best = std::min(best, point_triangle_distance(fine.V.row(v).transpose(), coarse.V.row(coarse.F(f, 0)).transpose(),
+                                                    coarse.V.row(coarse.F(f, 1)).transpose(),
+                                                    coarse.V.row(coarse.F(f, 2)).transpose()));
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
 TEST(RefinementStudy, MidpointKeepsMarksAndSurfaceAndTheMapConverges) {
   const TriMesh m = make_icosphere(2);  // smooth sphere, 320 faces
   const WallpaperGroup& g = find_group("442");
   const std::vector<int> marks = suggest_marks(m, g);
   RefinementOptions ro;
   ro.levels = 3;
-  std::vector<TriMesh> cuts;
-  int calls = 0;
+  int calls = 0, max_at_mark = 0;
   const RefinementStudyResult res =
-      refinement_study(m, g, marks, {}, ro, [&](int level, const TriMesh& cut, const EmbedResult& r, const MapStatistics&) {
+      refinement_study(m, g, marks, {}, ro, [&](int level, const TriMesh& cut, const EmbedResult& r, const MapStatistics& s) {
+        int worst = 0;
+        const Eigen::VectorXd& K = s.faces.of("conformal");
+        K.maxCoeff(&worst);
+        for (int k = 0; k < 3; ++k)
+          if (std::count(marks.begin(), marks.end(), r.cut.cut.orig[r.cut.cut.F(worst, k)])) {
+            ++max_at_mark;
+            break;
+          }
         EXPECT_EQ(level, calls++);
         ASSERT_TRUE(r.usable()) << r.message;
         EXPECT_EQ(r.cut.cut.F.rows(), m.num_faces() << (2 * level));
@@ -34,8 +73,9 @@ TEST(RefinementStudy, MidpointKeepsMarksAndSurfaceAndTheMapConverges) {
           EXPECT_EQ(Eigen::RowVector3d(cut.V.row(ref)), Eigen::RowVector3d(m.V.row(marks[k]))) << level;
         }
         EXPECT_LT(r.residuals.fixed, 1e-12);
-        // Midpoint refinement keeps the surface: every vertex lies in the plane of an input face
-        // whose area the level's faces tile (total area equal).
+        // Midpoint refinement keeps the surface: every vertex lies on an input face, and the
+        // level's faces tile the input's area.
+        EXPECT_LT(distance_to_surface(cut, m), 1e-12) << level;
         double a0 = 0, a1 = 0;
         for (int f = 0; f < m.num_faces(); ++f)
           a0 += 0.5 * (m.V.row(m.F(f, 1)) - m.V.row(m.F(f, 0))).cross(m.V.row(m.F(f, 2)) - m.V.row(m.F(f, 0))).norm();
@@ -54,8 +94,9 @@ TEST(RefinementStudy, MidpointKeepsMarksAndSurfaceAndTheMapConverges) {
   }
   EXPECT_EQ(res.levels.back().map_change_L2, 0.0);
   EXPECT_GT(res.levels.front().map_change_L2, 0.0);
-  // Max K stays at the cones: the worst face touches a mark's 1-ring at every level (not "away").
+  // Max K stays at the cones: at every level the worst face is one of a mark's faces.
   for (const RefinementLevel& l : res.levels) EXPECT_LT(l.stats.K_away.max, l.stats.K.max);
+  EXPECT_EQ(max_at_mark, 4);
   EXPECT_GT(res.slope_map_change, 0.5);  // the map converges at least like h^0.5
   const std::string csv = res.levels_csv();
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
@@ -87,6 +128,29 @@ TEST(RefinementStudy, DistanceIsTakenModuloTheGroup) {
   RefinementOptions ro;
   ro.levels = 0;
   EXPECT_THROW(refinement_study(make_icosphere(1), find_group("442"), {0, 1, 2}, {}, ro), InputError);
+}
+
+TEST(RefinementStudy, LevelsRunOnceInOrderAndTheFinestEmbeddedIsTheReference) {
+  const TriMesh m = make_icosphere(1);
+  const WallpaperGroup& g = find_group("442");
+  RefinementOptions ro;
+  ro.levels = 2;
+  RefinementStudy study(m, g, suggest_marks(m, g), {}, ro);
+  EXPECT_EQ(study.num_levels(), 3);
+  study.run_level(1);  // level 0 skipped (as if it had failed): level 1 refines from the input
+  EXPECT_THROW(study.run_level(0), InputError);
+  EXPECT_THROW(study.run_level(1), InputError);
+  EXPECT_THROW(study.run_level(3), InputError);
+  const RefinementStudyResult one = study.finish();
+  ASSERT_EQ(one.levels.size(), 1u);
+  EXPECT_EQ(one.levels[0].faces, m.num_faces() * 4);
+  EXPECT_EQ(one.levels[0].map_change_L2, 0.0);
+  EXPECT_TRUE(std::isnan(one.slope_map_change));
+  study.run_level(2);
+  const RefinementStudyResult two = study.finish();
+  ASSERT_EQ(two.levels.size(), 2u);
+  EXPECT_GT(two.levels[0].map_change_L2, 0.0);
+  EXPECT_EQ(two.levels[1].map_change_L2, 0.0);
 }
 
 }  // namespace

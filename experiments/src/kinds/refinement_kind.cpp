@@ -4,6 +4,7 @@
 // Writes levels.csv, convergence.png (log-log: mean_K - 1, mean_K_away - 1, map_change_L2
 // against h), summary.json (levels and fitted slopes) and level<k>/ per level (study_outputs.h).
 #include <cmath>
+#include <cstdio>
 #include "../json_checks.h"
 #include "../study_config.h"
 #include "orbifold/analysis/line_plot.h"
@@ -50,6 +51,14 @@ RefinementConfig parse_refinement_experiment(const json& j, const ExperimentSour
   return c;
 }
 
+/// " (slope 1.23)" for a fitted log-log slope, "" if none.
+std::string slope_label(double s) {
+  if (!std::isfinite(s)) return "";
+  char b[40];
+  std::snprintf(b, sizeof b, " (slope %.2f)", s);
+  return b;
+}
+
 class RefinementExperiment : public Experiment {
 public:
   explicit RefinementExperiment(RefinementConfig c) : c_(std::move(c)), resolved_marks_(c_.study.run.marks) {}
@@ -70,36 +79,41 @@ public:
     const std::vector<int> marks = detail::study_marks(sc, mesh, g);
     resolved_marks_ = marks;
     meta["mesh"] = {{"vertices", mesh.num_vertices()}, {"faces", mesh.num_faces()}};
-    std::vector<RunRecord> records;
-    const int n = c_.refine.levels + 1;
+    RefinementStudy study(mesh, g, marks, sc.run.embed, c_.refine);
     double k_max = sc.histogram.k_max;
     // Each level's folder is written as soon as it is embedded; the histograms share the range
-    // of level 0 (the coarsest, most distorted) unless k_max is given.
-    const auto each = [&](int level, const TriMesh& cut, const EmbedResult& r, const MapStatistics& s) {
-      if (level == 0) k_max = histogram_k_max(sc.histogram, {&s});
-      const std::string name = "level" + std::to_string(level);
-      StudyPicture pic;
-      pic.title = name + ": " + std::to_string(r.cut.cut.F.rows()) + " faces, mean K " +
-                  std::to_string(s.K.weighted_mean).substr(0, 6);
-      for (const auto& v : r.tile.vertices) pic.outline.push_back(v.pos);
-      pic.marks = detail::mark_points(g, r, r.uv, marks);
-      write_study_outputs(dir + "/" + name, cut, r, s, pic, conformal_histogram(s, sc.histogram.bins, k_max),
-                        sc.histogram.log_counts, sc.outputs, r.to_json(), {{"level", level}, {"marks", marks}});
-      RunRecord rec;
-      rec.name = name;
-      rec.status = to_string(r.status);
-      rec.message = r.message;
-      rec.exit_code = r.usable() ? 0 : 4;
-      rec.extra = {{"faces", r.cut.cut.F.rows()}, {"mean_K", s.K.weighted_mean}};
-      records.push_back(rec);
-      if (progress) progress(level, n, rec);
-    };
-    const RefinementStudyResult res = refinement_study(mesh, g, marks, sc.run.embed, c_.refine, each);
-    for (size_t i = 0; i < records.size() && i < res.levels.size(); ++i) records[i].seconds = res.levels[i].seconds;
+    // of the first level embedded (the coarsest, most distorted) unless k_max is given.
+    bool have_range = false;
+    const std::vector<RunRecord> records = run_each(
+        dir, study.num_levels(), [](int level) { return "level" + std::to_string(level); },
+        [&](int level, const std::string& run_dir) {
+          RunRecord rec;
+          const RefinementLevel& L = study.run_level(level, [&](int, const TriMesh& cut, const EmbedResult& r,
+                                                                const MapStatistics& s) {
+            if (!have_range) k_max = histogram_k_max(sc.histogram, {&s}), have_range = true;
+            StudyPicture pic;
+            pic.title = "level " + std::to_string(level) + ": " + std::to_string(r.cut.cut.F.rows()) + " faces, mean K " +
+                        std::to_string(s.K.weighted_mean).substr(0, 6);
+            for (const auto& v : r.tile.vertices) pic.outline.push_back(v.pos);
+            pic.marks = detail::mark_points(g, r, r.uv, marks);
+            write_study_outputs(run_dir, cut, r, s, pic, conformal_histogram(s, sc.histogram.bins, k_max),
+                                sc.histogram.log_counts, sc.outputs, r.to_json(), {{"level", level}, {"marks", marks}});
+            rec.status = to_string(r.status);
+            rec.message = r.message;
+            rec.exit_code = r.usable() ? 0 : 4;
+            rec.extra = {{"faces", r.cut.cut.F.rows()}, {"mean_K", s.K.weighted_mean}};
+          });
+          rec.seconds = L.seconds;
+          return rec;
+        },
+        [](int level) { return json{{"level", level}}; }, progress);
+    const RefinementStudyResult res = study.finish();
     write_text_file_atomic(dir + "/levels.csv", res.levels_csv());
     json written = {"levels.csv", "summary.json"};
-    if (sc.outputs.png) {
-      LineSeries k{"mean_K - 1", {}, {}}, ka{"mean_K_away - 1", {}, {}}, mc{"map_change_L2", {}, {}};
+    if (sc.outputs.png && res.levels.size() >= 2) {
+      LineSeries k{"mean_K - 1" + slope_label(res.slope_mean_K), {}, {}},
+          ka{"mean_K_away - 1" + slope_label(res.slope_mean_K_away), {}, {}},
+          mc{"map_change_L2" + slope_label(res.slope_map_change), {}, {}};
       const int m = static_cast<int>(res.levels.size());
       for (LineSeries* s : {&k, &ka, &mc}) s->x.resize(m), s->y.resize(m);
       for (int i = 0; i < m; ++i) {
@@ -125,6 +139,12 @@ public:
     summary["away_distance"] = "Dijkstra on the mesh edges from the marks (an upper bound of the geodesic distance)";
     summary["map_change"] = "RMS / max over the input's vertices of the distance to the finest map modulo the group, "
                             "relative to the tile diameter";
+    json failed = json::array();
+    for (const RunRecord& r : records)
+      if (r.status == "error") failed.push_back({{"level", r.name}, {"message", r.message}});
+    summary["levels_failed"] = failed;  // left out of levels.csv, the slopes and the plot
+    summary["symbolic_analysis"] = "not shared between levels (each level is a new sparsity pattern); "
+                                   "per level one analysis, reused by any re-solve (levels[].times)";
     summary["git_revision"] = git_revision();
     summary["outputs"] = {{"written", written}};
     write_text_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
