@@ -38,8 +38,10 @@ CutDecorations3d cut_decorations_3d(const RowMat3d& V, const OrbifoldCut& cut, d
   return out;
 }
 
-Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V) {
-  if (V.rows() == 0) return Eigen::Vector3d::UnitZ();
+Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V, UpAxis up_axis) {
+  const Eigen::Matrix3d frame = up_frame(up_axis);
+  const Eigen::Vector3d up = frame.row(1).transpose(), front = frame.row(2).transpose();
+  if (V.rows() == 0) return front;
   const Eigen::Vector3d c = 0.5 * (V.colwise().maxCoeff() + V.colwise().minCoeff()).transpose();
   std::vector<Eigen::Vector3d> marks, cut;
   for (const auto& s : deco.spheres)
@@ -47,13 +49,13 @@ Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V) {
   for (const auto& t : deco.tubes)
     for (const auto& p : t.points)
       if ((p - c).norm() > 0) cut.push_back((p - c).normalized());
-  if (marks.empty() && cut.empty()) return Eigen::Vector3d::UnitZ();
+  if (marks.empty() && cut.empty()) return front;
   // A flat mesh (bounding box thinner than 15 % of its largest side) is seen face on.
   const Eigen::Vector3d e = (V.colwise().maxCoeff() - V.colwise().minCoeff()).transpose();
   int thin = 0;
   e.minCoeff(&thin);
   const bool flat = e[thin] < 0.15 * e.maxCoeff();
-  Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d best = front;
   double best_score = -1;
   for (int x = -1; x <= 1; ++x)
     for (int y = -1; y <= 1; ++y)
@@ -62,7 +64,7 @@ Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V) {
         const Eigen::Vector3d d = Eigen::Vector3d(x, y, z).normalized();
         if (flat && std::abs(d[thin]) < 0.99) continue;
         // What faces the camera (in-plane points count half).
-        double score = 0.05 * (1 - std::abs(d.y()));  // ties: from the side (y up)
+        double score = 0.05 * (1 - std::abs(d.dot(up)));  // ties: from the side
         for (const auto& m : marks) score += 3.0 * (0.5 + 0.5 * m.dot(d)) / marks.size();
         for (const auto& p : cut) score += (0.5 + 0.5 * p.dot(d)) / cut.size();
         if (score > best_score + 1e-12) {

@@ -11,8 +11,6 @@
 // perspective-correct barycentrics for interpolated values and UVs.
 #include "orbifold/analysis/render3d.h"
 
-#include <cairo.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -24,7 +22,6 @@
 
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
-#include "temp_file.h"
 
 namespace orb {
 
@@ -72,19 +69,41 @@ bool Render3dOptions::valid(std::string* why) const {
   return true;
 }
 
-Rgb Image::at(int x, int y) const {
-  const size_t i = 3 * (static_cast<size_t>(y) * width + x);
-  return {rgb[i] / 255.0, rgb[i + 1] / 255.0, rgb[i + 2] / 255.0};
+namespace {
+constexpr NameEntry<UpAxis> kUpAxisNames[] = {{UpAxis::Y, "y"},     {UpAxis::Z, "z"},     {UpAxis::X, "x"},
+                                              {UpAxis::NegY, "-y"}, {UpAxis::NegZ, "-z"}, {UpAxis::NegX, "-x"}};
+}  // namespace
+
+ORB_DEFINE_NAME_TABLE(UpAxis, "up axis", kUpAxisNames, all_up_axes)
+UpAxis up_axis_from_string(const std::string& s) { return value_of<UpAxis>(s); }
+
+Eigen::Matrix3d up_frame(UpAxis up) {
+  // Rows: side (screen right in the front view), up, front (towards the eye); side = up x front.
+  Eigen::Vector3d u, f;
+  switch (up) {
+    case UpAxis::Y: u = {0, 1, 0}; f = {0, 0, 1}; break;
+    case UpAxis::Z: u = {0, 0, 1}; f = {0, -1, 0}; break;
+    case UpAxis::X: u = {1, 0, 0}; f = {0, 0, 1}; break;
+    case UpAxis::NegY: u = {0, -1, 0}; f = {0, 0, -1}; break;
+    case UpAxis::NegZ: u = {0, 0, -1}; f = {0, 1, 0}; break;
+    case UpAxis::NegX: u = {-1, 0, 0}; f = {0, 0, 1}; break;
+  }
+  Eigen::Matrix3d R;
+  R.row(0) = u.cross(f).transpose();
+  R.row(1) = u.transpose();
+  R.row(2) = f.transpose();
+  return R;
 }
 
-Eigen::Vector3d view_direction(double azimuth_deg, double elevation_deg) {
+Eigen::Vector3d view_direction(double azimuth_deg, double elevation_deg, UpAxis up) {
   const double a = azimuth_deg * kPi / 180, e = elevation_deg * kPi / 180;
-  return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
+  const Eigen::Vector3d canonical(std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a));
+  return up_frame(up).transpose() * canonical;
 }
 
 Eigen::Vector3d head_light() { return Eigen::Vector3d(-0.35, 0.45, 1.0).normalized(); }
 
-Camera fit_camera(const RowMat3d& P, const Eigen::Vector3d& dir_in, double fov_deg, double aspect) {
+Camera fit_camera(const RowMat3d& P, const Eigen::Vector3d& dir_in, double fov_deg, double aspect, UpAxis up) {
   if (P.rows() == 0) throw InputError("fit_camera: no points");
   if (!(dir_in.norm() > 0) || !dir_in.allFinite()) throw InputError("fit_camera: view direction is zero or not finite");
   if (!(aspect > 0) || !std::isfinite(aspect)) throw InputError("fit_camera: aspect must be > 0");
@@ -95,7 +114,9 @@ Camera fit_camera(const RowMat3d& P, const Eigen::Vector3d& dir_in, double fov_d
   const Eigen::Vector3d dir = dir_in.normalized();
   Camera cam;
   cam.target = c;
-  cam.up = std::abs(dir.y()) > 0.99 ? Eigen::Vector3d(0, 0, -1) : Eigen::Vector3d(0, 1, 0);
+  const Eigen::Matrix3d R = up_frame(up);
+  const Eigen::Vector3d u = R.row(1).transpose();
+  cam.up = std::abs(dir.dot(u)) > 0.99 ? Eigen::Vector3d(-R.row(2).transpose()) : u;
   cam.fov_deg = fov_deg;
   const double margin = 1.03;
   if (fov_deg > 0) {
@@ -168,7 +189,8 @@ void add_tube(Extras& x, const Tube3& t) {
     }
   }
   // Round joints (and ends) so bends and open ends show no gaps.
-  for (const Eigen::Vector3d& p : t.points) add_sphere(x, p, t.radius, t.colour, 0);
+  if (t.round_joints)
+    for (const Eigen::Vector3d& p : t.points) add_sphere(x, p, t.radius, t.colour, 0);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -247,26 +269,65 @@ struct Buffers {
 // both are oriented alike, exactly one passes it.
 inline bool top_left(double ex, double ey) { return ey < 0 || (ey == 0 && ex > 0); }
 
-void raster_triangles(const Projected& pj, const int* T, int ntri, std::int32_t id_offset, int row0, int row1,
-                      Buffers& b) {
+constexpr int kBand = 32;  // sample rows per band of the parallel passes
+
+// The sample rows [jy0, jy1] of a triangle (j + 0.5 in its y range), clipped to [0, H); false if
+// it is not drawn (a vertex behind the near plane) or meets no row.
+inline bool triangle_rows(const Projected& pj, int i0, int i1, int i2, int H, int& jy0, int& jy1) {
+  if (pj.key[i0] <= 0 || pj.key[i1] <= 0 || pj.key[i2] <= 0) return false;
+  const double ymin = std::min({pj.y[i0], pj.y[i1], pj.y[i2]}), ymax = std::max({pj.y[i0], pj.y[i1], pj.y[i2]});
+  jy0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
+  jy1 = std::min(H - 1, static_cast<int>(std::floor(ymax - 0.5)));
+  return jy0 <= jy1;
+}
+
+// Triangle ids (mesh faces [0, nf), then the extras' triangles) per band of kBand sample rows, in
+// id order within each band: every band draws its triangles in the same order as one pass over
+// all of them would, so ties in depth resolve alike whatever the thread count.
+struct Bins {
+  std::vector<int> start;  // #bands + 1
+  std::vector<int> ids;
+};
+
+Bins bin_triangles(const Projected& pm, const int* F, int nf, const Projected& px, const int* T, int nt, int H) {
+  const int nb = (H + kBand - 1) / kBand;
+  std::vector<int> lo(static_cast<size_t>(nf) + nt, -1), hi(lo.size(), -1);
+  Bins b;
+  b.start.assign(static_cast<size_t>(nb) + 1, 0);
+  for (int id = 0; id < nf + nt; ++id) {
+    const Projected& pj = id < nf ? pm : px;
+    const int* t = id < nf ? F + 3 * static_cast<size_t>(id) : T + 3 * static_cast<size_t>(id - nf);
+    int j0, j1;
+    if (!triangle_rows(pj, t[0], t[1], t[2], H, j0, j1)) continue;
+    lo[id] = j0 / kBand;
+    hi[id] = j1 / kBand;
+    for (int k = lo[id]; k <= hi[id]; ++k) ++b.start[k + 1];
+  }
+  for (int k = 0; k < nb; ++k) b.start[k + 1] += b.start[k];
+  b.ids.resize(static_cast<size_t>(b.start[nb]));
+  std::vector<int> fill(b.start.begin(), b.start.end() - 1);
+  for (int id = 0; id < nf + nt; ++id)
+    for (int k = lo[id]; k >= 0 && k <= hi[id]; ++k) b.ids[static_cast<size_t>(fill[k]++)] = id;
+  return b;
+}
+
+// Draws triangle (i0, i1, i2) of pj with id `id` into rows [row0, row1) of the buffers.
+void raster_triangle(const Projected& pj, int i0, int i1, int i2, std::int32_t id, int row0, int row1, Buffers& b) {
   const int W = b.W;
-  for (int t = 0; t < ntri; ++t) {
-    int i0 = T[3 * t], i1 = T[3 * t + 1], i2 = T[3 * t + 2];
-    if (pj.key[i0] <= 0 || pj.key[i1] <= 0 || pj.key[i2] <= 0) continue;
-    const double ymin = std::min({pj.y[i0], pj.y[i1], pj.y[i2]}), ymax = std::max({pj.y[i0], pj.y[i1], pj.y[i2]});
-    // Sample rows j with j + 0.5 in [ymin, ymax].
-    int jy0 = static_cast<int>(std::ceil(ymin - 0.5)), jy1 = static_cast<int>(std::floor(ymax - 0.5));
+  {
+    int jy0, jy1;
+    if (!triangle_rows(pj, i0, i1, i2, b.H, jy0, jy1)) return;
     jy0 = std::max(jy0, row0);
     jy1 = std::min(jy1, row1 - 1);
-    if (jy0 > jy1) continue;
+    if (jy0 > jy1) return;
     const double xmin = std::min({pj.x[i0], pj.x[i1], pj.x[i2]}), xmax = std::max({pj.x[i0], pj.x[i1], pj.x[i2]});
     int ix0 = static_cast<int>(std::ceil(xmin - 0.5)), ix1 = static_cast<int>(std::floor(xmax - 0.5));
     ix0 = std::max(ix0, 0);
     ix1 = std::min(ix1, W - 1);
-    if (ix0 > ix1) continue;
+    if (ix0 > ix1) return;
     double x0 = pj.x[i0], y0 = pj.y[i0], x1 = pj.x[i1], y1 = pj.y[i1], x2 = pj.x[i2], y2 = pj.y[i2];
     double area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
-    if (area == 0 || !std::isfinite(area)) continue;
+    if (area == 0 || !std::isfinite(area)) return;
     double k0 = pj.key[i0], k1 = pj.key[i1], k2 = pj.key[i2];
     if (area < 0) {  // make the orientation positive (y down: clockwise on screen)
       std::swap(x1, x2);
@@ -298,7 +359,7 @@ void raster_triangles(const Projected& pj, const int* T, int ntri, std::int32_t 
         const float key = static_cast<float>((w0 * k0 + w1 * k1 + w2 * k2) * inv);
         if (key > drow[i]) {
           drow[i] = key;
-          irow[i] = id_offset + t;
+          irow[i] = id;
         }
       }
     }
@@ -306,7 +367,7 @@ void raster_triangles(const Projected& pj, const int* T, int ntri, std::int32_t 
 }
 
 void parallel_bands(int rows, int threads, const std::function<void(int, int)>& fn) {
-  const int band = 32;
+  const int band = kBand;
   const int nb = (rows + band - 1) / band;
   std::atomic<int> next{0};
   auto work = [&] {
@@ -345,20 +406,6 @@ inline void correct(const Projected& pj, bool persp, int a, int b, int c, double
 Rgb scale(const Rgb& c, double s) { return {c.r * s, c.g * s, c.b * s}; }
 
 const Rgb kNaNColour{0.60, 0.60, 0.60};
-
-Rgb texture_at(const Image& tex, double u, double v) {
-  u -= std::floor(u);
-  v -= std::floor(v);
-  const double fx = u * tex.width - 0.5, fy = (1 - v) * tex.height - 0.5;
-  const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
-  const double tx = fx - x0, ty = fy - y0;
-  auto px = [&](int x, int y) {
-    x = ((x % tex.width) + tex.width) % tex.width;
-    y = ((y % tex.height) + tex.height) % tex.height;
-    return tex.at(x, y);
-  };
-  return mix(mix(px(x0, y0), px(x0 + 1, y0), tx), mix(px(x0, y0 + 1), px(x0 + 1, y0 + 1), tx), ty);
-}
 
 void check_scene(const Scene3d& s, const Render3dOptions& opt) {
   std::string why;
@@ -399,7 +446,7 @@ void check_scene(const Scene3d& s, const Render3dOptions& opt) {
   }
   if (s.texture) {
     const Image& t = *s.texture;
-    if (t.width <= 0 || t.height <= 0 || t.rgb.size() != static_cast<size_t>(t.width) * t.height * 3)
+    if (!t.consistent())
       throw InputError("render: texture size does not match its pixel data");
   }
   for (size_t i = 0; i < s.spheres.size(); ++i)
@@ -414,7 +461,34 @@ void check_scene(const Scene3d& s, const Render3dOptions& opt) {
   }
 }
 
+Camera camera_of(const RowMat3d& all, const Render3dOptions& opt) {
+  if (!opt.auto_camera) return opt.camera;
+  const Eigen::Vector3d dir =
+      opt.view_dir.norm() > 0 ? opt.view_dir : view_direction(opt.azimuth_deg, opt.elevation_deg, opt.up);
+  return fit_camera(all, dir, opt.fov_deg, static_cast<double>(opt.width) / opt.height, opt.up);
+}
+
+const RowMat3d& points_or_origin(const RowMat3d& V) {
+  static const RowMat3d origin = RowMat3d::Zero(1, 3);
+  return V.rows() > 0 ? V : origin;
+}
+
 }  // namespace
+
+Camera scene_camera(const Scene3d& s, const Render3dOptions& opt) {
+  check_scene(s, opt);
+  return camera_of(points_or_origin(*s.V), opt);
+}
+
+Eigen::Vector3d project_to_pixel(const Camera& cam, const Eigen::Vector3d& p, int width, int height) {
+  std::string why;
+  if (!cam.valid(&why)) throw InputError("project_to_pixel: " + why);
+  const Projector pr = make_projector(cam, width, height, 1.0, cam.target);
+  const Eigen::Vector3d d = p - pr.eye;
+  const double x = d.dot(pr.right), y = d.dot(pr.up), z = d.dot(pr.fwd);
+  if (pr.persp) return {pr.cx + pr.f * x / z, pr.cy - pr.f * y / z, z};
+  return {pr.cx + pr.scale * x, pr.cy - pr.scale * y, z};
+}
 
 Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
   check_scene(s, opt);
@@ -430,19 +504,14 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
   for (const auto& t : s.tubes) add_tube(ex, t);
 
   // Scene bounds (for the automatic camera and the orthographic depth offset).
-  const RowMat3d origin = RowMat3d::Zero(1, 3);
-  const RowMat3d& all = V.rows() > 0 ? V : origin;
+  const RowMat3d& all = points_or_origin(V);
   const Eigen::Vector3d lo = all.colwise().minCoeff().transpose(), hi = all.colwise().maxCoeff().transpose();
   Eigen::Vector3d centre = 0.5 * (lo + hi);
   double radius = 0.5 * (hi - lo).norm();
   for (const auto& p : ex.P) radius = std::max(radius, (p - centre).norm());
   if (!(radius > 0)) radius = 1;
 
-  const Eigen::Vector3d dir =
-      opt.view_dir.norm() > 0 ? opt.view_dir : view_direction(opt.azimuth_deg, opt.elevation_deg);
-  const Camera cam = opt.auto_camera ? fit_camera(all, dir, opt.fov_deg,
-                                                  static_cast<double>(opt.width) / opt.height)
-                                     : opt.camera;
+  const Camera cam = camera_of(all, opt);
   const Projector pr = make_projector(cam, W, H, radius, centre);
   Projected pm, px;
   project_points(pr, nullptr, &V, pm);
@@ -454,9 +523,18 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
   b.depth.assign(static_cast<size_t>(W) * H, 0.0f);
   b.id.assign(static_cast<size_t>(W) * H, -1);
   const int nf = static_cast<int>(F.rows());
+  const Bins bins = bin_triangles(pm, F.data(), nf, px, ex.T.data(), ex.triangles(), H);
   parallel_bands(H, threads, [&](int r0, int r1) {
-    raster_triangles(pm, F.data(), nf, 0, r0, r1, b);
-    raster_triangles(px, ex.T.data(), ex.triangles(), nf, r0, r1, b);
+    const int k = r0 / kBand;
+    for (int i = bins.start[k]; i < bins.start[k + 1]; ++i) {
+      const int id = bins.ids[static_cast<size_t>(i)];
+      if (id < nf) {
+        raster_triangle(pm, F(id, 0), F(id, 1), F(id, 2), id, r0, r1, b);
+      } else {
+        const int t = 3 * (id - nf);
+        raster_triangle(px, ex.T[t], ex.T[t + 1], ex.T[t + 2], id, r0, r1, b);
+      }
+    }
   });
 
   // Per-face base colour and shade (lambert with the head light, two-sided).
@@ -466,19 +544,21 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
   std::vector<float> shade(nf);
   const bool face_field = s.face_value.size() != 0, vertex_field = s.vertex_value.size() != 0, textured = s.uv != nullptr;
   std::vector<Rgb> face_colour(face_field || (!vertex_field && !textured) ? nf : 0);
-  for (int f = 0; f < nf; ++f) {
-    const Eigen::Vector3d a = V.row(F(f, 0)), bb = V.row(F(f, 1)), c = V.row(F(f, 2));
-    const Eigen::Vector3d n = (bb - a).cross(c - a);
-    const double len = n.norm();
-    const double cosl = len > 0 ? std::abs(n.dot(light)) / len : 1.0;
-    shade[f] = static_cast<float>(opt.ambient + opt.diffuse * cosl);
-    if (face_field) {
-      const double v = s.face_value[f];
-      face_colour[f] = std::isnan(v) ? kNaNColour : cmap.at(normalized(v, opt.value_lo, opt.value_hi));
-    } else if (!vertex_field && !textured) {
-      face_colour[f] = opt.flat;
+  parallel_bands(nf, threads, [&](int f0, int f1) {
+    for (int f = f0; f < f1; ++f) {
+      const Eigen::Vector3d a = V.row(F(f, 0)), bb = V.row(F(f, 1)), c = V.row(F(f, 2));
+      const Eigen::Vector3d n = (bb - a).cross(c - a);
+      const double len = n.norm();
+      const double cosl = len > 0 ? std::abs(n.dot(light)) / len : 1.0;
+      shade[f] = static_cast<float>(opt.ambient + opt.diffuse * cosl);
+      if (face_field) {
+        const double v = s.face_value[f];
+        face_colour[f] = std::isnan(v) ? kNaNColour : cmap.at(normalized(v, opt.value_lo, opt.value_hi));
+      } else if (!vertex_field && !textured) {
+        face_colour[f] = opt.flat;
+      }
     }
-  }
+  });
 
   auto sample_colour = [&](int id, double sx, double sy) -> Rgb {
     if (id < 0) return opt.background;
@@ -499,7 +579,7 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
       const double v = w[0] * uv(ua, 1) + w[1] * uv(ub, 1) + w[2] * uv(uc, 1);
       Rgb col;
       if (s.texture) {
-        col = texture_at(*s.texture, u, v);
+        col = sample_repeating(*s.texture, Eigen::Vector2d(u, v));
       } else {
         const long long cu = static_cast<long long>(std::floor(u * opt.checker_cells));
         const long long cv = static_cast<long long>(std::floor(v * opt.checker_cells));
@@ -545,31 +625,6 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
       }
   });
   return img;
-}
-
-void write_png(const Image& img, const std::string& path) {
-  if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3)
-    throw InputError("write_png: image size does not match its pixel data");
-  detail::check_picture_folder(path);
-  detail::TempFile tmp(path);
-  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, img.width, img.height);
-  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> guard(surf, cairo_surface_destroy);
-  if (cairo_surface_status(surf) != CAIRO_STATUS_SUCCESS)
-    throw IOError("cannot write " + path + ": " + cairo_status_to_string(cairo_surface_status(surf)));
-  cairo_surface_flush(surf);
-  unsigned char* data = cairo_image_surface_get_data(surf);
-  const int stride = cairo_image_surface_get_stride(surf);
-  for (int y = 0; y < img.height; ++y) {
-    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(y) * stride);
-    for (int x = 0; x < img.width; ++x) {
-      const size_t o = 3 * (static_cast<size_t>(y) * img.width + x);
-      row[x] = 0xff000000u | (std::uint32_t(img.rgb[o]) << 16) | (std::uint32_t(img.rgb[o + 1]) << 8) | img.rgb[o + 2];
-    }
-  }
-  cairo_surface_mark_dirty(surf);
-  const cairo_status_t st = cairo_surface_write_to_png(surf, tmp.tmp().c_str());
-  if (st != CAIRO_STATUS_SUCCESS) throw IOError("cannot write " + path + ": PNG: " + cairo_status_to_string(st));
-  tmp.commit();
 }
 
 }  // namespace orb

@@ -1,5 +1,4 @@
 #include "orbifold/analysis/symmetric_pattern.h"
-#include <cairo.h>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -17,77 +16,6 @@ constexpr NameEntry<PatternKind> kPatternNames[] = {
 
 ORB_DEFINE_NAME_TABLE(PatternKind, "pattern", kPatternNames, all_pattern_kinds)
 PatternKind pattern_kind_from_string(const std::string& s) { return value_of<PatternKind>(s); }
-
-Rgb RgbRaster::at(int x, int y) const {
-  const size_t i = 3 * (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x));
-  return {rgb[i] / 255.0, rgb[i + 1] / 255.0, rgb[i + 2] / 255.0};
-}
-
-RgbRaster read_png_raster(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw IOError("cannot read image " + path + ": no such file");
-  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
-  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
-    const std::string why = cairo_status_to_string(cairo_surface_status(s));
-    cairo_surface_destroy(s);
-    throw IOError("cannot read image " + path + " as PNG: " + why);
-  }
-  cairo_surface_flush(s);
-  RgbRaster r;
-  r.width = cairo_image_surface_get_width(s);
-  r.height = cairo_image_surface_get_height(s);
-  const int stride = cairo_image_surface_get_stride(s);
-  const cairo_format_t fmt = cairo_image_surface_get_format(s);
-  const unsigned char* data = cairo_image_surface_get_data(s);
-  if (r.width <= 0 || r.height <= 0 || !data || (fmt != CAIRO_FORMAT_ARGB32 && fmt != CAIRO_FORMAT_RGB24)) {
-    cairo_surface_destroy(s);
-    throw IOError("cannot read image " + path + ": empty or not an RGB(A) PNG");
-  }
-  r.rgb.resize(3 * static_cast<size_t>(r.width) * static_cast<size_t>(r.height));
-  for (int y = 0; y < r.height; ++y)
-    for (int x = 0; x < r.width; ++x) {
-      uint32_t p;
-      std::copy(data + y * stride + 4 * x, data + y * stride + 4 * x + 4, reinterpret_cast<unsigned char*>(&p));
-      const double a = fmt == CAIRO_FORMAT_ARGB32 ? ((p >> 24) & 255) / 255.0 : 1.0;
-      // Premultiplied alpha: composite over white.
-      const auto ch = [&](int shift) {
-        const double c = ((p >> shift) & 255) / 255.0;
-        return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c + (1 - a), 0.0, 1.0)));
-      };
-      const size_t i = 3 * (static_cast<size_t>(y) * r.width + x);
-      r.rgb[i] = ch(16);
-      r.rgb[i + 1] = ch(8);
-      r.rgb[i + 2] = ch(0);
-    }
-  cairo_surface_destroy(s);
-  return r;
-}
-
-void write_png_raster(const RgbRaster& r, const std::string& path) {
-  if (r.width <= 0 || r.height <= 0 || r.rgb.size() != 3 * static_cast<size_t>(r.width) * r.height)
-    throw InputError("write_png_raster: inconsistent raster size");
-  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, r.width, r.height);
-  cairo_surface_flush(s);
-  unsigned char* data = cairo_image_surface_get_data(s);
-  const int stride = cairo_image_surface_get_stride(s);
-  for (int y = 0; y < r.height; ++y)
-    for (int x = 0; x < r.width; ++x) {
-      const size_t i = 3 * (static_cast<size_t>(y) * r.width + x);
-      const uint32_t p = (0xFFu << 24) | (uint32_t(r.rgb[i]) << 16) | (uint32_t(r.rgb[i + 1]) << 8) | r.rgb[i + 2];
-      std::copy(reinterpret_cast<const unsigned char*>(&p), reinterpret_cast<const unsigned char*>(&p) + 4,
-                data + y * stride + 4 * x);
-    }
-  cairo_surface_mark_dirty(s);
-  const std::string tmp = path + ".tmp";
-  const cairo_status_t st = cairo_surface_write_to_png(s, tmp.c_str());
-  cairo_surface_destroy(s);
-  std::error_code ec;
-  if (st != CAIRO_STATUS_SUCCESS) {
-    std::filesystem::remove(tmp, ec);
-    throw IOError("cannot write " + path + ": " + cairo_status_to_string(st));
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw IOError("cannot rename " + tmp + " to " + path + ": " + ec.message());
-}
 
 GroupFrame group_frame(const WallpaperGroup& group, const Tile& tile) {
   GroupFrame fr;
@@ -148,7 +76,7 @@ SymmetricPattern::SymmetricPattern(GroupFrame frame, const PatternOptions& optio
     : frame_(std::move(frame)), options_(options) {
   std::string why;
   if (!options_.valid(&why)) throw InputError("invalid pattern options: " + why);
-  if (options_.kind == PatternKind::Image) image_ = read_png_raster(options_.image);
+  if (options_.kind == PatternKind::Image) image_ = read_png(options_.image);
   if (frame_.cosets.empty()) frame_.cosets.push_back(Isometry::identity());
 }
 
@@ -200,17 +128,8 @@ Rgb SymmetricPattern::motif(const Eigen::Vector2d& x) const {
       if ((d2 - d1) / unit < 0.06) return kInk;
       return mix(kRed, kCream, std::clamp(d1 / (0.58 * unit), 0.0, 1.0));
     }
-    case PatternKind::Image: {
-      const double px = fa * image_.width - 0.5, py = (1 - fb) * image_.height - 0.5;
-      const int x0 = static_cast<int>(std::floor(px)), y0 = static_cast<int>(std::floor(py));
-      const double tx = px - x0, ty = py - y0;
-      const auto tex = [&](int x, int y) {
-        x = ((x % image_.width) + image_.width) % image_.width;
-        y = ((y % image_.height) + image_.height) % image_.height;
-        return image_.at(x, y);
-      };
-      return mix(mix(tex(x0, y0), tex(x0 + 1, y0), tx), mix(tex(x0, y0 + 1), tex(x0 + 1, y0 + 1), tx), ty);
-    }
+    case PatternKind::Image:
+      return sample_repeating(image_, Eigen::Vector2d(fa, fb));
   }
   return kCream;
 }
@@ -229,22 +148,15 @@ Rgb SymmetricPattern::colour(const Eigen::Vector2d& x) const {
   return {sum.r / n, sum.g / n, sum.b / n};
 }
 
-RgbRaster SymmetricPattern::texture(int width, int height) const {
+Image SymmetricPattern::texture(int width, int height) const {
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
     throw InputError("pattern texture: size must be 1..16384 pixels, found " + std::to_string(width) + " x " +
                      std::to_string(height));
-  RgbRaster r;
-  r.width = width;
-  r.height = height;
-  r.rgb.resize(3 * static_cast<size_t>(width) * height);
+  Image r(width, height);
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < width; ++i) {
       const Eigen::Vector2d tc((i + 0.5) / width, 1 - (j + 0.5) / height);
-      const Rgb c = colour(frame_.origin + frame_.lattice * tc);
-      const size_t k = 3 * (static_cast<size_t>(j) * width + i);
-      r.rgb[k] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(c.r, 0.0, 1.0)));
-      r.rgb[k + 1] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(c.g, 0.0, 1.0)));
-      r.rgb[k + 2] = static_cast<std::uint8_t>(std::lround(255 * std::clamp(c.b, 0.0, 1.0)));
+      r.set(i, j, colour(frame_.origin + frame_.lattice * tc));
     }
   return r;
 }

@@ -4,7 +4,8 @@
 #include <filesystem>
 #include <limits>
 #include "orbifold/analysis/render.h"
-#include "orbifold/analysis/symmetric_pattern.h"
+#include "orbifold/analysis/application_renders.h"
+#include "orbifold/analysis/image.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
 #include "orbifold/experiments/version.h"
@@ -98,27 +99,9 @@ void field_picture(const MappedSurface& s, const Eigen::VectorXd& field, const s
   write_picture(pic, po, png, "");
 }
 
-/// a and b side by side (tops aligned, white below the shorter one).
-void side_by_side(const std::string& a, const std::string& b, const std::string& out) {
-  const RgbRaster ra = read_png_raster(a), rb = read_png_raster(b);
-  RgbRaster r;
-  r.width = ra.width + rb.width;
-  r.height = std::max(ra.height, rb.height);
-  r.rgb.assign(3 * static_cast<size_t>(r.width) * r.height, 255);
-  const auto blit = [&](const RgbRaster& s, int x0) {
-    for (int y = 0; y < s.height; ++y)
-      std::copy(s.rgb.begin() + 3 * static_cast<size_t>(y) * s.width,
-                s.rgb.begin() + 3 * (static_cast<size_t>(y) + 1) * s.width,
-                r.rgb.begin() + 3 * (static_cast<size_t>(y) * r.width + x0));
-  };
-  blit(ra, 0);
-  blit(rb, ra.width);
-  write_png_raster(r, out);
-}
-
 }  // namespace
 
-void write_map_outputs(const std::string& dir, const SurfaceMapResult& r, bool png, int image_width,
+void write_map_outputs(const std::string& dir, const SurfaceMapResult& r, const OutputOptions& oo,
                        const nlohmann::json& extra) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -128,24 +111,36 @@ void write_map_outputs(const std::string& dir, const SurfaceMapResult& r, bool p
   write_text_file_atomic(dir + "/a_to_b.obj", moved_obj(r));
   nlohmann::json written = {"a_to_b.txt", "b_to_a.txt", "a_to_b.obj", "summary.json"};
   nlohmann::json skipped = nlohmann::json::object();
-  if (png) {
+  if (oo.png) {
     const Eigen::VectorXd fa = transfer_field(r.a.mesh);
     const Eigen::VectorXd fb = pull_field(r.b_to_a, r.a.mesh, fa);
+    const long long nf = std::max(r.a.mesh.num_faces(), r.b.mesh.num_faces());
+    if (!oo.render || nf > oo.render_face_budget) {
+      skipped["transfer.png"] = !oo.render ? "render output is off"
+                                           : "not written: a mesh has " + std::to_string(nf) +
+                                                 " faces, above render_face_budget " + std::to_string(oo.render_face_budget);
+    } else {
+      const int w = std::max(200, oo.image_width / 2);
+      write_png(render_transfer(r, fa, fb, application_view(oo, nf, w)), dir + "/transfer.png");
+      written.push_back("transfer.png");
+    }
     const std::string pa = dir + "/.transfer_a.png", pb = dir + "/.transfer_b.png";
-    const int w = std::max(200, image_width / 2);
+    const int w = std::max(200, oo.image_width / 2);
     field_picture(r.a, fa, "A: field sin(kx) sin(ky) sin(kz) in A's embedding", w, pa);
     field_picture(r.b, fb, "B: A's field carried by the map, in B's embedding", w, pb);
-    side_by_side(pa, pb, dir + "/transfer.png");
+    write_png(side_by_side(read_png(pa), read_png(pb)), dir + "/transfer_plane.png");
     fs::remove(pa, ec);
     fs::remove(pb, ec);
-    written.push_back("transfer.png");
+    written.push_back("transfer_plane.png");
   } else {
     skipped["transfer.png"] = "png output is off";
+    skipped["transfer_plane.png"] = "png output is off";
   }
   nlohmann::json j = r.to_json();
   j["git_revision"] = git_revision();
   j["outputs"] = {{"written", written}, {"skipped", skipped},
-                  {"transfer_png", "a field on A (left) and the same field carried to B by the map (right), each drawn in its embedding"}};
+                  {"transfer_png", "a field on A (left) and the same field carried to B by the map (right), in 3D, marks as spheres"},
+                  {"transfer_plane_png", "the same two fields, each drawn in its embedding"}};
   for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
   write_text_file_atomic(dir + "/summary.json", j.dump(2) + "\n");
 }

@@ -1,4 +1,5 @@
 // The output-option table: one line per OutputOptions field (see option_table.h).
+#include <algorithm>
 #include <cmath>
 #include "orbifold/embeddings/option_builders.h"
 #include "orbifold/experiments/outputs.h"
@@ -25,6 +26,18 @@ bool OutputOptions::valid(std::string* why) const {
   return true;
 }
 
+ApplicationView application_view(const OutputOptions& oo, long long faces, int width) {
+  ApplicationView v;
+  v.render.width = width;
+  v.render.height = std::max(16, width * 3 / 4);
+  v.render.supersample = faces > 300000 ? 2 : 3;
+  v.render.azimuth_deg = oo.render_azimuth;
+  v.render.elevation_deg = oo.render_elevation;
+  v.render.up = oo.render_up;
+  v.auto_view = oo.render_auto_view;
+  return v;
+}
+
 const std::vector<OptionSpec<OutputOptions>>& output_option_table() {
   using O = OutputOptions;
   using namespace detail;
@@ -48,10 +61,13 @@ const std::vector<OptionSpec<OutputOptions>>& output_option_table() {
       bool_option<O>("render_auto_view", "--no-render-auto-view",
                      "3D render: view from the side showing the marks and the cut (off: render_azimuth/render_elevation)",
                      [](O& o) -> auto& { return o.render_auto_view; }),
-      number_option<O>("render_azimuth", "--render-azimuth", "3D render without auto view: azimuth around +y, degrees (0 = from +z)",
+      number_option<O>("render_azimuth", "--render-azimuth", "3D render without auto view: azimuth around render_up, degrees (0 = from the front: +z for y up, -y for z up)",
                        [](O& o) -> auto& { return o.render_azimuth; }),
-      number_option<O>("render_elevation", "--render-elevation", "3D render without auto view: elevation above the xz plane, degrees",
+      number_option<O>("render_elevation", "--render-elevation", "3D render without auto view: elevation above the plane normal to render_up, degrees",
                        [](O& o) -> auto& { return o.render_elevation; }),
+      enum_option<O>("render_up", "--render-up",
+                     "3D render: the mesh's up axis, drawn upwards (z for z-up meshes); azimuth turns around it",
+                     [](O& o) -> auto& { return o.render_up; }, &all_up_axes, &to_string, &up_axis_from_string),
   };
   return table;
 }

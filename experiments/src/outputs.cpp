@@ -147,13 +147,9 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
       sc.F = &mesh.F;
       sc.spheres = deco.spheres;
       sc.tubes = deco.tubes;
-      Render3dOptions ro;
-      ro.width = oo.image_width;
-      ro.height = std::max(16, oo.image_width * 3 / 4);
-      ro.supersample = nf > 300000 ? 2 : 3;
-      ro.azimuth_deg = oo.render_azimuth;
-      ro.elevation_deg = oo.render_elevation;
-      if (oo.render_auto_view) ro.view_dir = view_towards(deco, mesh.V);
+      const ApplicationView view = application_view(oo, nf, oo.image_width);
+      Render3dOptions ro = view.render;
+      if (view.auto_view) ro.view_dir = view_towards(deco, mesh.V, ro.up);
       ro.value_lo = 1;
       ro.value_hi = po.distortion_cap;  // the tile picture's colour scale
       sc.face_value = r.distortion;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include "orbifold/analysis/application_renders.h"
 #include "orbifold/analysis/point_location.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
@@ -19,26 +20,13 @@ nlohmann::json PatternInvariance::to_json() const {
           {"what", "colour difference (0..1 per channel) between x and g(x), g every side map of the tile, x spread over the tile"}};
 }
 
-Rgb sample_texture(const RgbRaster& t, const Eigen::Vector2d& uv) {
-  const double u = uv.x() - std::floor(uv.x()), v = uv.y() - std::floor(uv.y());
-  const double px = u * t.width - 0.5, py = (1 - v) * t.height - 0.5;
-  const int x0 = static_cast<int>(std::floor(px)), y0 = static_cast<int>(std::floor(py));
-  const double tx = px - x0, ty = py - y0;
-  const auto at = [&](int x, int y) {
-    x = ((x % t.width) + t.width) % t.width;
-    y = ((y % t.height) + t.height) % t.height;
-    return t.at(x, y);
-  };
-  return mix(mix(at(x0, y0), at(x0 + 1, y0), tx), mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), tx), ty);
-}
-
 namespace {
 double difference(const Rgb& a, const Rgb& b) {
   return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
 }
 }  // namespace
 
-PatternInvariance check_pattern_invariance(const SymmetricPattern& p, const RgbRaster& texture, const Tile& tile,
+PatternInvariance check_pattern_invariance(const SymmetricPattern& p, const Image& texture, const Tile& tile,
                                            int samples) {
   PatternInvariance out;
   out.side_maps = static_cast<int>(tile.sides.size());
@@ -60,8 +48,8 @@ PatternInvariance check_pattern_invariance(const SymmetricPattern& p, const RgbR
     for (const TileSide& side : tile.sides) {
       const Eigen::Vector2d y = side.g(x);
       out.pattern_max = std::max(out.pattern_max, difference(p.colour(x), p.colour(y)));
-      const double d = difference(sample_texture(texture, p.texture_coordinates(x)),
-                                  sample_texture(texture, p.texture_coordinates(y)));
+      const double d = difference(sample_repeating(texture, p.texture_coordinates(x)),
+                                  sample_repeating(texture, p.texture_coordinates(y)));
       out.texture_max = std::max(out.texture_max, d);
       sum += d;
       ++count;
@@ -74,28 +62,19 @@ PatternInvariance check_pattern_invariance(const SymmetricPattern& p, const RgbR
 
 namespace {
 
-std::uint8_t byte_of(double c) { return static_cast<std::uint8_t>(std::lround(255 * std::clamp(c, 0.0, 1.0))); }
-
 /// The embedding in the plane, every pixel inside a face coloured by the pattern at that point.
-RgbRaster pattern_picture(const EmbedResult& r, const SymmetricPattern& p, int width) {
+Image pattern_picture(const EmbedResult& r, const SymmetricPattern& p, int width) {
   const Eigen::Vector2d lo = r.uv.colwise().minCoeff().transpose(), hi = r.uv.colwise().maxCoeff().transpose();
   const Eigen::Vector2d ext = (hi - lo).cwiseMax(1e-12);
   const double margin = 0.03 * ext.maxCoeff();
   const double scale = (width - 1) / (ext.x() + 2 * margin);
-  RgbRaster img;
-  img.width = width;
-  img.height = std::max(1, static_cast<int>(std::ceil((ext.y() + 2 * margin) * scale)));
-  img.rgb.assign(3 * static_cast<size_t>(img.width) * img.height, 255);
+  Image img(width, std::max(1, static_cast<int>(std::ceil((ext.y() + 2 * margin) * scale))));
   const GroupPointLocator loc(r.uv, r.uv_faces, {Isometry::identity()});
   for (int j = 0; j < img.height; ++j)
     for (int i = 0; i < img.width; ++i) {
       const Eigen::Vector2d q(lo.x() - margin + (i + 0.5) / scale, hi.y() + margin - (j + 0.5) / scale);
       if (loc.locate_face(q) < 0) continue;
-      const Rgb c = p.colour(q);
-      const size_t k = 3 * (static_cast<size_t>(j) * img.width + i);
-      img.rgb[k] = byte_of(c.r);
-      img.rgb[k + 1] = byte_of(c.g);
-      img.rgb[k + 2] = byte_of(c.b);
+      img.set(i, j, p.colour(q));
     }
   return img;
 }
@@ -126,22 +105,32 @@ std::string pattern_obj(const TriMesh& mesh, const EmbedResult& r, const Symmetr
 }  // namespace
 
 void write_pattern_outputs(const std::string& dir, const TriMesh& mesh, const EmbedResult& r,
-                           const SymmetricPattern& p, const PatternOptions& po, int texture_size, bool png,
-                           int image_width, const nlohmann::json& extra) {
+                           const SymmetricPattern& p, const PatternOptions& po, int texture_size,
+                           const OutputOptions& oo, const nlohmann::json& extra) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw IOError(dir + ": cannot create folder (" + ec.message() + ")");
-  const RgbRaster tex = p.texture(texture_size, texture_size);
-  write_png_raster(tex, dir + "/texture.png");
+  const Image tex = p.texture(texture_size, texture_size);
+  write_png(tex, dir + "/texture.png");
   write_text_file_atomic(dir + "/pattern.mtl", "newmtl pattern\nKa 1 1 1\nKd 1 1 1\nmap_Kd texture.png\n");
   write_text_file_atomic(dir + "/pattern.obj", pattern_obj(mesh, r, p));
   nlohmann::json written = {"pattern.obj", "pattern.mtl", "texture.png", "summary.json"};
   nlohmann::json skipped = nlohmann::json::object();
-  if (png) {
-    write_png_raster(pattern_picture(r, p, image_width), dir + "/render.png");
-    written.push_back("render.png");
+  const long long nf = mesh.num_faces();
+  if (!oo.png || !oo.render || nf > oo.render_face_budget) {
+    skipped["render.png"] = !oo.png ? "png output is off"
+                            : !oo.render ? "render output is off"
+                                         : "not written: the mesh has " + std::to_string(nf) +
+                                               " faces, above render_face_budget " + std::to_string(oo.render_face_budget);
   } else {
-    skipped["render.png"] = "png output is off";
+    write_png(render_pattern(mesh, r, p, tex, application_view(oo, nf, oo.image_width)), dir + "/render.png");
+    written.push_back("render.png");
+  }
+  if (oo.png) {
+    write_png(pattern_picture(r, p, oo.image_width), dir + "/pattern_plane.png");
+    written.push_back("pattern_plane.png");
+  } else {
+    skipped["pattern_plane.png"] = "png output is off";
   }
   const PatternInvariance inv = check_pattern_invariance(p, tex, r.tile);
   const GroupFrame& fr = p.frame();
@@ -158,7 +147,8 @@ void write_pattern_outputs(const std::string& dir, const TriMesh& mesh, const Em
   j["embedding"] = r.to_json();
   j["git_revision"] = git_revision();
   j["outputs"] = {{"written", written}, {"skipped", skipped},
-                  {"render_png", "the embedding in the plane coloured by the pattern (the surface's texture, unfolded)"}};
+                  {"render_png", "the mesh in 3D textured with the pattern (texture.png through pattern.obj's texture coordinates), marks as spheres"},
+                  {"pattern_plane_png", "the embedding in the plane coloured by the pattern (the surface's texture, unfolded)"}};
   for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
   write_text_file_atomic(dir + "/summary.json", j.dump(2) + "\n");
 }

@@ -1,9 +1,11 @@
 #include "orbifold/experiments/quad_outputs.h"
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <cmath>
 #include "orbifold/analysis/point_location.h"
-#include "orbifold/analysis/symmetric_pattern.h"
+#include "orbifold/analysis/application_renders.h"
+#include "orbifold/analysis/image.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
 #include "orbifold/experiments/version.h"
@@ -27,15 +29,12 @@ std::string quad_status(const QuadMeshResult& q, int input_euler, std::string* w
 namespace {
 
 /// The embedding in the plane with its quad cells (the integer grid scaled by N) as a checkerboard.
-RgbRaster quad_picture(const EmbedResult& r, int N, int width) {
+Image quad_picture(const EmbedResult& r, int N, int width) {
   const Eigen::Vector2d lo = r.uv.colwise().minCoeff().transpose(), hi = r.uv.colwise().maxCoeff().transpose();
   const Eigen::Vector2d ext = (hi - lo).cwiseMax(1e-12);
   const double margin = 0.03 * ext.maxCoeff();
   const double scale = (width - 1) / (ext.x() + 2 * margin);
-  RgbRaster img;
-  img.width = width;
-  img.height = std::max(1, static_cast<int>(std::ceil((ext.y() + 2 * margin) * scale)));
-  img.rgb.assign(3 * static_cast<size_t>(img.width) * img.height, 255);
+  Image img(width, std::max(1, static_cast<int>(std::ceil((ext.y() + 2 * margin) * scale))));
   const GroupPointLocator loc(r.uv, r.uv_faces, {Isometry::identity()});
   for (int j = 0; j < img.height; ++j)
     for (int i = 0; i < img.width; ++i) {
@@ -56,7 +55,7 @@ RgbRaster quad_picture(const EmbedResult& r, int N, int width) {
 }  // namespace
 
 void write_quad_outputs(const std::string& dir, const MappedSurface& s, const QuadMeshResult& q,
-                        const QuadMeshOptions& o, const nlohmann::json& extra) {
+                        const QuadMeshOptions& o, const OutputOptions& oo, const nlohmann::json& extra) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw IOError(dir + ": cannot create folder (" + ec.message() + ")");
@@ -71,7 +70,25 @@ void write_quad_outputs(const std::string& dir, const MappedSurface& s, const Qu
     obj += line;
   }
   write_text_file_atomic(dir + "/quads.obj", obj);
-  write_png_raster(quad_picture(s.embedding, o.resolution, 1000), dir + "/quads.png");
+  nlohmann::json written = {"quads.obj", "summary.json"};
+  nlohmann::json skipped = nlohmann::json::object();
+  const long long nf = 2 * static_cast<long long>(q.quads.size());
+  if (!oo.png || !oo.render || nf > oo.render_face_budget || q.quads.empty()) {
+    skipped["quads.png"] = !oo.png ? "png output is off"
+                           : !oo.render ? "render output is off"
+                           : q.quads.empty() ? "no quads"
+                                             : "not written: " + std::to_string(nf) + " triangles, above render_face_budget " +
+                                                   std::to_string(oo.render_face_budget);
+  } else {
+    write_png(render_quads(q, s, application_view(oo, nf, oo.image_width)), dir + "/quads.png");
+    written.push_back("quads.png");
+  }
+  if (oo.png) {
+    write_png(quad_picture(s.embedding, o.resolution, std::min(1000, oo.image_width)), dir + "/quads_plane.png");
+    written.push_back("quads_plane.png");
+  } else {
+    skipped["quads_plane.png"] = "png output is off";
+  }
   const int chi = s.mesh.num_vertices() - EdgeTopology(s.mesh).num_edges() + s.mesh.num_faces();
   std::string why;
   nlohmann::json j;
@@ -82,8 +99,9 @@ void write_quad_outputs(const std::string& dir, const MappedSurface& s, const Qu
   j["quads"] = q.to_json();
   j["embedding"] = s.embedding.to_json();
   j["git_revision"] = git_revision();
-  j["outputs"] = {{"written", {"quads.obj", "quads.png", "summary.json"}},
-                  {"quads_png", "the embedding in the plane with the quad cells as a checkerboard"}};
+  j["outputs"] = {{"written", written}, {"skipped", skipped},
+                  {"quads_png", "the quad mesh in 3D, its edges as tubes, the marks as spheres"},
+                  {"quads_plane_png", "the embedding in the plane with the quad cells as a checkerboard"}};
   for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
   write_text_file_atomic(dir + "/summary.json", j.dump(2) + "\n");
 }

@@ -103,8 +103,8 @@ std::string fmt(const json& v) {
 }
 
 int image_rank(const std::string& name) {
-  static const char* order[] = {"render.png", "render_uv.png", "tile.png", "tiling.png"};
-  for (int i = 0; i < 4; ++i)
+  static const char* order[] = {"render.png", "transfer.png", "quads.png", "render_uv.png", "tile.png", "tiling.png"};
+  for (int i = 0; i < 6; ++i)
     if (name == order[i]) return i;
   return 10;
 }

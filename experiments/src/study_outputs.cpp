@@ -7,6 +7,7 @@
 #include "orbifold/analysis/face_ply.h"
 #include "orbifold/analysis/histogram_plot.h"
 #include "orbifold/analysis/render.h"
+#include "orbifold/analysis/render3d.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
 #include "orbifold/experiments/version.h"
@@ -91,6 +92,17 @@ void write_study_outputs(const std::string& dir, const TriMesh& cut_mesh, const 
     write_histogram_png({{"", hist}}, ho, dir + "/conformal_histogram.png");
     written.push_back("tile.png");
     written.push_back("conformal_histogram.png");
+    // The mesh in 3D coloured by K on the tile picture's scale (the paper's distortion figures).
+    if (oo.render && r.uv_faces.rows() <= oo.render_face_budget) {
+      Scene3d sc;
+      sc.V = &cut_mesh.V;
+      sc.F = &r.uv_faces;
+      sc.face_value = pic.face_value;
+      Render3dOptions ro = application_view(oo, r.uv_faces.rows(), oo.image_width).render;
+      ro.value_hi = po.distortion_cap;
+      write_png(render_scene(sc, ro), dir + "/render.png");
+      written.push_back("render.png");
+    }
   }
   write_text_file_atomic(dir + "/conformal_histogram.csv", histogram_csv({{"faces", hist}}));
   write_text_file_atomic(dir + "/faces.ply", face_measures_ply(cut_mesh.V, r.uv_faces, s.faces, &r.uv));

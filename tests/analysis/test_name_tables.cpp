@@ -11,6 +11,7 @@
 #include <string>
 #include "orbifold/analysis/cetm_options.h"
 #include "orbifold/analysis/distortion_measures.h"
+#include "orbifold/analysis/render3d.h"
 #include "orbifold/analysis/symmetric_pattern.h"
 #include "orbifold/core/linear_solver.h"
 #include "orbifold/core/name_table.h"
@@ -78,6 +79,7 @@ std::set<std::string> check_every_table() {
   check_table<ShapeFixWeights>(c, "ShapeFixWeights", shape_fix_weights_from_string);
   check_table<BoundaryShape>(c, "BoundaryShape", boundary_shape_from_string);
   check_table<MapStatus>(c, "MapStatus", nullptr);
+  check_table<UpAxis>(c, "UpAxis", up_axis_from_string);
   check_table<VertexKind>(c, "VertexKind", nullptr);
   check_table<PatternKind>(c, "PatternKind", pattern_kind_from_string);
   check_table<Subdivision>(c, "Subdivision", subdivision_from_string);

@@ -95,7 +95,7 @@ TEST(SymmetricPattern, EveryMotifIsInvariantUnderEveryGroup) {
 TEST(SymmetricPattern, ImageIsSymmetrizedAndItsTextureTilesUnderTheGroup) {
   test::TempDir dir("orb_pattern_image");
   // A smooth, asymmetric image: a colour gradient with one bump.
-  RgbRaster img;
+  Image img;
   img.width = 64;
   img.height = 48;
   for (int y = 0; y < img.height; ++y)
@@ -107,8 +107,8 @@ TEST(SymmetricPattern, ImageIsSymmetrizedAndItsTextureTilesUnderTheGroup) {
       img.rgb.push_back(static_cast<std::uint8_t>(255 * bump));
     }
   const std::string path = (dir.path() / "motif.png").string();
-  write_png_raster(img, path);
-  const RgbRaster back = read_png_raster(path);
+  write_png(img, path);
+  const Image back = read_png(path);
   ASSERT_EQ(back.width, 64);
   ASSERT_EQ(back.height, 48);
   EXPECT_EQ(back.rgb, img.rgb);
@@ -119,7 +119,7 @@ TEST(SymmetricPattern, ImageIsSymmetrizedAndItsTextureTilesUnderTheGroup) {
     o.image = path;
     o.scale = 1;
     const SymmetricPattern p(group_frame(g, g.tiles[0]), o);
-    const RgbRaster tex = p.texture(256, 256);
+    const Image tex = p.texture(256, 256);
     double worst = 0, tex_worst = 0;
     for (const Eigen::Vector2d& x : points_near(g.tiles[0], 200, 3))
       for (const TileSide& s : g.tiles[0].sides) {
@@ -138,5 +138,5 @@ TEST(SymmetricPattern, ImageIsSymmetrizedAndItsTextureTilesUnderTheGroup) {
     EXPECT_LT(worst, 1e-9) << name;
     EXPECT_LT(tex_worst, 0.1) << name;  // nearest texel of a smooth image, 256 texels per period
   }
-  EXPECT_THROW(read_png_raster((dir.path() / "missing.png").string()), IOError);
+  EXPECT_THROW(read_png((dir.path() / "missing.png").string()), IOError);
 }

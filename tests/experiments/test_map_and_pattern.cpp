@@ -127,7 +127,7 @@ TEST(PatternKind, TexturedObjAndAnInvariantTexture) {
     EXPECT_EQ(sum.at("status"), "ok");
     EXPECT_LT(sum.at("invariance").at("pattern_max_difference").get<double>(), 1e-9) << name;
     EXPECT_LT(sum.at("invariance").at("texture_mean_difference").get<double>(), 0.05) << name;
-    const RgbRaster tex = read_png_raster(d + "/texture.png");
+    const Image tex = read_png(d + "/texture.png");
     EXPECT_EQ(tex.width, 128);
     // One texture coordinate per cut vertex, one face per mesh face.
     std::ifstream in(d + "/pattern.obj");

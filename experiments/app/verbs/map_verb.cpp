@@ -13,7 +13,7 @@ namespace orb::cli {
 namespace {
 
 struct MapArgs {
-  std::string a, b, group = "2222", group_file, cones_a = "auto", cones_b = "auto", out;
+  std::string a, b, group = "2222", group_file, cones_a = "auto", cones_b = "auto", out, render_up = "y";
   double locate_tolerance = SurfaceMapOptions{}.locate_tolerance;
   bool no_png = false, force = false;
   int width = 1600;
@@ -34,6 +34,10 @@ int cmd_map(const MapArgs& a) {
   std::string why;
   if (!so.valid(&why)) throw InputError(why);
   if (a.width < 200 || a.width > 16384) throw InputError("--width: expected 200..16384 pixels, found " + std::to_string(a.width));
+  OutputOptions outputs;
+  outputs.png = !a.no_png;
+  outputs.image_width = a.width;
+  outputs.render_up = up_axis_from_string(a.render_up);
   OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
   const TriMesh A = read_clean(a.a), B = read_clean(a.b);
@@ -42,7 +46,7 @@ int cmd_map(const MapArgs& a) {
   if (ma.empty()) ma = suggest_marks(A, g);
   if (mb.empty()) mb = suggest_marks(B, g);
   const SurfaceMapResult r = compute_surface_map(A, B, g, ma, mb, so);
-  write_map_outputs(folder.path(), r, !a.no_png, a.width,
+  write_map_outputs(folder.path(), r, outputs,
                     {{"a", a.a}, {"b", a.b}, {"marks_a", ma}, {"marks_b", mb}, {"marks_chosen_automatically", automatic}});
   if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
   folder.commit();
@@ -75,6 +79,7 @@ Verb map_verb(CLI::App& app) {
   c->add_option("--locate-tolerance", a->locate_tolerance, "barycentric slack of point location");
   c->add_flag("--no-png", a->no_png, "no transfer.png");
   c->add_option("--width", a->width, "transfer.png width in pixels");
+  c->add_option("--render-up", a->render_up, "the meshes' up axis in transfer.png: y, z, x, -y, -z, -x");
   a->run_flags.add_to(c, run_option_table());
   c->add_option("--out,-o", a->out, "output folder")->required();
   add_force_flag(c, a->force);

@@ -14,7 +14,7 @@ namespace orb::cli {
 namespace {
 
 struct PatternArgs {
-  std::string mesh, group = "442", group_file, cones = "auto", pattern = "squares", out;
+  std::string mesh, group = "442", group_file, cones = "auto", pattern = "squares", out, render_up = "y";
   int scale = 4, texture_size = 1024, width = 1200;
   bool no_png = false, force = false;
   TableFlags<EmbedOptions> run_flags;
@@ -35,6 +35,10 @@ int cmd_pattern(const PatternArgs& a) {
   if (a.texture_size < 8 || a.texture_size > 8192)
     throw InputError("--texture-size: expected 8..8192 pixels, found " + std::to_string(a.texture_size));
   if (a.width < 100 || a.width > 16384) throw InputError("--width: expected 100..16384 pixels, found " + std::to_string(a.width));
+  OutputOptions outputs;
+  outputs.png = !a.no_png;
+  outputs.image_width = a.width;
+  outputs.render_up = up_axis_from_string(a.render_up);
   OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
   const PolyMesh p = read_poly_mesh(a.mesh);
@@ -48,7 +52,7 @@ int cmd_pattern(const PatternArgs& a) {
   }
   const EmbedResult r = embed(m, g, marks, eo);
   const SymmetricPattern pat(group_frame(g, r.tile), po);
-  write_pattern_outputs(folder.path(), r.mesh(m), r, pat, po, a.texture_size, !a.no_png, a.width,
+  write_pattern_outputs(folder.path(), r.mesh(m), r, pat, po, a.texture_size, outputs,
                         {{"mesh", a.mesh}, {"marks", marks}});
   if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
   folder.commit();
@@ -73,8 +77,9 @@ Verb pattern_verb(CLI::App& app) {
   c->add_option("--pattern,-p", a->pattern, "stripes, squares, triangles, hexagons, checker, or IMAGE.png (symmetrized over the point group)");
   c->add_option("--scale,-s", a->scale, "motif repeats per lattice period (integer >= 1)");
   c->add_option("--texture-size", a->texture_size, "texture.png side in pixels");
-  c->add_flag("--no-png", a->no_png, "no render.png");
+  c->add_flag("--no-png", a->no_png, "no render.png, pattern_plane.png");
   c->add_option("--width", a->width, "render.png width in pixels");
+  c->add_option("--render-up", a->render_up, "the mesh's up axis in render.png: y, z, x, -y, -z, -x");
   a->run_flags.add_to(c, run_option_table());
   c->add_option("--out,-o", a->out, "output folder")->required();
   add_force_flag(c, a->force);

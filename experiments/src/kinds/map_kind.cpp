@@ -182,7 +182,7 @@ public:
         so.embed = m.run.embed;
         so.locate_tolerance = m.locate_tolerance;
         const SurfaceMapResult r = compute_surface_map(A, B, g, ma, mb, so);
-        write_map_outputs(run_dir, r, c_.outputs.png, c_.outputs.image_width,
+        write_map_outputs(run_dir, r, c_.outputs,
                           {{"run", m.run.name}, {"marks_a", ma}, {"marks_b", mb},
                            {"marks_chosen_automatically", m.marks_a.empty() || m.marks_b.empty()}});
         RunRecord ok;

@@ -178,8 +178,8 @@ public:
         if (!po.image.empty()) po.image = resolve_path(po.image, c_.source_dir);
         const EmbedResult res = embed(mesh, g, marks, pr.run.embed);
         const SymmetricPattern pat(group_frame(g, res.tile), po);
-        write_pattern_outputs(run_dir, res.mesh(mesh), res, pat, po, c_.texture_size, c_.outputs.png,
-                              c_.outputs.image_width, {{"run", pr.run.name}, {"marks", marks}});
+        write_pattern_outputs(run_dir, res.mesh(mesh), res, pat, po, c_.texture_size, c_.outputs,
+                              {{"run", pr.run.name}, {"marks", marks}});
         RunRecord ok;
         ok.status = to_string(res.status);
         ok.message = res.message;

@@ -1,6 +1,7 @@
 // Kind "quads": quad meshes from the integer iso-lines of 2222 / 442 embeddings (analysis/quad_mesh.h).
 //   {"kind": "quads", "mesh": {"file": "shared:meshes/bunny.obj"},
-//    "runs": [{"name": "bunny_2222", "group": "2222", "resolution": 10}]}   (run options as in "embed")
+//    "runs": [{"name": "bunny_2222", "group": "2222", "resolution": 10}],   (run options as in "embed")
+//    "outputs": {"png": true, "image_width": 1200, "render_up": "z"}}
 #include <filesystem>
 #include <set>
 #include "../json_checks.h"
@@ -26,6 +27,7 @@ struct QuadRun {
 struct QuadConfig {
   std::string name, description, source_dir;
   std::vector<QuadRun> runs;
+  OutputOptions outputs;
 };
 
 void read_quad_keys(const json& o, const std::string& path, QuadRun& r) {
@@ -43,7 +45,7 @@ json run_part_of(const json& o) {
   json r = json::object();
   for (auto it = o.begin(); it != o.end(); ++it)
     if (it.key() != "mesh" && it.key() != "resolution" && it.key() != "kind" && it.key() != "description" &&
-        it.key() != "runs")
+        it.key() != "runs" && it.key() != "outputs")
       r[it.key()] = it.value();
   return r;
 }
@@ -55,11 +57,19 @@ QuadConfig parse_quads_experiment(const json& j, const ExperimentSource& src) {
   c.name = fs::path(src.file).stem().string();
   try {
     expect_object(j, "");
-    std::vector<std::string> top = {"kind", "description", "runs", "mesh", "resolution"};
+    std::vector<std::string> top = {"kind", "description", "runs", "mesh", "resolution", "outputs"};
     for (const auto& k : run_config_keys()) top.push_back(k);
     check_known_keys(run_option_table(), j, "", top);
     read_string(j, "", "name", c.name);
     read_string(j, "", "description", c.description);
+    if (j.contains("outputs")) {
+      const json& o = j.at("outputs");
+      expect_object(o, "outputs");
+      check_known_keys(output_option_table(), o, "outputs", {});
+      read_options(output_option_table(), o, "outputs", c.outputs);
+      std::string why;
+      if (!c.outputs.valid(&why)) throw ConfigError("outputs: " + why);
+    }
     QuadRun base;
     base.run.group = "2222";
     json rp = run_part_of(j);
@@ -108,6 +118,7 @@ public:
       rs.push_back(o);
     }
     j["runs"] = rs;
+    j["outputs"] = write_options(output_option_table(), resolved_.outputs);
     return j;
   }
 
@@ -130,7 +141,7 @@ public:
         resolved_.runs[static_cast<size_t>(i)].run.marks = marks;
         const MappedSurface s = embed_for_map(mesh, g, marks, qr.run.embed);
         const QuadMeshResult q = extract_quads(s, g, qr.quads);
-        write_quad_outputs(run_dir, s, q, qr.quads, {{"run", qr.run.name}, {"marks", marks}});
+        write_quad_outputs(run_dir, s, q, qr.quads, c_.outputs, {{"run", qr.run.name}, {"marks", marks}});
         const int chi = mesh.num_vertices() - EdgeTopology(mesh).num_edges() + mesh.num_faces();
         RunRecord ok;
         std::string why;

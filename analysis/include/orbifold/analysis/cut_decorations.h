@@ -23,8 +23,9 @@ CutDecorations3d cut_decorations_3d(const RowMat3d& V, const OrbifoldCut& cut, d
 /// A view direction (unit, from the mesh towards the eye) that shows the marks and the cut: of 26
 /// candidates (axes, face and edge diagonals of a cube) the one with the marks and the tube points
 /// most on the facing side of V's bounding-box centre, side views preferred on ties; a flat mesh
-/// (bounding box thinner than 15 % of its largest side) face on; +z when there is nothing to show.
-Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V);
+/// (bounding box thinner than 15 % of its largest side) face on; the up axis's front (up_frame)
+/// when there is nothing to show. "Side" is relative to `up`.
+Eigen::Vector3d view_towards(const CutDecorations3d& deco, const RowMat3d& V, UpAxis up = UpAxis::Y);
 
 /// uv: #cut-vertices by 2. Both sides of every seam pair (same colour) and every mirror side, as
 /// polylines in the plane. Throws InputError if uv has fewer rows than the cut has vertices.

@@ -9,7 +9,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include "orbifold/analysis/colour_map.h"
+#include "orbifold/analysis/image.h"
 #include "orbifold/core/mesh.h"
+#include "orbifold/core/name_table.h"
 
 namespace orb {
 
@@ -22,14 +24,28 @@ struct Camera {
   bool valid(std::string* why) const;  ///< finite, eye != target, up not along the view, fov in [0, 120)
 };
 
-/// Unit direction from the target towards the eye: azimuth around +y from +z, elevation above
-/// the xz plane (degrees); (0, 0) looks along -z (the eye on +z).
-Eigen::Vector3d view_direction(double azimuth_deg, double elevation_deg);
+/// The world axis that points up in a picture (meshes are y-up or z-up by convention).
+enum class UpAxis { Y, Z, X, NegY, NegZ, NegX };
+const char* to_string(UpAxis a);  ///< "y", "z", "x", "-y", "-z", "-x"
+const std::vector<UpAxis>& all_up_axes();
+UpAxis up_axis_from_string(const std::string& s);  ///< inverse of to_string; throws InputError listing the names
+template <> const NameTable<UpAxis>& name_table<UpAxis>();  ///< core/name_table.h
+
+/// The view frame of an up axis: rows side, up, front, a rotation (det 1). Y: (x, y, z);
+/// Z: (x, z, -y) (the front view looks along +y); the others likewise.
+Eigen::Matrix3d up_frame(UpAxis up);
+
+/// Unit direction from the target towards the eye: azimuth around the up axis from its front,
+/// elevation above the plane normal to it (degrees). With up = Y, (0, 0) looks along -z (the eye
+/// on +z) and azimuth 90 puts the eye on +x; with up = Z, (0, 0) puts the eye on -y.
+Eigen::Vector3d view_direction(double azimuth_deg, double elevation_deg, UpAxis up = UpAxis::Y);
 
 /// A camera looking along -dir at the bounding box centre of the points (#V by 3), far enough
 /// that their bounding sphere fits in a picture of the given aspect (width / height) with a small
-/// margin; up = +y unless dir is (nearly) vertical, then -z. Throws InputError on no points.
-Camera fit_camera(const RowMat3d& points, const Eigen::Vector3d& dir, double fov_deg, double aspect);
+/// margin; up = the up axis unless dir is (nearly) along it, then minus its front (up_frame).
+/// Throws InputError on no points.
+Camera fit_camera(const RowMat3d& points, const Eigen::Vector3d& dir, double fov_deg, double aspect,
+                  UpAxis up = UpAxis::Y);
 
 struct Sphere3 {
   Eigen::Vector3d centre;
@@ -42,13 +58,7 @@ struct Tube3 {
   std::vector<Eigen::Vector3d> points;
   double radius = 0;  ///< > 0
   Rgb colour;
-};
-
-/// An RGB image, row-major from the top left, 3 bytes per pixel.
-struct Image {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;  ///< width * height * 3
-  Rgb at(int x, int y) const;     ///< precondition: inside
+  bool round_joints = true;  ///< a sphere at every point (false: bare cylinders, for many short tubes)
 };
 
 /// What to draw. V: #V by 3, F: #F by 3 (indices into V). At most one colouring:
@@ -70,8 +80,9 @@ struct Scene3d {
 struct Render3dOptions {
   int width = 1200, height = 900;  ///< pixels
   int supersample = 3;              ///< samples per pixel along each axis (1 = no anti-aliasing)
-  bool auto_camera = true;          ///< fit_camera(V, view_direction(azimuth, elevation), fov)
+  bool auto_camera = true;          ///< fit_camera(V, view_direction(azimuth, elevation, up), fov, up)
   double azimuth_deg = 0, elevation_deg = 15, fov_deg = 30;
+  UpAxis up = UpAxis::Y;            ///< the world axis drawn upwards (and azimuth turns around)
   Eigen::Vector3d view_dir = Eigen::Vector3d::Zero();  ///< non-zero: the fitted camera's direction instead of azimuth/elevation
   Camera camera;                    ///< used when !auto_camera
   double value_lo = 1, value_hi = 3;  ///< value range mapped onto the colour map (lo < hi)
@@ -95,7 +106,11 @@ Eigen::Vector3d head_light();
 /// positions.
 Image render_scene(const Scene3d& scene, const Render3dOptions& opt);
 
-/// Writes the image as PNG atomically (temp name + rename). Throws IOError.
-void write_png(const Image& img, const std::string& path);
+/// The camera render_scene uses for the scene: opt.camera, or the fitted one. Throws as render_scene.
+Camera scene_camera(const Scene3d& scene, const Render3dOptions& opt);
+
+/// Where p lands in a width x height picture taken by cam: pixel coordinates (x right, y down;
+/// pixel (i, j) covers [i, i+1) x [j, j+1)) and the depth along the view (> 0 in front).
+Eigen::Vector3d project_to_pixel(const Camera& cam, const Eigen::Vector3d& p, int width, int height);
 
 }  // namespace orb

@@ -7,6 +7,7 @@
 #include <vector>
 #include <Eigen/Core>
 #include "orbifold/analysis/colour_map.h"
+#include "orbifold/analysis/image.h"
 #include "orbifold/groups/group.h"
 #include "orbifold/core/name_table.h"
 
@@ -19,17 +20,6 @@ const std::vector<PatternKind>& all_pattern_kinds();
 /// Inverse of to_string; throws InputError listing the names.
 PatternKind pattern_kind_from_string(const std::string& s);
 template <> const NameTable<PatternKind>& name_table<PatternKind>();  ///< core/name_table.h
-
-/// An RGB raster, row-major from the top left (3 bytes per pixel).
-struct RgbRaster {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;
-  Rgb at(int x, int y) const;  ///< precondition: inside
-};
-/// Reads a PNG (Cairo). Throws IOError naming the file.
-RgbRaster read_png_raster(const std::string& path);
-/// Writes a PNG atomically (temp name + rename). Throws IOError.
-void write_png_raster(const RgbRaster& r, const std::string& path);
 
 /// The group of a tile as a pattern needs it: the translation lattice (columns of `lattice`,
 /// reduced: two shortest independent translations, det > 0, angle <= 90 degrees), an origin, and
@@ -62,14 +52,14 @@ public:
   Eigen::Vector2d texture_coordinates(const Eigen::Vector2d& x) const;
   /// The texture of one lattice cell: pixel (i, j) shows texture coordinates ((i + .5) / w,
   /// 1 - (j + .5) / h) (v up, as OBJ texture coordinates).
-  RgbRaster texture(int width, int height) const;
+  Image texture(int width, int height) const;
   const GroupFrame& frame() const { return frame_; }
 
 private:
   Rgb motif(const Eigen::Vector2d& x) const;  ///< lattice-periodic, not yet averaged
   GroupFrame frame_;
   PatternOptions options_;
-  RgbRaster image_;
+  Image image_;
 };
 
 }  // namespace orb

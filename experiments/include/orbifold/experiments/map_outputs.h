@@ -3,6 +3,7 @@
 #include <string>
 #include <nlohmann/json.hpp>
 #include "orbifold/analysis/surface_map.h"
+#include "orbifold/experiments/outputs.h"
 
 namespace orb {
 
@@ -17,9 +18,10 @@ Eigen::VectorXd pull_field(const MapDirection& target_to_source, const TriMesh& 
 /// `target_face b0 b1 b2`, 0-based face of the target mesh as read, barycentric coordinates;
 /// `-1 0 0 0` for a vertex not located, counted in summary.json), a_to_b.obj (A's faces with its
 /// vertices at their images on B; a vertex not located keeps its own position), summary.json
-/// (SurfaceMapResult::to_json() plus `extra`) and transfer.png (transfer_field on A and carried to
-/// B, side by side; png = false skips it). Throws IOError.
-void write_map_outputs(const std::string& dir, const SurfaceMapResult& r, bool png, int image_width,
+/// (SurfaceMapResult::to_json() plus `extra`), transfer.png (transfer_field on A and carried to
+/// B, in 3D side by side: render_transfer; needs oo.png and oo.render, within render_face_budget)
+/// and transfer_plane.png (the same in the two embeddings; oo.png). Throws IOError.
+void write_map_outputs(const std::string& dir, const SurfaceMapResult& r, const OutputOptions& oo,
                        const nlohmann::json& extra = nlohmann::json::object());
 
 }  // namespace orb

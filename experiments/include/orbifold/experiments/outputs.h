@@ -2,6 +2,7 @@
 // Writing an embedding's outputs: cut mesh OBJ with per-corner vt, JSON summary, pictures.
 #include <string>
 #include <nlohmann/json.hpp>
+#include "orbifold/analysis/application_renders.h"
 #include "orbifold/embeddings/embed.h"
 #include "orbifold/embeddings/option_table.h"
 
@@ -24,8 +25,14 @@ struct OutputOptions {
   /// or, with render_auto_view off, from azimuth/elevation in degrees (render3d.h view_direction).
   bool render_auto_view = true;
   double render_azimuth = 0, render_elevation = 15;
+  UpAxis render_up = UpAxis::Y;  ///< the mesh's up axis: drawn upwards; azimuth turns around it
   bool valid(std::string* why) const;  ///< defined with the table (output_options.cpp)
 };
+
+/// The 3D view the output options ask for, for a mesh of `faces` faces: `width` x 3/4 width
+/// pixels, supersample 3 (2 above 300K faces), azimuth/elevation and up axis; auto_view =
+/// render_auto_view (aimed at the marks and the cut).
+ApplicationView application_view(const OutputOptions& oo, long long faces, int width);
 
 /// Every OutputOptions field (option_table.h; the table is in src/output_options.cpp).
 const std::vector<OptionSpec<OutputOptions>>& output_option_table();

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include "orbifold/analysis/symmetric_pattern.h"
 #include "orbifold/embeddings/embed.h"
+#include "orbifold/experiments/outputs.h"
 
 namespace orb {
 
@@ -16,19 +17,19 @@ struct PatternInvariance {
   int samples = 0, side_maps = 0;
   nlohmann::json to_json() const;
 };
-PatternInvariance check_pattern_invariance(const SymmetricPattern& p, const RgbRaster& texture, const Tile& tile,
+PatternInvariance check_pattern_invariance(const SymmetricPattern& p, const Image& texture, const Tile& tile,
                                            int samples = 2000);
 
-/// Bilinear lookup of a texture repeated with period 1 in u and v (v up).
-Rgb sample_texture(const RgbRaster& t, const Eigen::Vector2d& uv);
 
 /// Writes into `dir` (created if missing): pattern.obj (the cut mesh; `vt` = texture coordinates of
 /// each cut vertex, `mtllib pattern.mtl`), pattern.mtl (map_Kd texture.png), texture.png (one
-/// lattice cell of the pattern, texture_size pixels square), render.png (the embedding coloured by
-/// the pattern; png = false skips it) and summary.json (pattern, lattice, invariance check, the
-/// embedding's record, `extra`). mesh: the mesh the embedding refers to. Throws IOError.
+/// lattice cell of the pattern, texture_size pixels square), render.png (the mesh in 3D textured
+/// with the pattern: render_pattern; needs oo.png and oo.render, within render_face_budget),
+/// pattern_plane.png (the embedding coloured by the pattern; oo.png) and summary.json (pattern,
+/// lattice, invariance check, the embedding's record, `extra`). mesh: the mesh the embedding
+/// refers to. Throws IOError.
 void write_pattern_outputs(const std::string& dir, const TriMesh& mesh, const EmbedResult& r,
-                           const SymmetricPattern& p, const PatternOptions& po, int texture_size, bool png,
-                           int image_width, const nlohmann::json& extra = nlohmann::json::object());
+                           const SymmetricPattern& p, const PatternOptions& po, int texture_size,
+                           const OutputOptions& oo, const nlohmann::json& extra = nlohmann::json::object());
 
 }  // namespace orb

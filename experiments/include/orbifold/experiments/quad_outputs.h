@@ -3,6 +3,7 @@
 #include <string>
 #include <nlohmann/json.hpp>
 #include "orbifold/analysis/quad_mesh.h"
+#include "orbifold/experiments/outputs.h"
 
 namespace orb {
 
@@ -11,9 +12,11 @@ namespace orb {
 std::string quad_status(const QuadMeshResult& q, int input_euler, std::string* why);
 
 /// Writes into `dir` (created if missing): quads.obj (one `v` per quad vertex, one 4-corner `f`
-/// per quad, counter-clockwise), quads.png (the embedding with its cells) and summary.json (the checks, status, the embedding's record,
-/// `extra`). Throws IOError.
+/// per quad, counter-clockwise), quads.png (the quad mesh in 3D with its edges: render_quads; needs
+/// oo.png and oo.render, within render_face_budget), quads_plane.png (the embedding with its cells;
+/// oo.png) and summary.json (the checks, status, the embedding's record, `extra`). Throws IOError.
 void write_quad_outputs(const std::string& dir, const MappedSurface& s, const QuadMeshResult& q,
-                        const QuadMeshOptions& o, const nlohmann::json& extra = nlohmann::json::object());
+                        const QuadMeshOptions& o, const OutputOptions& oo = {},
+                        const nlohmann::json& extra = nlohmann::json::object());
 
 }  // namespace orb

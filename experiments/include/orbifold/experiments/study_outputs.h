@@ -37,7 +37,8 @@ struct StudyPicture {
 };
 
 /// Writes into dir (created): embedding.obj (cut_mesh with r.uv as vt; needs r.uv rows =
-/// cut_mesh vertices), tile.png (faces coloured by K, if oo.png), conformal_histogram.png (if
+/// cut_mesh vertices), tile.png (faces coloured by K, if oo.png), render.png (the mesh in 3D
+/// coloured by K, if oo.png and oo.render, within render_face_budget), conformal_histogram.png (if
 /// oo.png) and .csv, faces.ply (every measure per face, u v per vertex) and summary.json =
 /// `record` + "statistics" + extra's keys + "outputs". Throws IOError / InputError.
 void write_study_outputs(const std::string& dir, const TriMesh& cut_mesh, const ParameterizationResult& r,
