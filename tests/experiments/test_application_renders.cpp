@@ -35,7 +35,6 @@ ApplicationView flat_view(int w, int h) {
 }
 
 double diff(const Rgb& a, const Rgb& b) { return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)}); }
-double luminance(const Rgb& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 
 /// The pixel under p for camera cam, or false if p is off the picture or turned away from the
 /// eye (the meshes here are star-shaped about `centre`: a point faces the eye when its outward
