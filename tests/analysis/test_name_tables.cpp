@@ -90,7 +90,7 @@ std::set<std::string> check_every_table() {
 }  // namespace
 
 TEST(NameTables, EveryTableOverEveryValue) {
-  EXPECT_EQ(check_every_table().size(), 17u);
+  EXPECT_EQ(check_every_table().size(), 18u);
 
   // The public list functions are the tables.
   EXPECT_EQ(all_weight_types(), all_values<WeightType>());

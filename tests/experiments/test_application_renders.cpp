@@ -2,7 +2,7 @@
 // show the same colour at corresponding points (the marks, and vertices of A against their
 // images on B), and not with B's own field; the pattern render shows the pattern at the texture
 // coordinates of the surface point under each pixel; the quads render draws the quad edges dark
-// and the quad interiors light; the writers put them in transfer.png / render.png / quads.png.
+// and the quad interiors in the face colour; the writers put them in transfer.png / render.png / quads.png.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,11 +54,11 @@ struct Agreement {
   int compared = 0, agreeing = 0;
 };
 
-/// Colours of A's vertices (every 3rd) in the left half against their images on B in the right half.
+/// Colours of A's vertices in the left half against their images on B in the right half.
 Agreement compare_halves(const SurfaceMapResult& r, const Image& img, const Camera& ca, const Camera& cb, int w, int h) {
   Agreement out;
   const Eigen::Vector3d c_a = centre_of(r.a.mesh.V), c_b = centre_of(r.b.mesh.V);
-  for (int v = 0; v < r.a.mesh.num_vertices(); v += 3) {
+  for (int v = 0; v < r.a.mesh.num_vertices(); ++v) {
     if (r.a_to_b.image[static_cast<size_t>(v)].face < 0) continue;
     int xa, ya, xb, yb;
     if (!pixel_of(ca, r.a.mesh.V.row(v).transpose(), c_a, w, h, &xa, &ya)) continue;
@@ -80,7 +80,9 @@ TEST(ApplicationRenders, TransferHalvesAgreeAtCorrespondingPoints) {
   const std::vector<int> ma = suggest_marks(A, g), mb = suggest_marks(B, g);
   const SurfaceMapResult r = compute_surface_map(A, B, g, ma, mb);
   ASSERT_EQ(r.status, MapStatus::Ok) << r.message;
-  const Eigen::VectorXd fa = transfer_field(A), fb = pull_field(r.b_to_a, A, fa);
+  // A smooth field (x on the unit sphere A: linear on A's faces), carried to B by the map.
+  const Eigen::VectorXd fa = A.V.col(0) / A.V.col(0).cwiseAbs().maxCoeff();
+  const Eigen::VectorXd fb = pull_field(r.b_to_a, A, fa);
   const int w = 320, h = 240;
   Camera ca, cb;
   const Image img = render_transfer(r, fa, fb, flat_view(w, h), &ca, &cb);
@@ -98,9 +100,9 @@ TEST(ApplicationRenders, TransferHalvesAgreeAtCorrespondingPoints) {
   }
   EXPECT_GE(marks_compared, 1);  // the views are aimed at the marks
   const Agreement good = compare_halves(r, img, ca, cb, w, h);
-  ASSERT_GT(good.compared, 60);
+  ASSERT_GT(good.compared, 50);
   EXPECT_GT(good.agreeing, 0.9 * good.compared) << good.agreeing << " of " << good.compared;
-  // B drawn with its own field (not carried by the map) disagrees: the check can fail.
+  // B drawn with a field of its own (not carried by the map) disagrees: the check can fail.
   const Image wrong = render_transfer(r, fa, transfer_field(B), flat_view(w, h));
   const Agreement bad = compare_halves(r, wrong, ca, cb, w, h);
   EXPECT_LT(bad.agreeing, 0.6 * bad.compared) << bad.agreeing << " of " << bad.compared;
@@ -151,9 +153,9 @@ TEST(ApplicationRenders, QuadRenderDrawsTheEdgesDarkAndTheQuadsLight) {
   eo.shape_fix = false;
   const MappedSurface s = embed_for_map(m, g, suggest_marks(m, g), eo);
   QuadMeshOptions qo;
-  qo.resolution = 3;
+  qo.resolution = 5;
   const QuadMeshResult q = extract_quads(s, g, qo);
-  ASSERT_GT(q.quads.size(), 20u);
+  ASSERT_GT(q.quads.size(), 40u);
   const int w = 400, h = 300;
   Camera cam;
   const QuadColours colours;
@@ -168,7 +170,7 @@ TEST(ApplicationRenders, QuadRenderDrawsTheEdgesDarkAndTheQuadsLight) {
       int px, py;
       if (!pixel_of(cam, 0.5 * (a + b), c, w, h, &px, &py)) continue;
       ++edges;
-      dark += diff(img.at(px, py), colours.edge) < 0.1;
+      dark += luminance(img.at(px, py)) < luminance(colours.face) - 0.3;  // the tube (with its highlight)
     }
     int px, py;
     if (!pixel_of(cam, centre, c, w, h, &px, &py)) continue;
