@@ -39,3 +39,13 @@ set_target_properties(orbifold_render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 add_executable(orbifold_bench_cetm cetm_bench.cpp)
 target_link_libraries(orbifold_bench_cetm PRIVATE orb_analysis orb_process nlohmann_json::nlohmann_json)
 set_target_properties(orbifold_bench_cetm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Output writer throughput (MB/s, against a raw write of the same size) and read-back exactness
+add_executable(orbifold_io_bench io_bench.cpp)
+target_link_libraries(orbifold_io_bench PRIVATE orb_analysis orb_process)
+set_target_properties(orbifold_io_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# --cones auto (suggest_marks) against the full-tree farthest-point sampling it replaced
+add_executable(orbifold_marks_bench marks_bench.cpp)
+target_link_libraries(orbifold_marks_bench PRIVATE orb_embeddings orb_process)
+set_target_properties(orbifold_marks_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include "orbifold/analysis/measure_table.h"
 #include "orbifold/core/errors.h"
+#include "orbifold/core/number_text.h"
 
 namespace orb {
 
@@ -29,24 +30,33 @@ std::string face_measures_ply(const RowMat3d& V, const RowMat3i& F, const FaceMe
   s += "element face " + std::to_string(nf) + "\nproperty list uchar int vertex_indices\nproperty double area_3d\n";
   for (const MeasureDef& d : table) s += std::string("property double ") + d.name + "\n";
   s += "end_header\n";
-  char buf[96];
+  s.reserve(s.size() + static_cast<size_t>(V.rows()) * (uv ? 120 : 72) +
+            static_cast<size_t>(nf) * (32 + 24 * (1 + table.size())));
   for (Eigen::Index i = 0; i < V.rows(); ++i) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g", V(i, 0), V(i, 1), V(i, 2));
-    s += buf;
-    if (uv) {
-      std::snprintf(buf, sizeof buf, " %.17g %.17g", (*uv)(i, 0), (*uv)(i, 1));
-      s += buf;
+    for (int k = 0; k < 3; ++k) {
+      if (k) s += ' ';
+      append_shortest(s, V(i, k));  // shortest form that reads back exactly
     }
-    s += "\n";
+    if (uv)
+      for (int k = 0; k < 2; ++k) {
+        s += ' ';
+        append_shortest(s, (*uv)(i, k));
+      }
+    s += '\n';
   }
   for (Eigen::Index f = 0; f < nf; ++f) {
-    std::snprintf(buf, sizeof buf, "3 %d %d %d %.17g", F(f, 0), F(f, 1), F(f, 2), m.area3d[f]);
-    s += buf;
-    for (size_t q = 0; q < table.size(); ++q) {
-      std::snprintf(buf, sizeof buf, " %.17g", m.values[q][f]);
-      s += buf;
+    s += '3';
+    for (int k = 0; k < 3; ++k) {
+      s += ' ';
+      append_integer(s, F(f, k));
     }
-    s += "\n";
+    s += ' ';
+    append_shortest(s, m.area3d[f]);
+    for (size_t q = 0; q < table.size(); ++q) {
+      s += ' ';
+      append_shortest(s, m.values[q][f]);
+    }
+    s += '\n';
   }
   return s;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 #include <Eigen/Geometry>
 #include "orbifold/core/errors.h"
+#include "orbifold/core/number_text.h"
 
 namespace orb {
 
@@ -18,11 +19,7 @@ std::string face_list(const std::vector<int>& faces) {
   return s;
 }
 
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+std::string num(double x) { return shortest_text(x); }  // reads back exactly
 
 }  // namespace
 
@@ -75,10 +72,16 @@ std::string LayoutMeasurement::faces_csv() const {
   std::string s = "face,area_3d";
   for (const MeasureDef& d : measure_table()) s += std::string(",") + d.name;
   s += "\n";
+  s.reserve(s.size() + static_cast<size_t>(faces.area3d.size()) * (8 + 24 * (1 + faces.values.size())));
   for (Eigen::Index f = 0; f < faces.area3d.size(); ++f) {
-    s += std::to_string(f) + "," + num(faces.area3d[f]);
-    for (const Eigen::VectorXd& v : faces.values) s += "," + num(v[f]);
-    s += "\n";
+    append_integer(s, f);
+    s += ',';
+    append_shortest(s, faces.area3d[f]);
+    for (const Eigen::VectorXd& v : faces.values) {
+      s += ',';
+      append_shortest(s, v[f]);
+    }
+    s += '\n';
   }
   return s;
 }

@@ -27,6 +27,7 @@
 #include "orbifold/analysis/colour_map.h"
 #include "orbifold/analysis/view_fit.h"
 #include "orbifold/core/errors.h"
+#include "orbifold/core/progress.h"
 #include "temp_file.h"
 
 namespace orb {
@@ -548,7 +549,10 @@ void draw_scene(cairo_t* cr, const Scene& sc, bool raster) {
 
   if (sc.pic->F && sc.pic->F->rows() > 0) {
     std::vector<double> P;
-    for (const Isometry& g : sc.elems) draw_mesh_image(cr, sc, g, is_identity(g), raster, P);
+    for (size_t i = 0; i < sc.elems.size(); ++i) {
+      draw_mesh_image(cr, sc, sc.elems[i], is_identity(sc.elems[i]), raster, P);
+      progress_fraction(double(i + 1) / double(sc.elems.size()));
+    }
   }
   for (const Isometry& g : sc.elems)
     if (!is_identity(g)) draw_tile(cr, sc, g, false);

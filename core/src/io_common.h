@@ -15,6 +15,7 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
 #include "orbifold/core/mesh.h"
+#include "orbifold/core/number_text.h"
 
 namespace orb::io_detail {
 
@@ -119,16 +120,8 @@ struct LineCursor {
 PolyMesh finish_mesh(std::vector<double>& xyz, std::vector<int>& fstart, std::vector<int>& fidx,
                      const std::string& name);
 
-inline void append_double(std::string& s, double x) {
-  char buf[40];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);  // shortest form that reads back exactly
-  s.append(buf, r.ptr);
-}
-inline void append_int(std::string& s, long long x) {
-  char buf[24];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  s.append(buf, r.ptr);
-}
+inline void append_double(std::string& s, double x) { append_shortest(s, x); }  // reads back exactly
+inline void append_int(std::string& s, long long x) { append_integer(s, x); }
 
 /// MeshError naming the face if a face index is outside the vertex range.
 void check_faces(const TriMesh& m, const std::string& path);

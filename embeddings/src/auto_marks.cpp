@@ -8,9 +8,55 @@
 namespace orb {
 
 namespace {
-std::vector<double> geodesic(const TriMesh& m, const EdgeTopology& t, const std::vector<int>& src) {
-  return shortest_path_tree(m, t, src).dist;
+
+/// The vertex graph with its edge lengths, CSR in EdgeTopology's order around each vertex.
+struct LengthGraph {
+  std::vector<int> start, next;
+  std::vector<double> length;
+};
+
+LengthGraph length_graph(const TriMesh& m, const EdgeTopology& t) {
+  LengthGraph g;
+  g.start = t.vert_edge_start;
+  g.next.resize(t.vert_edge.size());
+  g.length.resize(t.vert_edge.size());
+  for (int v = 0; v < m.num_vertices(); ++v)
+    for (int i = t.vert_edge_start[v]; i < t.vert_edge_start[v + 1]; ++i) {
+      const int e = t.vert_edge[i];
+      const int w = t.edge_v[e][0] == v ? t.edge_v[e][1] : t.edge_v[e][0];
+      g.next[i] = w;
+      g.length[i] = (m.V.row(v) - m.V.row(w)).norm();  // as shortest_path_tree measures it
+    }
+  return g;
 }
+
+/// d <- min(d, edge-length distance to the nearest of src), visiting only the vertices where d
+/// drops. Exact (the same numbers as a full Dijkstra followed by the min): d is a minimum of
+/// Dijkstra distances, so d[w] <= d[u] + len(u, w) for every edge (in floating point too), and a
+/// vertex whose distance drops is reached through vertices whose distance drops as well.
+void lower_to_distance(const LengthGraph& g, const std::vector<int>& src, std::vector<double>& d) {
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+  for (int s : src)
+    if (d[s] > 0) {
+      d[s] = 0;
+      pq.push({0.0, s});
+    }
+  while (!pq.empty()) {
+    const auto [dv, v] = pq.top();
+    pq.pop();
+    if (dv > d[v]) continue;
+    for (int i = g.start[v]; i < g.start[v + 1]; ++i) {
+      const int w = g.next[i];
+      const double nd = dv + g.length[i];
+      if (nd < d[w]) {
+        d[w] = nd;
+        pq.push({nd, w});
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group) {
@@ -67,10 +113,13 @@ std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group) {
     }
   }
   if (!cones_idx.empty()) {
-    std::vector<double> dist_b = bverts.empty() ? std::vector<double>(m.num_vertices(), 1e300) : geodesic(m, t, bverts);
-    std::vector<double> dmin(m.num_vertices(), std::numeric_limits<double>::infinity());
+    const LengthGraph lg = length_graph(m, t);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> dist_b(m.num_vertices(), bverts.empty() ? 1e300 : inf);
+    if (!bverts.empty()) lower_to_distance(lg, bverts, dist_b);
     // Closed mesh: start far from vertex 0; otherwise far from the chosen corners.
-    dmin = geodesic(m, t, chosen.empty() ? std::vector<int>{0} : chosen);
+    std::vector<double> dmin(m.num_vertices(), inf);
+    lower_to_distance(lg, chosen.empty() ? std::vector<int>{0} : chosen, dmin);
     for (size_t j = 0; j < cones_idx.size(); ++j) {
       int best = -1;
       double bestv = -1;
@@ -82,8 +131,8 @@ std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group) {
       if (best < 0) throw MeshError("not enough interior vertices for the group's cones");
       out[cones_idx[j]] = best;
       chosen.push_back(best);
-      const auto d = geodesic(m, t, {best});
-      for (int v = 0; v < m.num_vertices(); ++v) dmin[v] = std::min(dmin[v], d[v]);
+      // dmin <- min(dmin, distance to best), only where it drops; not needed after the last cone.
+      if (j + 1 < cones_idx.size()) lower_to_distance(lg, {best}, dmin);
     }
   }
   return out;

@@ -13,6 +13,7 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/core/refine.h"
 #include "orbifold/core/report.h"
+#include "orbifold/core/progress.h"
 #include "orbifold/embeddings/frames.h"
 #include "orbifold/embeddings/glued_system.h"
 #include "orbifold/embeddings/measure.h"
@@ -99,6 +100,7 @@ struct OrbifoldSolver::Impl {
     }
     std::string why;
     if (!opt.valid(&why)) throw InputError("invalid embed options: " + why);
+    progress_stage("check");
     auto t0 = Clock::now();
     // Work in normalized coordinates (centroid at 0, bounding-box diagonal 1): weights, areas and
     // the report then never underflow or overflow, whatever units the mesh came in. The map to
@@ -114,9 +116,11 @@ struct OrbifoldSolver::Impl {
     if (opt.split_boundary_chords && rep.boundary_edges > 0) added_vertices = split_boundary_chords(mesh);
     topo = std::make_unique<EdgeTopology>(mesh);
     setup.validate = seconds_since(t0);
+    progress_stage("cut");
     t0 = Clock::now();
     oc = make_orbifold_cut(mesh, *topo, group, marks, opt.cut_seed);
     setup.cut = seconds_since(t0);
+    progress_stage("weights");
     t0 = Clock::now();
     W = compute_face_weights(mesh, *topo, opt.weights, opt.negative_weights, &wstats, &oc.is_cut_edge);
     symmetric = is_symmetric(opt.weights) && !wstats.fell_back_to_mvc;
@@ -135,6 +139,7 @@ struct OrbifoldSolver::Impl {
     }
     setup.weights = seconds_since(t0);
     corner_cut = cut_corner_copies(oc.cut, mesh);
+    progress_stage("assemble");
     t0 = Clock::now();
     build_frames(Eigen::Matrix2d::Identity());
     assemble_matrix();
@@ -143,6 +148,7 @@ struct OrbifoldSolver::Impl {
   }
 
   void factor() {
+    progress_stage("factor");
     setup.analyze = setup.factorize = 0;
     solver.setup(std::move(sys), opt.linear_solver_options(symmetric), &setup.analyze, &setup.factorize);
     sys = LinearSystem();
@@ -187,6 +193,7 @@ struct OrbifoldSolver::Impl {
   /// Solve for shape D (warm-started for the iterative paths), reconstruct, shape fix, measure.
   void solve_and_measure(EmbedResult& r, const Eigen::Matrix2d& D, const Eigen::VectorXd& rhs, bool allow_fix,
                          double t_frames) {
+    progress_stage("solve");
     auto t0 = Clock::now();
     // Warm start for the iterative paths: a linear map commuting with the group takes the
     // harmonic map for one tile to the one for the mapped tile, so D D_last^-1 applied to the
@@ -211,6 +218,7 @@ struct OrbifoldSolver::Impl {
     r.times.solve = t_frames + seconds_since(t0);
     r.shape_map = D;
     // One Jacobian per face serves the shape fix and the distortion (after the fix L: L J).
+    progress_stage("shape fix");
     t0 = Clock::now();
     if (face_bases.empty() && oc.cut.F.rows() > 0) {
       const RowMat3i F3 = faces_in_mesh_ids(oc.cut);
@@ -240,9 +248,11 @@ struct OrbifoldSolver::Impl {
     r.tile = mapped_tile(oc.tile, r.shape_map);
     r.cut = oc;
     r.uv_faces = oc.cut.F;
+    progress_stage("measure");
     t0 = Clock::now();
     measure(r, r.shape_map, J);
     r.times.measure = seconds_since(t0);
+    progress_end_stage();
   }
 
   EmbedResult run(const Eigen::Matrix2d& D, bool allow_fix) {

@@ -296,6 +296,9 @@ ExperimentSummary run_experiment_in(Experiment& e, const std::string& dir, const
   meta["failed_runs"] = sum.failed_runs();
   meta["total_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
   write_text_file_atomic(dir + "/meta.json", meta.dump(2) + "\n");
+  if (o.progress)
+    std::fprintf(stderr, "orbifold: experiment %s: %zu runs, %d usable, total %.2f s\n", e.name().c_str(), sum.runs.size(),
+                 sum.usable_runs(), meta["total_s"].get<double>());
   return sum;
 }
 

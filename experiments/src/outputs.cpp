@@ -2,12 +2,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <system_error>
 #include "orbifold/analysis/cut_decorations.h"
 #include "orbifold/analysis/render.h"
 #include "orbifold/analysis/render3d.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
+#include "orbifold/core/number_text.h"
+#include "orbifold/core/progress.h"
 #include "orbifold/groups/mark_label.h"
 #include "orbifold/groups/verify.h"
 #include "orbifold/experiments/version.h"
@@ -69,24 +72,32 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
   nlohmann::json written = nlohmann::json::array(), skipped = nlohmann::json::object();
   const int n_input = input.num_vertices();
   const int nc = r.cut.cut.num_vertices();
+  // embedding.obj and cut_vertices.csv are written on another thread while the pictures are
+  // drawn (joined before summary.json; a failure there is rethrown by get()).
+  TriMesh cut;  // before the future: a throwing picture waits for the writer (~future) before cut goes
+  std::future<void> obj_writer;
   if (oo.obj) {
     // Cut mesh: vertex c is a copy of mesh vertex orig[c]. Input vertices take the input's own
     // coordinates (exact: the refined mesh's are de-normalized and differ by rounding).
-    TriMesh cut;
     cut.V.resize(nc, 3);
     for (int c = 0; c < nc; ++c) {
       const int v = r.cut.cut.orig[c];
       cut.V.row(c) = v < n_input ? input.V.row(v) : mesh.V.row(v);
     }
     cut.F = r.cut.cut.F;
-    write_obj(dir + "/embedding.obj", cut, &r.uv, &r.cut.cut.F);
-    std::string csv = "cut_vertex,mesh_vertex,added\n";
-    csv.reserve(csv.size() + static_cast<size_t>(nc) * 16);
-    for (int c = 0; c < nc; ++c) {
-      const int v = r.cut.cut.orig[c];
-      csv += std::to_string(c) + ',' + std::to_string(v) + (v < n_input ? ",0\n" : ",1\n");
-    }
-    write_text_file_atomic(dir + "/cut_vertices.csv", csv);
+    obj_writer = std::async(std::launch::async, [&dir, &cut, &r, n_input, nc] {
+      write_obj(dir + "/embedding.obj", cut, &r.uv, &r.cut.cut.F);
+      std::string csv = "cut_vertex,mesh_vertex,added\n";
+      csv.reserve(csv.size() + static_cast<size_t>(nc) * 18);
+      for (int c = 0; c < nc; ++c) {
+        const int v = r.cut.cut.orig[c];
+        append_integer(csv, c);
+        csv += ',';
+        append_integer(csv, v);
+        csv += v < n_input ? ",0\n" : ",1\n";
+      }
+      write_text_file_atomic(dir + "/cut_vertices.csv", csv);
+    });
     written.push_back("embedding.obj");
     written.push_back("cut_vertices.csv");
   }
@@ -118,6 +129,7 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
     const bool svg = oo.svg && svg_within_budget(faces_drawn, oo, &note);
     if (oo.svg && !svg) skipped[stem + ".svg"] = note;
     if (!oo.png && !svg) return;
+    progress_stage(("draw " + stem).c_str());
     write_picture(pic, po, oo.png ? dir + "/" + stem + ".png" : "", svg ? dir + "/" + stem + ".svg" : "");
     if (oo.png) written.push_back(stem + ".png");
     if (svg) written.push_back(stem + ".svg");
@@ -153,6 +165,7 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
       ro.value_lo = 1;
       ro.value_hi = po.distortion_cap;  // the tile picture's colour scale
       sc.face_value = r.distortion;
+      progress_stage("draw render");
       write_png(render_scene(sc, ro), dir + "/render.png");
       written.push_back("render.png");
       // The UVs as a checkerboard: about 8 cells across the tile.
@@ -163,16 +176,23 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
       sc.uv = &r.uv;
       sc.uv_faces = &r.cut.cut.F;
       ro.checker_cells = diam > 0 ? 8.0 / diam : 8.0;
+      progress_stage("draw render_uv");
       write_png(render_scene(sc, ro), dir + "/render_uv.png");
       written.push_back("render_uv.png");
     }
   }
+  if (obj_writer.valid()) {
+    progress_stage("write obj");
+    obj_writer.get();
+  }
   if (oo.summary) {
+    progress_stage("write summary");
     nlohmann::json j = embedding_summary_json(r, eo);
     j["outputs"] = {{"written", written}, {"skipped", skipped}};
     for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
     write_text_file_atomic(dir + "/summary.json", j.dump(2) + "\n");
   }
+  progress_end_stage();
 }
 
 void write_error_summary(const std::string& dir, const std::string& run, const std::string& message, int exit_code,

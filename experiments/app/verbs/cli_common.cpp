@@ -1,8 +1,27 @@
 #include "cli_common.h"
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
+#include <unistd.h>
 
 namespace orb::cli {
+
+CLI::Option* add_quiet_flag(CLI::App* command, bool& quiet) {
+  return command->add_flag("--quiet,-q", quiet, "no progress lines on stderr (a command running over 2 s prints its stages)");
+}
+
+ProgressOptions progress_options(bool quiet) {
+  ProgressOptions o;
+  o.quiet = quiet;
+  o.terminal = isatty(fileno(stderr)) != 0;
+  // ORB_PROGRESS_DELAY=seconds: print from that point on (0: always; used by the CLI tests).
+  if (const char* d = std::getenv("ORB_PROGRESS_DELAY")) {
+    char* end = nullptr;
+    const double v = std::strtod(d, &end);
+    if (end != d && *end == '\0' && v >= 0 && v < 1e9) o.delay_s = v;
+  }
+  return o;
+}
 
 std::vector<int> parse_marks(const std::string& s) {
   std::vector<int> out;

@@ -5,6 +5,7 @@
 #include <vector>
 #include "orbifold/core/errors.h"
 #include "orbifold/core/mesh.h"
+#include "orbifold/core/progress.h"
 #include "orbifold/core/repair.h"
 #include "orbifold/core/report.h"
 #include "orbifold/embeddings/option_table.h"
@@ -23,6 +24,11 @@ std::vector<int> marks_after_repair(const std::vector<int>& marks, const RepairL
 
 /// One line naming every problem of the report, with a hint when --repair may help.
 std::string problems_line(const std::string& path, const MeshReport& r, bool repaired_already);
+
+/// `--quiet,-q`: no progress lines on stderr (errors and warnings still go there).
+CLI::Option* add_quiet_flag(CLI::App* command, bool& quiet);
+/// Progress on stderr (core/progress.h): silenced by quiet, redrawn in place when stderr is a terminal.
+ProgressOptions progress_options(bool quiet);
 
 /// CLI flags made from an option table: a text value per option, a count per bool flag.
 template <class T>

@@ -16,10 +16,18 @@ namespace {
 
 struct EmbedArgs {
   std::string mesh, group = "442", group_file, cones = "auto", out;
-  bool repair = false, keep_largest = false, force = false;
+  bool repair = false, keep_largest = false, force = false, quiet = false;
   TableFlags<EmbedOptions> run_flags;
   TableFlags<OutputOptions> out_flags;
 };
+
+/// What the "total" line names inside the wall time: the library's own total and its solve.
+std::string inside_total(const EmbedResult& r) {
+  char b[160];
+  std::snprintf(b, sizeof b, "wall (embedding %.2f s, of which factor+solve %.2f s; the rest: reading, cones, outputs)",
+                r.times.total, r.times.analyze + r.times.factorize + r.times.solve);
+  return b;
+}
 
 int cmd_embed(const EmbedArgs& a) {
   EmbedOptions eo;
@@ -30,7 +38,10 @@ int cmd_embed(const EmbedArgs& a) {
   a.out_flags.apply(oo);
   if (!oo.valid(&why)) throw InputError(why);
   OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
+  ProgressReporter progress(progress_options(a.quiet));
+  ProgressScope scope(&progress);
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
+  progress.stage("read");
   PolyMesh p = read_poly_mesh(a.mesh);
   std::vector<int> marks = parse_marks(a.cones);
   RepairLog repair_log;
@@ -38,6 +49,7 @@ int cmd_embed(const EmbedArgs& a) {
     p = repaired(p, a.keep_largest, &repair_log);
     marks = marks_after_repair(marks, repair_log);
   }
+  progress.stage("check mesh");
   {
     // Every group needs a clean mesh (check_topology); naming the file and all problems here.
     const MeshReport rep = make_report(p);
@@ -45,6 +57,7 @@ int cmd_embed(const EmbedArgs& a) {
   }
   const TriMesh m = to_trimesh(p);
   if (marks.empty() && !g.marks().empty()) {
+    progress.stage("cones");
     check_topology(m, g);
     marks = suggest_marks(m, g);
   }
@@ -53,7 +66,9 @@ int cmd_embed(const EmbedArgs& a) {
   if (a.repair) extra["repairs"] = repair_log.actions;  // marks are ids of the repaired mesh then
   write_embedding_outputs(folder.path(), m, g, r, eo, oo, extra);
   if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
+  progress.stage("commit");
   folder.commit();
+  progress.finish(inside_total(r));
   std::printf("%s -> %s: %s\n", a.mesh.c_str(), a.out.c_str(), r.brief_report().c_str());
   if (!r.usable()) {
     std::fprintf(stderr, "orbifold: result not usable: %s\n", r.message.c_str());
@@ -80,6 +95,7 @@ Verb embed_verb(CLI::App& app) {
       ->needs(rep);
   c->add_option("--out,-o", a->out, "output folder")->required();
   add_force_flag(c, a->force);
+  add_quiet_flag(c, a->quiet);
   return {c, [a] { return cmd_embed(*a); }};
 }
 

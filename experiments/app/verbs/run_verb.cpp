@@ -4,13 +4,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include "cli_common.h"
 #include "orbifold/experiments/experiment.h"
 #include "orbifold/experiments/experiment_folder.h"
 
 namespace orb::cli {
 namespace {
 
-int cmd_run_folder(const std::string& dir, std::string out, const std::vector<std::string>& sets, bool force) {
+int cmd_run_folder(const std::string& dir, std::string out, const std::vector<std::string>& sets, bool force,
+                   bool quiet) {
   if (out.empty()) {
     std::filesystem::path p = std::filesystem::absolute(dir).lexically_normal();
     if (p.filename().empty()) p = p.parent_path();  // "experiments/paper/"
@@ -18,6 +20,7 @@ int cmd_run_folder(const std::string& dir, std::string out, const std::vector<st
   }
   RunExperimentOptions ro;
   ro.force = force;
+  ro.progress = !quiet;
   const FolderRunSummary s = run_experiment_folder(dir, out, ro, sets);
   int runs = 0, usable = 0;
   std::string failed;
@@ -32,13 +35,14 @@ int cmd_run_folder(const std::string& dir, std::string out, const std::vector<st
   return s.exit_code();
 }
 
-int cmd_run(const std::string& file, std::string out, const std::vector<std::string>& sets, bool force) {
+int cmd_run(const std::string& file, std::string out, const std::vector<std::string>& sets, bool force, bool quiet) {
   std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) return cmd_run_folder(file, out, sets, force);
+  if (std::filesystem::is_directory(file, ec)) return cmd_run_folder(file, out, sets, force, quiet);
   const auto e = load_experiment(file, sets);
   if (out.empty()) out = "results/" + e->name();
   RunExperimentOptions ro;
   ro.force = force;
+  ro.progress = !quiet;
   const ExperimentSummary s = run_experiment(*e, out, ro);
   std::printf("experiment %s: %zu runs, %d usable, results in %s\n", e->name().c_str(), s.runs.size(), s.usable_runs(),
               s.out_dir.c_str());
@@ -59,7 +63,7 @@ Verb run_verb(CLI::App& app) {
   struct Args {
     std::string file, out;
     std::vector<std::string> sets;
-    bool force = false;
+    bool force = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
   auto* c = app.add_subcommand("run", "Run a JSON experiment file, or every file of a folder plus a results page");
@@ -67,7 +71,8 @@ Verb run_verb(CLI::App& app) {
   c->add_option("--out,-o", a->out, "output folder (default results/<name>, for a folder results/<folder name>)");
   c->add_option("--set", a->sets, "override a key of the file by its path, e.g. runs.0.weights=mvc (repeatable)");
   add_force_flag(c, a->force);
-  return {c, [a] { return cmd_run(a->file, a->out, a->sets, a->force); }};
+  add_quiet_flag(c, a->quiet);
+  return {c, [a] { return cmd_run(a->file, a->out, a->sets, a->force, a->quiet); }};
 }
 
 }  // namespace orb::cli

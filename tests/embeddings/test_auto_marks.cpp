@@ -1,0 +1,112 @@
+// suggest_marks (pruned distance updates, no tree after the last cone) chooses exactly the marks
+// of the plain definition: farthest-point sampling with a full shortest-path tree per step.
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+#include "mesh_fixtures.h"
+#include "orbifold/core/cut.h"
+#include "orbifold/core/generators.h"
+#include "orbifold/core/io.h"
+#include "orbifold/core/report.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/groups/group.h"
+#include "test_data.h"
+
+namespace {
+using namespace orb;
+
+/// The cones by the definition (corners are taken from suggest_marks: their walk is unchanged).
+/// Full Dijkstra from the corners (or vertex 0), then for each cone the interior vertex
+/// maximizing min(distance to the chosen, 2 x distance to the boundary), and a full tree from it.
+std::vector<int> reference_cones(const TriMesh& m, const WallpaperGroup& g, std::vector<int> out) {
+  EdgeTopology t(m);
+  std::vector<char> onb(m.num_vertices(), 0);
+  std::vector<int> bverts;
+  for (int e = 0; e < t.num_edges(); ++e)
+    if (t.is_boundary(e))
+      for (int v : t.edge_v[e]) onb[v] = 1;
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (onb[v]) bverts.push_back(v);
+  const auto marks = g.marks();
+  std::vector<int> chosen;
+  for (size_t i = 0; i < marks.size(); ++i)
+    if (marks[i].kind != RoleKind::Cone) chosen.push_back(out[i]);
+  const std::vector<double> db =
+      bverts.empty() ? std::vector<double>(m.num_vertices(), 1e300) : shortest_path_tree(m, t, bverts).dist;
+  std::vector<double> dmin = shortest_path_tree(m, t, chosen.empty() ? std::vector<int>{0} : chosen).dist;
+  for (size_t i = 0; i < marks.size(); ++i) {
+    if (marks[i].kind != RoleKind::Cone) continue;
+    int best = -1;
+    double bestv = -1;
+    for (int v = 0; v < m.num_vertices(); ++v) {
+      if (onb[v]) continue;
+      const double s = std::min(dmin[v], bverts.empty() ? 1e300 : 2.0 * db[v]);
+      if (s > bestv && std::isfinite(s)) {
+        bestv = s;
+        best = v;
+      }
+    }
+    out[i] = best;
+    const auto d = shortest_path_tree(m, t, {best}).dist;
+    for (int v = 0; v < m.num_vertices(); ++v) dmin[v] = std::min(dmin[v], d[v]);
+  }
+  return out;
+}
+
+int cone_count(const WallpaperGroup& g) {
+  int n = 0;
+  for (const auto& r : g.marks()) n += r.kind == RoleKind::Cone;
+  return n;
+}
+
+void expect_reference(const TriMesh& m, const WallpaperGroup& g, const std::string& what) {
+  const std::vector<int> got = suggest_marks(m, g);
+  ASSERT_EQ(got.size(), g.marks().size()) << what;
+  EXPECT_EQ(got, reference_cones(m, g, got)) << what << " on " << g.conway;
+  // The cones are distinct interior vertices.
+  std::vector<int> s = got;
+  std::sort(s.begin(), s.end());
+  EXPECT_EQ(std::adjacent_find(s.begin(), s.end()), s.end()) << what;
+}
+
+TEST(AutoMarks, SameConesAsFullTreesOnGeneratedMeshes) {
+  int checked = 0;
+  for (const WallpaperGroup& g : builtin_groups()) {
+    if (cone_count(g) == 0) continue;
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      const TriMesh m = test::mesh_of(g.topology, seed);
+      expect_reference(m, g, "mesh_of seed " + std::to_string(seed));
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3 * 8) << "groups with cones";
+  // Noisy icospheres: many near-ties between far vertices.
+  for (int sub : {3, 4})
+    for (double noise : {0.0, 0.3})
+      for (const char* name : {"442", "333", "632", "2222"})
+        expect_reference(make_icosphere(sub, noise, 7), find_group(name),
+                         "icosphere " + std::to_string(sub) + " noise " + std::to_string(noise));
+}
+
+TEST(AutoMarks, SameConesAsFullTreesOnSharedMeshes) {
+  if (!test::have_shared_meshes()) GTEST_SKIP() << "no shared meshes";
+  int checked = 0;
+  for (const char* file : {"spot.obj", "bunny.obj", "fish.obj", "alligator.obj", "face.obj"}) {
+    const std::string path = test::shared_dir() + "/meshes/" + file;
+    if (!std::filesystem::exists(path)) continue;
+    const TriMesh m = read_mesh(path);
+    const MeshReport rep = make_report(m);
+    for (const WallpaperGroup& g : builtin_groups()) {
+      if (cone_count(g) == 0 || !rep.clean() || g.topology != rep.surface) continue;
+      expect_reference(m, g, file);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+}
+
+}  // namespace
