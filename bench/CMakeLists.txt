@@ -49,3 +49,8 @@ set_target_properties(orbifold_io_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CM
 add_executable(orbifold_marks_bench marks_bench.cpp)
 target_link_libraries(orbifold_marks_bench PRIVATE orb_embeddings orb_process)
 set_target_properties(orbifold_marks_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# CHOLMOD against AMG-CG on real meshes and icospheres (the `auto` rule, bench/README.md)
+add_executable(orbifold_solver_bench solver_bench.cpp)
+target_link_libraries(orbifold_solver_bench PRIVATE orb_embeddings orb_process)
+set_target_properties(orbifold_solver_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
