@@ -39,7 +39,7 @@ double median(std::vector<double> v) {
 struct Sample {
   std::vector<double> total, solve, wall, cpu;
   std::string status, solver;
-  int unknowns = 0;
+  int unknowns = 0, iterations = 0;
 };
 
 }  // namespace
@@ -69,8 +69,8 @@ int main(int argc, char** argv) {
     cases.push_back({sub ? name + " (Loop x1)" : name, m});
   }
   for (int n : sizes) cases.push_back({"icosphere", orb::make_icosphere_near(n, 0.2, 1)});
-  std::printf("| mesh | V | unknowns | CHOLMOD total s (a+f+s) | AMG total s (a+f+s) | CPU s CHOLMOD / AMG | AMG / CHOLMOD (total) | auto today |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---|\n");
+  std::printf("| mesh | V | unknowns | CHOLMOD total s (a+f+s), CPU s | AMG total s (a+f+s), CPU s | AMG iterations | AMG / CHOLMOD wall | AMG / CHOLMOD CPU | auto today |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
   for (const auto& [name, m] : cases) {
     const std::vector<int> marks = orb::suggest_marks(m, g);
     Sample s[2];
@@ -90,13 +90,16 @@ int main(int argc, char** argv) {
         s[k].status = orb::to_string(res.status);
         s[k].solver = res.solver;
         s[k].unknowns = res.unknowns;
+        s[k].iterations = res.solver_iterations;
       }
     const std::string auto_solver = orb::embed(m, g, marks, orb::EmbedOptions{}).solver;
     const bool auto_amg = auto_solver.find("conjugate gradient") != std::string::npos;
-    std::printf("| %s | %d | %d | %.3f (%.3f) | %.3f (%.3f) | %.2f / %.2f | %.2f | %s |\n", name.c_str(), m.num_vertices(),
-                s[0].unknowns, median(s[0].total), median(s[0].solve), median(s[1].total), median(s[1].solve),
-                median(s[0].cpu), median(s[1].cpu), median(s[1].total) / median(s[0].total),
-                auto_amg ? "AMG" : "CHOLMOD");
+    const bool fell_back = s[1].solver.find("fell back") != std::string::npos;
+    std::printf("| %s | %d | %d | %.3f (%.3f), %.3f | %.3f (%.3f), %.3f | %d%s | %.2f | %.2f | %s |\n", name.c_str(),
+                m.num_vertices(), s[0].unknowns, median(s[0].total), median(s[0].solve), median(s[0].cpu),
+                median(s[1].total), median(s[1].solve), median(s[1].cpu), s[1].iterations,
+                fell_back ? " (fell back)" : "", median(s[1].total) / median(s[0].total),
+                median(s[1].cpu) / median(s[0].cpu), auto_amg ? "AMG" : "CHOLMOD");
     if (s[0].status != "ok" || s[1].status != "ok")
       std::fprintf(stderr, "%s: status cholmod %s, amg %s (%s)\n", name.c_str(), s[0].status.c_str(), s[1].status.c_str(),
                    s[1].solver.c_str());

@@ -1,7 +1,10 @@
 #include "orbifold/embeddings/auto_marks.h"
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 #include "orbifold/core/cut.h"
 #include "orbifold/core/errors.h"
 
@@ -63,69 +66,46 @@ LengthGraph length_graph(const TriMesh& m, std::vector<char>& on_boundary) {
   return g;
 }
 
-/// Vertices keyed by their entry of d (which only decreases while queued): a 4-ary min-heap with
-/// decrease-key, so each vertex is queued at most once (fewer and cheaper moves than a binary
-/// heap of (distance, vertex) pairs with stale entries).
-class VertexHeap {
+/// Monotone priority queue of vertices for Dijkstra: a radix heap over the bit patterns of the
+/// (non-negative) distances, which order like the distances. Keys pushed are never below the last
+/// key popped (Dijkstra's keys only grow); stale entries are skipped by the caller.
+class RadixHeap {
 public:
-  VertexHeap(const std::vector<double>& d) : d_(d), slot_(d.size(), -1) {}
-  bool empty() const { return heap_.empty(); }
-  /// Queues v or moves it up after d[v] dropped.
-  void push_or_decrease(int v) {
-    if (slot_[v] < 0) {
-      slot_[v] = static_cast<int>(heap_.size());
-      heap_.push_back(v);
-    }
-    up(slot_[v]);
+  bool empty() const { return size_ == 0; }
+  void push(double key, int v) {
+    const std::uint64_t k = bits(key);
+    bucket_[slot(k)].push_back({k, v});
+    ++size_;
   }
-  int pop() {
-    const int top = heap_[0];
-    slot_[top] = -1;
-    const int last = heap_.back();
-    heap_.pop_back();
-    if (!heap_.empty()) {
-      heap_[0] = last;
-      slot_[last] = 0;
-      down(0);
+  /// The vertex of a smallest key, and that key.
+  std::pair<double, int> pop() {
+    if (bucket_[0].empty()) {
+      int i = 1;
+      while (bucket_[i].empty()) ++i;
+      std::uint64_t lo = bucket_[i][0].first;
+      for (const auto& e : bucket_[i]) lo = std::min(lo, e.first);
+      last_ = lo;
+      for (const auto& e : bucket_[i]) bucket_[slot(e.first)].push_back(e);
+      bucket_[i].clear();
     }
-    return top;
+    const auto e = bucket_[0].back();
+    bucket_[0].pop_back();
+    --size_;
+    double key;
+    std::memcpy(&key, &e.first, sizeof key);
+    return {key, e.second};
   }
 
 private:
-  void place(int i, int v) {
-    heap_[i] = v;
-    slot_[v] = i;
+  static std::uint64_t bits(double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
   }
-  void up(int i) {
-    const int v = heap_[i];
-    const double key = d_[v];
-    while (i > 0) {
-      const int p = (i - 1) / 4;
-      if (!(key < d_[heap_[p]])) break;
-      place(i, heap_[p]);
-      i = p;
-    }
-    place(i, v);
-  }
-  void down(int i) {
-    const int n = static_cast<int>(heap_.size());
-    const int v = heap_[i];
-    const double key = d_[v];
-    while (true) {
-      const int c0 = 4 * i + 1;
-      if (c0 >= n) break;
-      int best = c0;
-      const int c_end = std::min(c0 + 4, n);
-      for (int c = c0 + 1; c < c_end; ++c)
-        if (d_[heap_[c]] < d_[heap_[best]]) best = c;
-      if (!(d_[heap_[best]] < key)) break;
-      place(i, heap_[best]);
-      i = best;
-    }
-    place(i, v);
-  }
-  const std::vector<double>& d_;
-  std::vector<int> slot_, heap_;
+  int slot(std::uint64_t k) const { return k == last_ ? 0 : 64 - __builtin_clzll(k ^ last_); }
+  std::vector<std::pair<std::uint64_t, int>> bucket_[65];
+  std::uint64_t last_ = 0;
+  size_t size_ = 0;
 };
 
 /// d <- min(d, edge-length distance to the nearest of src), visiting only the vertices where d
@@ -134,21 +114,21 @@ private:
 /// vertex whose distance drops is reached through vertices whose distance drops as well; any
 /// label-setting order gives the same fixed point d[w] = min over settled u of d[u] + len(u, w).
 void lower_to_distance(const LengthGraph& g, const std::vector<int>& src, std::vector<double>& d) {
-  VertexHeap heap(d);
+  RadixHeap heap;
   for (int s : src)
     if (d[s] > 0) {
       d[s] = 0;
-      heap.push_or_decrease(s);
+      heap.push(0.0, s);
     }
   while (!heap.empty()) {
-    const int v = heap.pop();
-    const double dv = d[v];
+    const auto [dv, v] = heap.pop();
+    if (dv > d[v]) continue;  // stale: v was reached shorter since
     for (int i = g.start[v]; i < g.start[v + 1]; ++i) {
       const int w = g.next[i];
       const double nd = dv + g.length[i];
       if (nd < d[w]) {
         d[w] = nd;
-        heap.push_or_decrease(w);
+        heap.push(nd, w);
       }
     }
   }

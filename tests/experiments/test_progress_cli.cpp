@@ -16,7 +16,7 @@
 namespace {
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliResult {
   int rc = -1;
   std::string err;
 };
@@ -27,12 +27,12 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
-Run cli(const orb::test::TempDir& d, const std::string& env, const std::vector<std::string>& args) {
+CliResult cli(const orb::test::TempDir& d, const std::string& env, const std::vector<std::string>& args) {
   std::string cmd = env + " " + quote(ORB_CLI);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " > /dev/null 2> " + quote(d / "err.txt");
   const int st = std::system(cmd.c_str());
-  Run r;
+  CliResult r;
   r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   std::ifstream in(d / "err.txt");
   std::stringstream ss;
@@ -52,7 +52,7 @@ TEST(ProgressCli, EmbedPrintsEveryStageThenTheTotal) {
   const orb::test::TempDir d("progress_cli");
   const std::string mesh = d / "ico.obj";
   orb::write_mesh(mesh, orb::make_icosphere(2));
-  const Run r = cli(d, "ORB_PROGRESS_DELAY=0", {"embed", mesh, "--group", "442", "--no-svg", "--out", d / "out"});
+  const CliResult r = cli(d, "ORB_PROGRESS_DELAY=0", {"embed", mesh, "--group", "442", "--no-svg", "--out", d / "out"});
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto lines = lines_of(r.err);
   ASSERT_FALSE(lines.empty());
@@ -76,13 +76,13 @@ TEST(ProgressCli, QuietSilencesProgress) {
   const orb::test::TempDir d("progress_cli");
   const std::string mesh = d / "ico.obj";
   orb::write_mesh(mesh, orb::make_icosphere(2));
-  const Run r = cli(d, "ORB_PROGRESS_DELAY=0", {"embed", mesh, "--no-svg", "--quiet", "--out", d / "out"});
+  const CliResult r = cli(d, "ORB_PROGRESS_DELAY=0", {"embed", mesh, "--no-svg", "--quiet", "--out", d / "out"});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const std::string exp = d / "exp.json";
   std::ofstream(exp) << R"({"name": "small", "mesh": {"generator": "icosphere", "params": {"subdivisions": 1}},
       "outputs": {"png": false, "svg": false}, "runs": [{"name": "a"}, {"name": "b", "group": "333"}]})";
-  const Run q = cli(d, "", {"run", exp, "--quiet", "--out", d / "exp_q"});
+  const CliResult q = cli(d, "", {"run", exp, "--quiet", "--out", d / "exp_q"});
   ASSERT_EQ(q.rc, 0) << q.err;
   EXPECT_EQ(q.err, "");
 }
@@ -92,7 +92,7 @@ TEST(ProgressCli, RunPrintsOneLinePerRunAndTheTotal) {
   const std::string exp = d / "exp.json";
   std::ofstream(exp) << R"({"name": "small", "mesh": {"generator": "icosphere", "params": {"subdivisions": 1}},
       "outputs": {"png": false, "svg": false}, "runs": [{"name": "a"}, {"name": "b", "group": "333"}]})";
-  const Run r = cli(d, "", {"run", exp, "--out", d / "exp"});
+  const CliResult r = cli(d, "", {"run", exp, "--out", d / "exp"});
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto lines = lines_of(r.err);
   ASSERT_GE(lines.size(), 3u) << r.err;

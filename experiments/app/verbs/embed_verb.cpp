@@ -30,6 +30,8 @@ std::string inside_total(const EmbedResult& r) {
 }
 
 int cmd_embed(const EmbedArgs& a) {
+  ProgressReporter progress(progress_options(a.quiet));  // its clock starts the "total"
+  ProgressScope scope(&progress);
   EmbedOptions eo;
   a.run_flags.apply(eo);
   std::string why;
@@ -38,8 +40,6 @@ int cmd_embed(const EmbedArgs& a) {
   a.out_flags.apply(oo);
   if (!oo.valid(&why)) throw InputError(why);
   OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
-  ProgressReporter progress(progress_options(a.quiet));
-  ProgressScope scope(&progress);
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
   progress.stage("read");
   PolyMesh p = read_poly_mesh(a.mesh);
