@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     const orb::FaceMeasures fm = orb::face_measures(m.V, m.F, uv, m.F);
     const orb::LayoutMeasurement lm = orb::measure_layout(m.V, m.F, uv, m.F);
     struct Case {
-      std::string name;
+      std::string name, file;
       std::function<void(const std::string&)> write;
       std::function<bool(const std::string&)> exact;
     };
@@ -95,15 +95,15 @@ int main(int argc, char** argv) {
       return same_bits(b.V, m.V) && b.F == m.F;
     };
     std::vector<Case> cases = {
-        {"embedding.obj (v, vt, f v/vt)", [&](const std::string& p) { orb::write_obj(p, m, &uv, &m.F); },
+        {"embedding.obj (v, vt, f v/vt)", "out.obj", [&](const std::string& p) { orb::write_obj(p, m, &uv, &m.F); },
          [&](const std::string& p) {
            const orb::UvObj o = orb::read_uv_obj(p);
            return same_bits(o.V, m.V) && same_bits(o.uv, uv) && o.F == m.F;
          }},
-        {"mesh.ply (binary)", [&](const std::string& p) { orb::write_ply(p, m, true); }, mesh_exact},
-        {"mesh.ply (ascii)", [&](const std::string& p) { orb::write_ply(p, m, false); }, mesh_exact},
-        {"mesh.off", [&](const std::string& p) { orb::write_off(p, m); }, mesh_exact},
-        {"faces.csv", [&](const std::string& p) { orb::write_text_file_atomic(p, lm.faces_csv()); },
+        {"mesh.ply (binary)", "out.ply", [&](const std::string& p) { orb::write_ply(p, m, true); }, mesh_exact},
+        {"mesh.ply (ascii)", "out.ply", [&](const std::string& p) { orb::write_ply(p, m, false); }, mesh_exact},
+        {"mesh.off", "out.off", [&](const std::string& p) { orb::write_off(p, m); }, mesh_exact},
+        {"faces.csv", "faces.csv", [&](const std::string& p) { orb::write_text_file_atomic(p, lm.faces_csv()); },
          [&](const std::string& p) {
            std::FILE* f = std::fopen(p.c_str(), "r");
            char line[4096];
@@ -118,12 +118,12 @@ int main(int argc, char** argv) {
            std::fclose(f);
            return ok;
          }},
-        {"faces.ply (ascii, measures)",
+        {"faces.ply (ascii, measures)", "faces.ply",
          [&](const std::string& p) { orb::write_text_file_atomic(p, orb::face_measures_ply(m.V, m.F, fm, &uv)); },
          nullptr},
     };
     for (const Case& c : cases) {
-      const std::string path = dir + "/out";
+      const std::string path = dir + "/" + c.file;
       const Timing t = median_of(reps, [&] { c.write(path); });
       const double mb = std::filesystem::file_size(path) / 1e6;
       const std::string exact = c.exact ? (c.exact(path) ? "bit-equal" : "DIFFERS") : "-";

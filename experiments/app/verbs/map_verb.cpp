@@ -15,7 +15,7 @@ namespace {
 struct MapArgs {
   std::string a, b, group = "2222", group_file, cones_a = "auto", cones_b = "auto", out, render_up = "y";
   double locate_tolerance = SurfaceMapOptions{}.locate_tolerance;
-  bool no_png = false, force = false;
+  bool no_png = false, force = false, quiet = false;
   int width = 1600;
   TableFlags<EmbedOptions> run_flags;
 };
@@ -28,6 +28,8 @@ TriMesh read_clean(const std::string& path) {
 }
 
 int cmd_map(const MapArgs& a) {
+  ProgressReporter progress(progress_options(a.quiet));  // stages of the embeddings inside
+  ProgressScope scope(&progress);
   SurfaceMapOptions so;
   a.run_flags.apply(so.embed);
   so.locate_tolerance = a.locate_tolerance;
@@ -50,6 +52,7 @@ int cmd_map(const MapArgs& a) {
                     {{"a", a.a}, {"b", a.b}, {"marks_a", ma}, {"marks_b", mb}, {"marks_chosen_automatically", automatic}});
   if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
   folder.commit();
+  progress.finish("wall");
   std::printf("%s -> %s via %s -> %s: %s; located %d/%d and %d/%d vertices exactly once; round trip a-b-a median %.3g max %.3g "
               "(of the diagonal); conformal distortion of A -> B area-weighted mean %.4g; %.2f s\n",
               a.a.c_str(), a.b.c_str(), g.conway.c_str(), a.out.c_str(), to_string(r.status),
@@ -83,6 +86,7 @@ Verb map_verb(CLI::App& app) {
   a->run_flags.add_to(c, run_option_table());
   c->add_option("--out,-o", a->out, "output folder")->required();
   add_force_flag(c, a->force);
+  add_quiet_flag(c, a->quiet);
   return {c, [a] { return cmd_map(*a); }};
 }
 

@@ -16,11 +16,13 @@ namespace {
 struct PatternArgs {
   std::string mesh, group = "442", group_file, cones = "auto", pattern = "squares", out, render_up = "y";
   int scale = 4, texture_size = 1024, width = 1200;
-  bool no_png = false, force = false;
+  bool no_png = false, force = false, quiet = false;
   TableFlags<EmbedOptions> run_flags;
 };
 
 int cmd_pattern(const PatternArgs& a) {
+  ProgressReporter progress(progress_options(a.quiet));  // stages of the embeddings inside
+  ProgressScope scope(&progress);
   EmbedOptions eo;
   a.run_flags.apply(eo);
   std::string why;
@@ -56,6 +58,7 @@ int cmd_pattern(const PatternArgs& a) {
                         {{"mesh", a.mesh}, {"marks", marks}});
   if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
   folder.commit();
+  progress.finish("wall");
   std::printf("%s -> %s: %s pattern (scale %d) on %s; %s\n", a.mesh.c_str(), a.out.c_str(), to_string(po.kind), po.scale,
               g.conway.c_str(), r.brief_report().c_str());
   if (!r.usable()) {
@@ -83,6 +86,7 @@ Verb pattern_verb(CLI::App& app) {
   a->run_flags.add_to(c, run_option_table());
   c->add_option("--out,-o", a->out, "output folder")->required();
   add_force_flag(c, a->force);
+  add_quiet_flag(c, a->quiet);
   return {c, [a] { return cmd_pattern(*a); }};
 }
 

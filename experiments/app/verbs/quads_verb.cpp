@@ -14,11 +14,13 @@ namespace {
 struct QuadArgs {
   std::string mesh, group = "2222", cones = "auto", out, render_up = "y";
   int resolution = 8, width = 1200;
-  bool force = false, no_png = false;
+  bool force = false, no_png = false, quiet = false;
   TableFlags<EmbedOptions> run_flags;
 };
 
 int cmd_quads(const QuadArgs& a) {
+  ProgressReporter progress(progress_options(a.quiet));  // stages of the embeddings inside
+  ProgressScope scope(&progress);
   EmbedOptions eo;
   a.run_flags.apply(eo);
   std::string why;
@@ -48,6 +50,7 @@ int cmd_quads(const QuadArgs& a) {
   write_quad_outputs(folder.path(), s, q, qo, outputs, {{"mesh", a.mesh}, {"marks", marks}});
   if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
   folder.commit();
+  progress.finish("wall");
   const int chi = m.num_vertices() - EdgeTopology(m).num_edges() + m.num_faces();
   const std::string st = quad_status(q, chi, &why);
   std::printf("%s -> %s: %d quads, %d vertices, Euler characteristic %d, %d inverted, %d irregular off the marks: %s\n",
@@ -76,6 +79,7 @@ Verb quads_verb(CLI::App& app) {
   a->run_flags.add_to(c, run_option_table());
   c->add_option("--out,-o", a->out, "output folder")->required();
   add_force_flag(c, a->force);
+  add_quiet_flag(c, a->quiet);
   return {c, [a] { return cmd_quads(*a); }};
 }
 
