@@ -1,4 +1,5 @@
 #include "study_config.h"
+#include "kind_parsing.h"
 #include <cmath>
 #include <filesystem>
 #include "json_checks.h"
@@ -22,17 +23,8 @@ StudyConfig parse_study_config(const json& j, const ExperimentSource& src, const
                                   "group_file", "marks", "name"};
   for (const auto& k : extra_keys) top.push_back(k);
   check_known_keys(run_option_table(), j, "", top);
-  read_string(j, "", "name", c.name);
-  read_string(j, "", "description", c.description);
+  read_header(j, c.name, c.description, &c.outputs);
   if (j.contains("mesh")) c.mesh = parse_mesh_source(j.at("mesh"), "mesh");
-  if (j.contains("outputs")) {
-    const json& o = j.at("outputs");
-    expect_object(o, "outputs");
-    check_known_keys(output_option_table(), o, "outputs", {});
-    read_options(output_option_table(), o, "outputs", c.outputs);
-    std::string why;
-    if (!c.outputs.valid(&why)) throw ConfigError("outputs: " + why);
-  }
   if (j.contains("away_radius")) {
     const json& a = j.at("away_radius");
     if (!a.is_number() || !(a.get<double>() >= 0) || !std::isfinite(a.get<double>()))
@@ -61,7 +53,7 @@ json study_config_json(const StudyConfig& c, const std::string& kind) {
 }
 
 WallpaperGroup study_group(const StudyConfig& c) {
-  return c.run.group_file.empty() ? find_group(c.run.group) : load_group_file(resolve_path(c.run.group_file, c.source_dir));
+  return run_group(c.run, c.source_dir);
 }
 
 std::vector<int> study_marks(const StudyConfig& c, const TriMesh& mesh, const WallpaperGroup& g) {

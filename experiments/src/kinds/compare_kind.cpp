@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <set>
 #include "../json_checks.h"
+#include "../kind_parsing.h"
 #include "../study_config.h"
 #include "orbifold/analysis/comparison_methods.h"
 #include "orbifold/analysis/geodesic_mask.h"
@@ -32,7 +33,7 @@ struct CompareConfig {
 CompareConfig parse_compare_experiment(const json& j, const ExperimentSource& src) {
   using namespace detail;
   CompareConfig c;
-  try {
+  return with_file_name(src, [&] {
     c.study = parse_study_config(j, src, {"methods"});
     if (j.contains("methods")) {
       const json& m = j.at("methods");
@@ -52,12 +53,8 @@ CompareConfig parse_compare_experiment(const json& j, const ExperimentSource& sr
         c.methods.push_back(name);
       }
     }
-  } catch (const ConfigError& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  } catch (const json::exception& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  }
-  return c;
+    return c;
+  });
 }
 
 std::string num(double v) {

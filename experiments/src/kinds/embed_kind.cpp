@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 #include "../json_checks.h"
+#include "../kind_parsing.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/experiments/embed_experiment.h"
@@ -70,22 +71,13 @@ ExperimentConfig parse_embed_experiment(const json& j, const ExperimentSource& s
   ExperimentConfig c;
   c.source_dir = src.dir;
   c.name = fs::path(src.file).stem().string();
-  try {
+  return with_file_name(src, [&] {
     expect_object(j, "");
     std::vector<std::string> top = {"kind", "description", "mesh", "outputs", "runs", "groups"};
     for (const auto& k : run_config_keys()) top.push_back(k);
     check_known_keys(run_option_table(), j, "", top);
-    read_string(j, "", "name", c.name);
-    read_string(j, "", "description", c.description);
+    read_header(j, c.name, c.description, &c.outputs);
     if (j.contains("mesh")) c.mesh = parse_mesh_source(j.at("mesh"), "mesh");
-    if (j.contains("outputs")) {
-      const json& o = j.at("outputs");
-      expect_object(o, "outputs");
-      check_known_keys(output_option_table(), o, "outputs", {});
-      read_options(output_option_table(), o, "outputs", c.outputs);
-      std::string why;
-      if (!c.outputs.valid(&why)) throw ConfigError("outputs: " + why);
-    }
     RunConfig base;
     base.name = "run";
     read_run_config(j, "", base);  // a single-run experiment's run is named after it
@@ -105,20 +97,14 @@ ExperimentConfig parse_embed_experiment(const json& j, const ExperimentSource& s
         expect_object(rs[i], path);
         check_known_keys(run_option_table(), rs[i], path, run_config_keys());
         read_run_config(rs[i], path, r);
-        if (r.name.empty() || r.name.find('/') != std::string::npos || r.name == "." || r.name == "..")
-          throw ConfigError(path + ".name: '" + r.name + "' cannot name a folder");
-        if (!names.insert(r.name).second) throw ConfigError(path + ".name: duplicate run name '" + r.name + "'");
+        claim_run_name(path, r.name, names, "run");
         c.runs.push_back(r);
       }
     } else {
       c.runs.push_back(base);
     }
-  } catch (const ConfigError& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  } catch (const json::exception& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  }
-  return c;
+    return c;
+  });
 }
 
 json resolved_json(const ExperimentConfig& c) {

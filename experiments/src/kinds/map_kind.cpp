@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include "../json_checks.h"
+#include "../kind_parsing.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/option_table.h"
@@ -63,27 +64,13 @@ MapConfig parse_map_experiment(const json& j, const ExperimentSource& src) {
   MapConfig c;
   c.source_dir = src.dir;
   c.name = fs::path(src.file).stem().string();
-  try {
+  return with_file_name(src, [&] {
     expect_object(j, "");
     std::vector<std::string> top = {"kind", "name", "description", "outputs", "maps", "group"};
     check_known_keys(run_option_table(), j, "", top);
-    read_string(j, "", "name", c.name);
-    read_string(j, "", "description", c.description);
-    if (j.contains("outputs")) {
-      const json& o = j.at("outputs");
-      expect_object(o, "outputs");
-      check_known_keys(output_option_table(), o, "outputs", {});
-      read_options(output_option_table(), o, "outputs", c.outputs);
-      std::string why;
-      if (!c.outputs.valid(&why)) throw ConfigError("outputs: " + why);
-    }
+    read_header(j, c.name, c.description, &c.outputs);
     RunConfig base;
-    json top_run = json::object();
-    for (auto it = j.begin(); it != j.end(); ++it)
-      if (it.key() != "kind" && it.key() != "name" && it.key() != "description" && it.key() != "outputs" &&
-          it.key() != "maps")
-        top_run[it.key()] = it.value();
-    read_run_config(top_run, "", base);
+    read_run_config(without_keys(j, {"kind", "name", "description", "outputs", "maps"}), "", base);
     // Without "maps" the experiment parses (every kind does from {"kind": ...}) but run() refuses.
     const json ms = j.value("maps", json::array());
     if (!ms.is_array()) throw ConfigError("maps: expected a list of map objects");
@@ -95,12 +82,7 @@ MapConfig parse_map_experiment(const json& j, const ExperimentSource& src) {
       MapRun m;
       m.run = base;
       m.run.name = "map" + std::to_string(i);
-      json run_part = json::object();
-      for (auto it = ms[i].begin(); it != ms[i].end(); ++it)
-        if (it.key() != "a" && it.key() != "b" && it.key() != "marks_a" && it.key() != "marks_b" &&
-            it.key() != "locate_tolerance")
-          run_part[it.key()] = it.value();
-      read_run_config(run_part, path, m.run);
+      read_run_config(without_keys(ms[i], {"a", "b", "marks_a", "marks_b", "locate_tolerance"}), path, m.run);
       if (!ms[i].contains("a") || !ms[i].contains("b"))
         throw ConfigError(path + ": expected both meshes, \"a\" and \"b\" ({\"file\": ...} or a generator)");
       m.a = parse_mesh_source(ms[i].at("a"), path + ".a");
@@ -117,17 +99,11 @@ MapConfig parse_map_experiment(const json& j, const ExperimentSource& src) {
       so.locate_tolerance = m.locate_tolerance;
       std::string why;
       if (!so.valid(&why)) throw ConfigError(path + ": " + why);
-      if (m.run.name.empty() || m.run.name.find('/') != std::string::npos || m.run.name == "." || m.run.name == "..")
-        throw ConfigError(path + ".name: '" + m.run.name + "' cannot name a folder");
-      if (!names.insert(m.run.name).second) throw ConfigError(path + ".name: duplicate map name '" + m.run.name + "'");
+      claim_run_name(path, m.run.name, names, "map");
       c.maps.push_back(m);
     }
-  } catch (const ConfigError& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  } catch (const json::exception& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  }
-  return c;
+    return c;
+  });
 }
 
 class MapExperiment : public Experiment {
@@ -155,51 +131,37 @@ public:
 
   std::vector<RunRecord> run(const std::string& dir, json& meta, const ProgressFn& progress) override {
     if (c_.maps.empty()) throw ConfigError(c_.name + ": maps: nothing to map (expected a list of {\"a\": ..., \"b\": ..., \"group\": ...})");
-    std::map<std::string, TriMesh> meshes;  // by source, each read once
-    const auto mesh_of = [&](const MeshSource& s) -> const TriMesh& {
-      const std::string key = mesh_source_json(s).dump();
-      auto it = meshes.find(key);
-      if (it == meshes.end()) it = meshes.emplace(key, load_mesh_source(s, c_.source_dir)).first;
-      return it->second;
-    };
-    std::vector<RunRecord> records;
-    const int n = static_cast<int>(c_.maps.size());
-    json per_map = json::object();
-    for (int i = 0; i < n; ++i) {
-      const MapRun& m = c_.maps[static_cast<size_t>(i)];
-      const std::string run_dir = dir + "/" + m.run.name;
-      RunRecord rec = run_guarded(m.run.name, [&] {
-        const TriMesh& A = mesh_of(m.a);
-        const TriMesh& B = mesh_of(m.b);
-        const WallpaperGroup g = m.run.group_file.empty() ? find_group(m.run.group)
-                                                          : load_group_file(resolve_path(m.run.group_file, c_.source_dir));
-        std::vector<int> ma = m.marks_a, mb = m.marks_b;
-        if (ma.empty()) ma = suggest_marks(A, g);
-        if (mb.empty()) mb = suggest_marks(B, g);
-        resolved_.maps[static_cast<size_t>(i)].marks_a = ma;
-        resolved_.maps[static_cast<size_t>(i)].marks_b = mb;
-        SurfaceMapOptions so;
-        so.embed = m.run.embed;
-        so.locate_tolerance = m.locate_tolerance;
-        const SurfaceMapResult r = compute_surface_map(A, B, g, ma, mb, so);
-        write_map_outputs(run_dir, r, c_.outputs,
-                          {{"run", m.run.name}, {"marks_a", ma}, {"marks_b", mb},
-                           {"marks_chosen_automatically", m.marks_a.empty() || m.marks_b.empty()}});
-        RunRecord ok;
-        ok.status = to_string(r.status);
-        ok.message = r.message;
-        ok.exit_code = r.status == MapStatus::Ok ? 0 : 4;
-        ok.extra = {{"round_trip_median", r.round_trip_a.median}, {"round_trip_max", r.round_trip_a.max},
-                    {"not_located", r.a_to_b.not_located + r.b_to_a.not_located},
-                    {"multiply_located", r.a_to_b.multiply_located + r.b_to_a.multiply_located}};
-        return ok;
-      });
-      if (rec.status == "error") write_error_summary(run_dir, rec.name, rec.message, rec.exit_code);
-      per_map[rec.name] = rec.extra;
-      records.push_back(rec);
-      if (progress) progress(i, n, rec);
-    }
-    meta["maps"] = per_map;
+    detail::MeshCache meshes(c_.source_dir);
+    const std::vector<RunRecord> records = run_each(
+        dir, static_cast<int>(c_.maps.size()), [&](int i) { return c_.maps[static_cast<size_t>(i)].run.name; },
+        [&](int i, const std::string& run_dir) {
+          const MapRun& m = c_.maps[static_cast<size_t>(i)];
+          const TriMesh& A = meshes.get(m.a);
+          const TriMesh& B = meshes.get(m.b);
+          const WallpaperGroup g = detail::run_group(m.run, c_.source_dir);
+          std::vector<int> ma = m.marks_a, mb = m.marks_b;
+          if (ma.empty()) ma = suggest_marks(A, g);
+          if (mb.empty()) mb = suggest_marks(B, g);
+          resolved_.maps[static_cast<size_t>(i)].marks_a = ma;
+          resolved_.maps[static_cast<size_t>(i)].marks_b = mb;
+          SurfaceMapOptions so;
+          so.embed = m.run.embed;
+          so.locate_tolerance = m.locate_tolerance;
+          const SurfaceMapResult r = compute_surface_map(A, B, g, ma, mb, so);
+          write_map_outputs(run_dir, r, c_.outputs,
+                            {{"run", m.run.name}, {"marks_a", ma}, {"marks_b", mb},
+                             {"marks_chosen_automatically", m.marks_a.empty() || m.marks_b.empty()}});
+          RunRecord ok;
+          ok.status = to_string(r.status);
+          ok.message = r.message;
+          ok.exit_code = r.status == MapStatus::Ok ? 0 : 4;
+          ok.extra = {{"round_trip_median", r.round_trip_a.median}, {"round_trip_max", r.round_trip_a.max},
+                      {"not_located", r.a_to_b.not_located + r.b_to_a.not_located},
+                      {"multiply_located", r.a_to_b.multiply_located + r.b_to_a.multiply_located}};
+          return ok;
+        },
+        nullptr, progress);
+    meta["maps"] = detail::extras_by_name(records);
     return records;
   }
 

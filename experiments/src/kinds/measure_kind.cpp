@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 #include "../json_checks.h"
+#include "../kind_parsing.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/experiments/embed_experiment.h"
 #include "orbifold/experiments/measure_outputs.h"
@@ -28,11 +29,10 @@ MeasureConfig parse_measure_experiment(const json& j, const ExperimentSource& sr
   MeasureConfig c;
   c.source_dir = src.dir;
   c.name = fs::path(src.file).stem().string();
-  try {
+  return with_file_name(src, [&] {
     expect_object(j, "");
     only_keys(j, "", {"kind", "name", "description", "mesh", "layouts"});
-    read_string(j, "", "name", c.name);
-    read_string(j, "", "description", c.description);
+    read_header(j, c.name, c.description, nullptr);
     if (j.contains("mesh")) {
       c.has_mesh = true;
       c.mesh = parse_mesh_source(j.at("mesh"), "mesh");
@@ -49,17 +49,11 @@ MeasureConfig parse_measure_experiment(const json& j, const ExperimentSource& sr
       read_string(ls[i], path, "name", name);
       read_string(ls[i], path, "uv", uv);
       if (uv.empty()) throw ConfigError(path + ".uv: expected the path of a UV layout OBJ");
-      if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
-        throw ConfigError(path + ".name: '" + name + "' cannot name a folder");
-      if (!names.insert(name).second) throw ConfigError(path + ".name: duplicate layout name '" + name + "'");
+      claim_run_name(path, name, names, "layout");
       c.layouts.emplace_back(name, uv);
     }
-  } catch (const ConfigError& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  } catch (const json::exception& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  }
-  return c;
+    return c;
+  });
 }
 
 class MeasureExperiment : public Experiment {

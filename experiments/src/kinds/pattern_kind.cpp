@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include "../json_checks.h"
+#include "../kind_parsing.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/option_table.h"
@@ -64,37 +65,20 @@ PatternConfig parse_pattern_experiment(const json& j, const ExperimentSource& sr
   PatternConfig c;
   c.source_dir = src.dir;
   c.name = fs::path(src.file).stem().string();
-  try {
+  return with_file_name(src, [&] {
     expect_object(j, "");
     std::vector<std::string> top = {"kind", "name", "description", "outputs", "patterns", "texture_size"};
     for (const auto& k : pattern_keys()) top.push_back(k);
     check_known_keys(run_option_table(), j, "", top);
-    read_string(j, "", "name", c.name);
-    read_string(j, "", "description", c.description);
+    read_header(j, c.name, c.description, &c.outputs);
     if (j.contains("texture_size")) {
       if (!j.at("texture_size").is_number_integer() || j.at("texture_size").get<int>() < 8 || j.at("texture_size").get<int>() > 8192)
         throw ConfigError("texture_size: expected an integer from 8 to 8192, found " + j.at("texture_size").dump());
       c.texture_size = j.at("texture_size").get<int>();
     }
-    if (j.contains("outputs")) {
-      const json& o = j.at("outputs");
-      expect_object(o, "outputs");
-      check_known_keys(output_option_table(), o, "outputs", {});
-      read_options(output_option_table(), o, "outputs", c.outputs);
-      std::string why;
-      if (!c.outputs.valid(&why)) throw ConfigError("outputs: " + why);
-    }
-    const auto split = [](const json& o, json& run_part) {
-      run_part = json::object();
-      for (auto it = o.begin(); it != o.end(); ++it)
-        if (it.key() != "mesh" && it.key() != "pattern" && it.key() != "scale" && it.key() != "image" &&
-            it.key() != "kind" && it.key() != "description" && it.key() != "outputs" && it.key() != "patterns" &&
-            it.key() != "texture_size")
-          run_part[it.key()] = it.value();
-    };
+    const std::vector<std::string> not_run = {"mesh", "pattern", "scale", "image", "kind", "description", "outputs", "patterns", "texture_size"};
     PatternRun base;
-    json rp;
-    split(j, rp);
+    json rp = without_keys(j, not_run);
     rp.erase("name");
     read_run_config(rp, "", base.run);
     if (j.contains("mesh")) base.mesh = parse_mesh_source(j.at("mesh"), "mesh");
@@ -108,23 +92,16 @@ PatternConfig parse_pattern_experiment(const json& j, const ExperimentSource& sr
       check_known_keys(run_option_table(), ps[i], path, pattern_keys());
       PatternRun r = base;
       r.run.name = "pattern" + std::to_string(i);
-      split(ps[i], rp);
-      read_run_config(rp, path, r.run);
+      read_run_config(without_keys(ps[i], not_run), path, r.run);
       if (ps[i].contains("mesh")) r.mesh = parse_mesh_source(ps[i].at("mesh"), path + ".mesh");
       read_pattern_keys(ps[i], path, r.pattern);
       std::string why;
       if (!r.pattern.valid(&why)) throw ConfigError(path + ": " + why);
-      if (r.run.name.empty() || r.run.name.find('/') != std::string::npos || r.run.name == "." || r.run.name == "..")
-        throw ConfigError(path + ".name: '" + r.run.name + "' cannot name a folder");
-      if (!names.insert(r.run.name).second) throw ConfigError(path + ".name: duplicate pattern name '" + r.run.name + "'");
+      claim_run_name(path, r.run.name, names, "pattern");
       c.runs.push_back(r);
     }
-  } catch (const ConfigError& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  } catch (const json::exception& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  }
-  return c;
+    return c;
+  });
 }
 
 class PatternExperiment : public Experiment {
@@ -151,48 +128,34 @@ public:
 
   std::vector<RunRecord> run(const std::string& dir, json& meta, const ProgressFn& progress) override {
     if (c_.runs.empty()) throw ConfigError(c_.name + ": patterns: nothing to do (expected a list of {\"group\": ..., \"pattern\": ...})");
-    std::map<std::string, TriMesh> meshes;
-    const auto mesh_of = [&](const MeshSource& s) -> const TriMesh& {
-      const std::string key = mesh_source_json(s).dump();
-      auto it = meshes.find(key);
-      if (it == meshes.end()) it = meshes.emplace(key, load_mesh_source(s, c_.source_dir)).first;
-      return it->second;
-    };
-    std::vector<RunRecord> records;
-    const int n = static_cast<int>(c_.runs.size());
-    json per = json::object();
-    for (int i = 0; i < n; ++i) {
-      const PatternRun& pr = c_.runs[static_cast<size_t>(i)];
-      const std::string run_dir = dir + "/" + pr.run.name;
-      std::vector<int> marks = pr.run.marks;
-      RunRecord rec = run_guarded(pr.run.name, [&] {
-        const TriMesh& mesh = mesh_of(pr.mesh);
-        const WallpaperGroup g = pr.run.group_file.empty() ? find_group(pr.run.group)
-                                                           : load_group_file(resolve_path(pr.run.group_file, c_.source_dir));
-        if (marks.empty() && !g.marks().empty()) {
-          check_topology(mesh, g);
-          marks = suggest_marks(mesh, g);
-        }
-        resolved_.runs[static_cast<size_t>(i)].run.marks = marks;
-        PatternOptions po = pr.pattern;
-        if (!po.image.empty()) po.image = resolve_path(po.image, c_.source_dir);
-        const EmbedResult res = embed(mesh, g, marks, pr.run.embed);
-        const SymmetricPattern pat(group_frame(g, res.tile), po);
-        write_pattern_outputs(run_dir, res.mesh(mesh), res, pat, po, c_.texture_size, c_.outputs,
-                              {{"run", pr.run.name}, {"marks", marks}});
-        RunRecord ok;
-        ok.status = to_string(res.status);
-        ok.message = res.message;
-        ok.exit_code = res.usable() ? 0 : 4;
-        ok.extra = {{"pattern", to_string(po.kind)}, {"distortion_mean", res.distortion_mean}};
-        return ok;
-      });
-      if (rec.status == "error") write_error_summary(run_dir, rec.name, rec.message, rec.exit_code, {{"marks", marks}});
-      per[rec.name] = rec.extra;
-      records.push_back(rec);
-      if (progress) progress(i, n, rec);
-    }
-    meta["patterns"] = per;
+    detail::MeshCache meshes(c_.source_dir);
+    const auto marks_of = [&](int i) { return resolved_.runs[static_cast<size_t>(i)].run.marks; };
+    const std::vector<RunRecord> records = run_each(
+        dir, static_cast<int>(c_.runs.size()), [&](int i) { return c_.runs[static_cast<size_t>(i)].run.name; },
+        [&](int i, const std::string& run_dir) {
+          const PatternRun& pr = c_.runs[static_cast<size_t>(i)];
+          const TriMesh& mesh = meshes.get(pr.mesh);
+          const WallpaperGroup g = detail::run_group(pr.run, c_.source_dir);
+          std::vector<int>& marks = resolved_.runs[static_cast<size_t>(i)].run.marks;
+          if (marks.empty() && !g.marks().empty()) {
+            check_topology(mesh, g);
+            marks = suggest_marks(mesh, g);
+          }
+          PatternOptions po = pr.pattern;
+          if (!po.image.empty()) po.image = resolve_path(po.image, c_.source_dir);
+          const EmbedResult res = embed(mesh, g, marks, pr.run.embed);
+          const SymmetricPattern pat(group_frame(g, res.tile), po);
+          write_pattern_outputs(run_dir, res.mesh(mesh), res, pat, po, c_.texture_size, c_.outputs,
+                                {{"run", pr.run.name}, {"marks", marks}});
+          RunRecord ok;
+          ok.status = to_string(res.status);
+          ok.message = res.message;
+          ok.exit_code = res.usable() ? 0 : 4;
+          ok.extra = {{"pattern", to_string(po.kind)}, {"distortion_mean", res.distortion_mean}};
+          return ok;
+        },
+        [&](int i) { return json{{"marks", marks_of(i)}}; }, progress);
+    meta["patterns"] = detail::extras_by_name(records);
     return records;
   }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 #include "../json_checks.h"
+#include "../kind_parsing.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/option_table.h"
@@ -41,35 +42,19 @@ void read_quad_keys(const json& o, const std::string& path, QuadRun& r) {
   if (!r.quads.valid(&why)) throw ConfigError((path.empty() ? std::string("quads") : path) + ": " + why);
 }
 
-json run_part_of(const json& o) {
-  json r = json::object();
-  for (auto it = o.begin(); it != o.end(); ++it)
-    if (it.key() != "mesh" && it.key() != "resolution" && it.key() != "kind" && it.key() != "description" &&
-        it.key() != "runs" && it.key() != "outputs")
-      r[it.key()] = it.value();
-  return r;
-}
+json run_part_of(const json& o) { return detail::without_keys(o, {"mesh", "resolution", "kind", "description", "runs", "outputs"}); }
 
 QuadConfig parse_quads_experiment(const json& j, const ExperimentSource& src) {
   using namespace detail;
   QuadConfig c;
   c.source_dir = src.dir;
   c.name = fs::path(src.file).stem().string();
-  try {
+  return with_file_name(src, [&] {
     expect_object(j, "");
     std::vector<std::string> top = {"kind", "description", "runs", "mesh", "resolution", "outputs"};
     for (const auto& k : run_config_keys()) top.push_back(k);
     check_known_keys(run_option_table(), j, "", top);
-    read_string(j, "", "name", c.name);
-    read_string(j, "", "description", c.description);
-    if (j.contains("outputs")) {
-      const json& o = j.at("outputs");
-      expect_object(o, "outputs");
-      check_known_keys(output_option_table(), o, "outputs", {});
-      read_options(output_option_table(), o, "outputs", c.outputs);
-      std::string why;
-      if (!c.outputs.valid(&why)) throw ConfigError("outputs: " + why);
-    }
+    read_header(j, c.name, c.description, &c.outputs);
     QuadRun base;
     base.run.group = "2222";
     json rp = run_part_of(j);
@@ -90,17 +75,11 @@ QuadConfig parse_quads_experiment(const json& j, const ExperimentSource& src) {
       r.run.name = "quads" + std::to_string(i);
       read_run_config(run_part_of(rs[i]), path, r.run);
       read_quad_keys(rs[i], path, r);
-      if (r.run.name.empty() || r.run.name.find('/') != std::string::npos || r.run.name == "." || r.run.name == "..")
-        throw ConfigError(path + ".name: '" + r.run.name + "' cannot name a folder");
-      if (!names.insert(r.run.name).second) throw ConfigError(path + ".name: duplicate run name '" + r.run.name + "'");
+      claim_run_name(path, r.run.name, names, "run");
       c.runs.push_back(r);
     }
-  } catch (const ConfigError& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  } catch (const json::exception& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  }
-  return c;
+    return c;
+  });
 }
 
 class QuadsExperiment : public Experiment {
@@ -124,39 +103,32 @@ public:
 
   std::vector<RunRecord> run(const std::string& dir, json& meta, const ProgressFn& progress) override {
     if (c_.runs.empty()) throw ConfigError(c_.name + ": runs: nothing to do (expected a list of {\"group\": ..., \"resolution\": ...})");
-    std::vector<RunRecord> records;
-    const int n = static_cast<int>(c_.runs.size());
-    json per = json::object();
-    for (int i = 0; i < n; ++i) {
-      const QuadRun& qr = c_.runs[static_cast<size_t>(i)];
-      const std::string run_dir = dir + "/" + qr.run.name;
-      std::vector<int> marks = qr.run.marks;
-      RunRecord rec = run_guarded(qr.run.name, [&] {
-        const TriMesh mesh = load_mesh_source(qr.mesh, c_.source_dir);
-        const WallpaperGroup& g = find_group(qr.run.group);
-        if (marks.empty()) {
-          check_topology(mesh, g);
-          marks = suggest_marks(mesh, g);
-        }
-        resolved_.runs[static_cast<size_t>(i)].run.marks = marks;
-        const MappedSurface s = embed_for_map(mesh, g, marks, qr.run.embed);
-        const QuadMeshResult q = extract_quads(s, g, qr.quads);
-        write_quad_outputs(run_dir, s, q, qr.quads, c_.outputs, {{"run", qr.run.name}, {"marks", marks}});
-        const int chi = mesh.num_vertices() - EdgeTopology(mesh).num_edges() + mesh.num_faces();
-        RunRecord ok;
-        std::string why;
-        ok.status = s.embedding.usable() ? quad_status(q, chi, &why) : to_string(s.embedding.status);
-        ok.message = s.embedding.usable() ? why : s.embedding.message;
-        ok.exit_code = ok.status == "ok" ? 0 : 4;
-        ok.extra = {{"quads", q.quads.size()}, {"euler_characteristic", q.euler_characteristic}};
-        return ok;
-      });
-      if (rec.status == "error") write_error_summary(run_dir, rec.name, rec.message, rec.exit_code, {{"marks", marks}});
-      per[rec.name] = rec.extra;
-      records.push_back(rec);
-      if (progress) progress(i, n, rec);
-    }
-    meta["quads"] = per;
+    detail::MeshCache meshes(c_.source_dir);
+    const std::vector<RunRecord> records = run_each(
+        dir, static_cast<int>(c_.runs.size()), [&](int i) { return c_.runs[static_cast<size_t>(i)].run.name; },
+        [&](int i, const std::string& run_dir) {
+          const QuadRun& qr = c_.runs[static_cast<size_t>(i)];
+          const TriMesh& mesh = meshes.get(qr.mesh);
+          const WallpaperGroup& g = find_group(qr.run.group);
+          std::vector<int>& marks = resolved_.runs[static_cast<size_t>(i)].run.marks;
+          if (marks.empty()) {
+            check_topology(mesh, g);
+            marks = suggest_marks(mesh, g);
+          }
+          const MappedSurface s = embed_for_map(mesh, g, marks, qr.run.embed);
+          const QuadMeshResult q = extract_quads(s, g, qr.quads);
+          write_quad_outputs(run_dir, s, q, qr.quads, c_.outputs, {{"run", qr.run.name}, {"marks", marks}});
+          const int chi = mesh.num_vertices() - EdgeTopology(mesh).num_edges() + mesh.num_faces();
+          RunRecord ok;
+          std::string why;
+          ok.status = s.embedding.usable() ? quad_status(q, chi, &why) : to_string(s.embedding.status);
+          ok.message = s.embedding.usable() ? why : s.embedding.message;
+          ok.exit_code = ok.status == "ok" ? 0 : 4;
+          ok.extra = {{"quads", q.quads.size()}, {"euler_characteristic", q.euler_characteristic}};
+          return ok;
+        },
+        [&](int i) { return json{{"marks", resolved_.runs[static_cast<size_t>(i)].run.marks}}; }, progress);
+    meta["quads"] = detail::extras_by_name(records);
     return records;
   }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include "../json_checks.h"
+#include "../kind_parsing.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/embeddings/option_table.h"
 #include "orbifold/experiments/sweep.h"
@@ -78,8 +79,7 @@ SweepConfig parse_sweep_experiment(const json& j, const ExperimentSource& src) {
     std::vector<std::string> top = sweep_keys();
     for (const auto& k : run_config_keys()) top.push_back(k);
     check_known_keys(run_option_table(), j, "", top);
-    read_string(j, "", "name", c.name);
-    read_string(j, "", "description", c.description);
+    read_header(j, c.name, c.description, nullptr);
     if (j.contains("inputs")) {
       const json& in = j.at("inputs");
       if (in.is_string()) {
