@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include "orbifold/core/errors.h"
+#include "orbifold/core/fork_safety.h"
 
 namespace orb {
 
@@ -498,6 +499,7 @@ template <class T> AmgSolver<T>& AmgSolver<T>::operator=(AmgSolver&&) noexcept =
 template <class T>
 void AmgSolver<T>::setup(const Mat& A) {
   Impl& s = *impl_;
+  note_openmp_may_have_started();  // the kernels below split rows between OpenMP threads
   if (A.rows() != A.cols()) throw InputError("amg: the matrix must be square");
   s.levels.clear();
   const int n0 = static_cast<int>(A.rows());

@@ -1,5 +1,6 @@
 #include "orbifold/core/linear_solver.h"
 #include <Eigen/CholmodSupport>
+#include "orbifold/core/fork_safety.h"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -197,6 +198,7 @@ struct LinearSystemSolver::Impl {
           break;
         }
         auto t0 = Clock::now();
+        note_openmp_may_have_started();  // CHOLMOD's supernodal numeric runs OpenMP regions
         zchol_ = std::make_unique<ZChol>();
         zchol_->cholmod().print = 0;
         configure_cholmod_ordering(&zchol_->cholmod(), cfg_.ordering, H.rows());

@@ -1,5 +1,6 @@
 #include "orbifold/core/sparse_solve.h"
 #include <Eigen/CholmodSupport>
+#include "orbifold/core/fork_safety.h"
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -167,6 +168,7 @@ void SparseSolve::analyze(const SpMat& A) {
   s.predicted_bytes = 0;
   switch (s.kind) {
     case LinearSolver::Cholmod:
+      note_openmp_may_have_started();  // CHOLMOD's supernodal numeric runs OpenMP regions
       s.cholmod = std::make_unique<CholmodLLT>();
       // Failures come back as SolverError; CHOLMOD's own messages would be stray output lines.
       s.cholmod->cholmod().print = 0;

@@ -16,11 +16,14 @@
 #include <thread>
 
 #include "orbifold/core/errors.h"
+#include "orbifold/core/fork_safety.h"
+#include "orbifold/embeddings/embed.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
 #include "orbifold/experiments/experiment.h"
 #include "orbifold/experiments/sweep.h"
 #include "orbifold/experiments/sweep_journal.h"
+#include "orbifold/experiments/sweep_table.h"
 #include "orbifold/groups/group.h"
 #include "test_helpers.h"
 
@@ -332,6 +335,50 @@ TEST(SweepRun, EveryFileGetsItsRowBadMeshesInTheMiddle) {
   EXPECT_EQ(s.at("status_counts").at("error"), 2);
   EXPECT_EQ(s.at("sweep").at("ignored_files").size(), 1u);
   EXPECT_GT(fs::file_size(t / "out/sweep.png"), 1000u);
+}
+
+// CHOLMOD's supernodal factorization leaves GNU libgomp threads behind; a worker forked after it
+// waited forever for them in its own first factorization (found with the whole test binary in one
+// process; also `orbifold run` of a folder with an embed before a sweep, or Python embed then sweep).
+// Now such a sweep runs its meshes in-process, says so, and gives the table a fresh process gives.
+TEST(SweepRun, AfterAFactorizationInThisProcessTheSweepRunsInProcessWithTheSameTable) {
+  TempDir t("sweep_after_factor");
+  make_dataset(t / "data");
+  fs::create_directories(t / "fresh");
+  fs::create_directories(t / "after");
+  SweepConfig c = auto_sweep(t / "data");
+  c.jobs = 2;
+  // The reference table from forked workers, in a child process that has not factorized.
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    alarm(300);
+    try {
+      const SweepReport r = run_sweep(c, t / "fresh");
+      ::_exit(!r.in_process && r.complete ? 0 : 1);
+    } catch (...) {
+      ::_exit(2);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the reference sweep failed: " << status;
+
+  EmbedOptions o;
+  o.solver = LinearSolver::Cholmod;
+  ASSERT_TRUE(embed(make_icosphere(3), find_group("442"), {0, 1, 2}, o).usable());
+  ASSERT_TRUE(openmp_may_have_started());
+  alarm(300);  // a hang (the bug) fails the test instead of the ctest time limit
+  const SweepReport rep = run_sweep(c, t / "after");
+  alarm(0);
+  EXPECT_TRUE(rep.in_process);
+  EXPECT_TRUE(rep.complete);
+  std::vector<SweepRow> fresh = read_sweep_journal(t / ("fresh/" + std::string(kSweepJournalName)));
+  sort_sweep_rows(fresh);
+  EXPECT_EQ(rows_without_time(rep.rows), rows_without_time(fresh));
+  EXPECT_EQ(rep.rows.size(), 7u);
+  const json s = json::parse(slurp(t / "after/summary.json"));
+  EXPECT_NE(s.at("sweep").at("workers").get<std::string>().find("in-process"), std::string::npos);
 }
 
 TEST(SweepRun, StoppedAfterKMeshesThenResumedGivesTheSameTable) {

@@ -15,6 +15,7 @@
 #include <set>
 #include "orbifold/analysis/distortion_measures.h"
 #include "orbifold/core/errors.h"
+#include "orbifold/core/fork_safety.h"
 #include "orbifold/core/io.h"
 #include "orbifold/core/repair.h"
 #include "orbifold/embeddings/auto_marks.h"
@@ -281,9 +282,50 @@ SweepReport run_sweep(const SweepConfig& c, const std::string& dir, const Progre
     table.push_back(std::move(r));
   };
 
+  // A forked worker inherits this process's OpenMP thread pool without its threads and would wait
+  // for them forever in its first factorization (core/fork_safety.h): after one, run here.
+  rep.in_process = openmp_may_have_started();
+  if (rep.in_process && !tasks.empty())
+    std::fprintf(stderr,
+                 "orbifold: sweep: this process has already run a factorization (OpenMP threads), so the %zu "
+                 "meshes run in this process one after another instead of in %d forked workers\n",
+                 tasks.size(), c.jobs);
+  for (size_t k = 0; rep.in_process && k < tasks.size(); ++k) {
+    const Task& t = tasks[k];
+    const auto start = Clock::now();
+    const std::string keep = c.keep_outputs ? dir + "/meshes/" + keep_folder_name(t.mesh) : std::string();
+    if (!keep.empty()) fs::create_directories(keep, ec);
+    std::vector<SweepRow> rows;
+    std::string failure;
+    try {
+      rows = sweep_one_mesh(t.mesh, c, t.runs, keep);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    std::set<int> received;
+    for (SweepRow& r : rows) {
+      received.insert(r.run_index);
+      accept(std::move(r), t);
+    }
+    for (int id : t.runs) {
+      if (received.count(id)) continue;
+      SweepRow r;
+      r.mesh = t.mesh;
+      r.run = c.runs[static_cast<size_t>(id)].name;
+      r.run_index = id;
+      r.options_hash = options_hash[static_cast<size_t>(id)];
+      r.status = "error";
+      r.error = failure.empty() ? "the mesh's run ended without its row" : failure;
+      r.exit_code = 5;
+      r.seconds = since(start);
+      accept(std::move(r), t);
+    }
+    ++rep.processed;
+  }
+
   std::fflush(nullptr);  // nothing buffered may be written twice by the children
   std::vector<Worker> active;
-  size_t next = 0;
+  size_t next = rep.in_process ? tasks.size() : 0;
   while (next < tasks.size() || !active.empty()) {
     while (next < tasks.size() && static_cast<int>(active.size()) < c.jobs) {
       const Task& t = tasks[next];
@@ -388,6 +430,9 @@ SweepReport run_sweep(const SweepConfig& c, const std::string& dir, const Progre
                           {"crashed_workers", rep.crashed},
                           {"complete", rep.complete},
                           {"jobs", c.jobs},
+                          {"workers", rep.in_process ? "in-process (this process had run a factorization: forked "
+                                                       "workers would wait for its OpenMP threads)"
+                                                     : "forked"},
                           {"wall_s", since(t0)}};
   write_text_file_atomic(dir + "/summary.json", rep.summary.dump(2) + "\n");
   write_sweep_picture(table, dir + "/sweep.png", c.name + (c.shard.count > 1 ? " (shard " + c.shard.to_string() + ")" : ""));

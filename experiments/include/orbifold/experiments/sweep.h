@@ -58,6 +58,9 @@ struct SweepReport {
   int already_done = 0;    ///< meshes skipped: every run's row was in the journal with the same key
   int processed = 0;       ///< meshes run now
   int crashed = 0;         ///< worker processes that died (their rows say so)
+  /// The meshes ran in this process, not in forked workers: it had run a factorization before
+  /// (core/fork_safety.h); summary.json "workers" says so.
+  bool in_process = false;
   bool complete = false;   ///< every mesh of the shard has all its rows
   std::vector<SweepRow> rows;  ///< the table (sweep.csv), table order
   std::vector<std::string> ignored;  ///< listed files that are not meshes
