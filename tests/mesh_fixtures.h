@@ -69,4 +69,37 @@ inline TriMesh disk_with_chords(std::uint64_t seed, int nx = 12, int ny = 9) {
   return m;
 }
 
+/// A closed tube of radius 1 along z from 0 to `length` (n vertices per ring, rings about 0.8 of
+/// the ring's edge apart, quads split along one diagonal, every angle acute or right), closed by a
+/// fan at each end (apex vertices last: bottom at z = -0.5, top at z = length + 0.5). Vertex
+/// j * n + i is at angle 2 pi i / n on ring j. Outward orientation. A genus-0 mesh with a long
+/// protrusion: marks on ring 2 leave the far end exponentially small in a harmonic map.
+inline TriMesh capsule(double length, int n = 12) {
+  const double kPi = 3.14159265358979323846;
+  const double h = 0.8 * 2 * std::sin(kPi / n);
+  const int rings = static_cast<int>(std::ceil(length / h)) + 1;
+  TriMesh m;
+  m.V.resize(rings * n + 2, 3);
+  for (int j = 0; j < rings; ++j)
+    for (int i = 0; i < n; ++i)
+      m.V.row(j * n + i) << std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n), length * j / (rings - 1);
+  const int bottom = rings * n, top = bottom + 1;
+  m.V.row(bottom) << 0, 0, -0.5;
+  m.V.row(top) << 0, 0, length + 0.5;
+  std::vector<Eigen::Vector3i> F;
+  for (int j = 0; j + 1 < rings; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * n + i, b = j * n + (i + 1) % n, c = a + n, d = b + n;
+      F.emplace_back(a, b, d);
+      F.emplace_back(a, d, c);
+    }
+  for (int i = 0; i < n; ++i) {
+    F.emplace_back(bottom, (i + 1) % n, i);
+    F.emplace_back(top, (rings - 1) * n + i, (rings - 1) * n + (i + 1) % n);
+  }
+  m.F.resize(static_cast<int>(F.size()), 3);
+  for (size_t f = 0; f < F.size(); ++f) m.F.row(static_cast<int>(f)) = F[f].transpose();
+  return m;
+}
+
 }  // namespace orb::test

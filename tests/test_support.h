@@ -213,26 +213,41 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
   }
   // Pinned free vertices (torus base) carry no equation; they are few and excluded by kind.
   EXPECT_LT(worst, tol.harmonic) << "glued harmonic residual";
-  // Area: the image is one fundamental domain.
+  // Area: the image is one fundamental domain. Orientation, independently of the library's
+  // exact predicate: a face whose rounded doubled area exceeds 1e3 eps times the product of its
+  // two longest edges has that sign for certain (the rounding error is a few eps of it). Clearly
+  // positive and above the collapse bound (measure.h) twice over: the result must call it
+  // positive; clearly negative: flipped; far below the bound: not positive.
   double total = 0;
-  int flips = 0, true_flips = 0;
+  int clear_neg = 0, clear_pos = 0, clear_small = 0;
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double min_det = collapsed_area_bound(diam);
   for (int f = 0; f < oc.cut.F.rows(); ++f) {
     const Eigen::Vector2d a = uv.row(oc.cut.F(f, 0)), b = uv.row(oc.cut.F(f, 1)), c = uv.row(oc.cut.F(f, 2));
-    const double ar = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-    total += ar;
-    const double eps = std::numeric_limits<double>::epsilon();
-    const double round = 8 * eps * (b - a).norm() * (c - a).norm();
-    const double longest = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
-    const bool unresolved = std::abs(ar) <= round || longest <= 1e3 * eps * diam;
-    if (ar <= round || unresolved) ++flips;
-    if (ar < 0 && !unresolved) ++true_flips;
+    const double det = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    total += 0.5 * det;
+    double e[3] = {(b - a).norm(), (c - b).norm(), (a - c).norm()};
+    std::sort(e, e + 3);
+    const double sure = 1e3 * eps * e[1] * e[2];
+    if (det < -sure) ++clear_neg;
+    else if (det > sure && det > 2 * min_det) ++clear_pos;
+    else if (std::abs(det) + sure < 0.5 * min_det) ++clear_small;
   }
+  const int not_positive = r.flipped_faces + r.degenerate_faces + r.collapsed_faces;
+  EXPECT_GE(r.flipped_faces, clear_neg) << "a clearly flipped face is not counted as flipped";
+  EXPECT_LE(not_positive, oc.cut.F.rows() - clear_pos) << "a clearly positive, resolved face is counted as bad";
+  EXPECT_GE(not_positive, clear_neg + clear_small) << "a face far below the resolution is counted as positive";
   // With positive weights no face may be flipped; faces collapsed below double precision (a
   // property of the mesh and cone placement, not of the solve) are allowed when tol says so.
-  if (tol.expect_no_flips) EXPECT_EQ(true_flips, 0) << "flipped faces";
-  if (tol.expect_no_flips && !tol.allow_collapsed) EXPECT_EQ(flips, 0) << "degenerate faces";
+  if (tol.expect_no_flips) {
+    EXPECT_EQ(clear_neg, 0) << "flipped faces";
+    EXPECT_EQ(r.flipped_faces, 0) << "flipped faces (exact)";
+  }
+  if (tol.expect_no_flips && !tol.allow_collapsed) {
+    EXPECT_EQ(clear_pos, oc.cut.F.rows()) << "faces that are not clearly positive and resolved";
+    EXPECT_EQ(not_positive, 0) << "degenerate or collapsed faces";
+  }
   EXPECT_NEAR(total, t.area(), tol.area * t.area()) << "image area differs from the tile area";
-  EXPECT_EQ(flips, r.flipped_faces + r.degenerate_faces) << "result's flip count disagrees";
 }
 
 }  // namespace orb::test

@@ -65,6 +65,7 @@ inline double approx_det(const Eigen::Vector2d& a, const Eigen::Vector2d& b, con
 
 constexpr NameEntry<TriangleOrientation> kOrientationNames[] = {{TriangleOrientation::Positive, "positive"},
                                                                 {TriangleOrientation::Collapsed, "collapsed"},
+                                                                {TriangleOrientation::Degenerate, "degenerate"},
                                                                 {TriangleOrientation::Flipped, "flipped"}};
 
 }  // namespace
@@ -81,14 +82,14 @@ int orient2d_sign(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eige
 ORB_DEFINE_NAME_TABLE(TriangleOrientation, "triangle orientation", kOrientationNames, all_triangle_orientations)
 
 TriangleOrientation classify_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                              double min_size) {
-  const int s = orient2d_sign(a, b, c);
-  if (s < 0) return TriangleOrientation::Flipped;
+                                      double min_det) {
   double bound;
   const double det = approx_det(a, b, c, bound);
-  const double longest = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
-  if (s == 0 || det <= bound || longest <= min_size) return TriangleOrientation::Collapsed;
-  return TriangleOrientation::Positive;
+  if (det > bound) return det <= min_det ? TriangleOrientation::Collapsed : TriangleOrientation::Positive;
+  if (-det > bound) return TriangleOrientation::Flipped;
+  // The rounded value cannot tell the sign (or is NaN): decide exactly.
+  const int s = orient2d_sign(a, b, c);
+  return s < 0 ? TriangleOrientation::Flipped : s == 0 ? TriangleOrientation::Degenerate : TriangleOrientation::Collapsed;
 }
 
 }  // namespace orb

@@ -16,6 +16,7 @@
 #include "orbifold/core/progress.h"
 #include "orbifold/embeddings/frames.h"
 #include "orbifold/embeddings/glued_system.h"
+#include "orbifold/embeddings/map_quality.h"
 #include "orbifold/embeddings/measure.h"
 #include "orbifold/embeddings/shape_fix.h"
 
@@ -34,12 +35,25 @@ LinearSystemSolverOptions EmbedOptions::linear_solver_options(bool symmetric) co
   return linear_solver_options_of(*this, symmetric);
 }
 
+bool tile_shape_valid(const Eigen::Matrix2d& D, std::string* why) {
+  auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
+  if (!D.allFinite() || !(D.determinant() > 1e-12) || !(D.determinant() < 1e12))
+    return fail("tile_shape must be a finite 2x2 map with a determinant in (1e-12, 1e12)");
+  const Eigen::Vector2d sv = Eigen::JacobiSVD<Eigen::Matrix2d>(D).singularValues();
+  if (!(sv[0] <= kMaxTileAspect * (1 + 1e-9) * sv[1])) {  // (1 + 1e-9): diag(1e4, 1e-4) is at the bound
+    std::ostringstream s;
+    s << "tile_shape stretches the tile by " << sv[0] / sv[1] << " (ratio of its singular values); at most "
+      << kMaxTileAspect << " is accepted: beyond it the UVs lose the precision the seam check needs";
+    return fail(s.str());
+  }
+  return true;
+}
+
 bool EmbedOptions::valid(std::string* why) const {
   auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
   if (!(max_residual > 0) || !std::isfinite(max_residual)) return fail("max_residual must be a positive number");
   if (!linear_solver_options(true).valid(why)) return false;
-  if (!tile_shape.allFinite() || !(tile_shape.determinant() > 1e-12))
-    return fail("tile_shape must be a finite 2x2 map with positive determinant");
+  if (!tile_shape_valid(tile_shape, why)) return false;
   if (weights == WeightType::MeanValue &&
       needs_symmetric(solver))
     return fail(std::string("mean-value weights give a non-symmetric system; solver '") + to_string(solver) +
@@ -177,17 +191,35 @@ struct OrbifoldSolver::Impl {
     return reconstruct_copies(frames, orbifold_copy_maps(oc, frames, D), z);
   }
 
-  /// Residuals of every equation family, flips, area, distortion (from the faces' Jacobians J).
-  void measure(EmbedResult& r, const Eigen::Matrix2d& D, const std::vector<Eigen::Matrix2d>& J) const {
+  /// Residuals of every equation family, the exact orientation census, distortion (from the
+  /// faces' Jacobians J), and the findings they give (last_verdict: flipped / zero-area /
+  /// collapsed faces, extreme K).
+  FaceVerdict last_verdict;
+  void measure(EmbedResult& r, const Eigen::Matrix2d& D, const std::vector<Eigen::Matrix2d>& J) {
     r.residuals = orbifold_residuals(oc, equations(), frames, r.uv, r.tile, D);
     r.harmonic_residual = r.residuals.harmonic;
     const FaceOrientation o = face_orientation(oc.cut.F, r.uv, tile_diameter(r.tile));
     r.flipped_faces += o.flipped;
     r.degenerate_faces += o.degenerate;
+    r.collapsed_faces += o.collapsed;
+    const RowMat3i F3 = faces_in_mesh_ids(oc.cut);
     const FaceDistortion d = face_conformal_distortion(J, face_area3);
     r.distortion = d.per_face;
     r.distortion_mean = d.mean;
     r.distortion_max = d.max;
+    MapQualityInput q;
+    q.V = &mesh.V;
+    q.F3 = &F3;
+    for (const std::string& role : oc.mark_roles) q.marks.push_back(oc.role_vertex.at(role));
+    q.unit = unit;
+    q.center = center;
+    const NegativeWeightPolicy p = wstats.policy;
+    if (wstats.clamped_edges > 0 && p != NegativeWeightPolicy::Keep)
+      q.distortion_cause = std::to_string(wstats.clamped_edges) + " negative cotan weights were replaced (" +
+                           to_string(p) + " policy; small weights let regions collapse): try --negative-weights keep "
+                           "(the default) or mvc";
+    last_verdict = face_verdict(o, r.distortion, q);
+    r.findings = last_verdict.findings;
   }
 
   /// Solve for shape D (warm-started for the iterative paths), reconstruct, shape fix, measure.
@@ -314,12 +346,12 @@ struct OrbifoldSolver::Impl {
       r.status = EmbedStatus::InaccurateSolve;
       msg << "residual too large (harmonic " << r.residuals.harmonic << ", twin " << r.residuals.twin
           << "): the result is not usable";
-    } else if (r.flipped_faces + r.degenerate_faces > 0) {
-      r.status = EmbedStatus::FlippedFaces;
-      msg << r.flipped_faces << " flipped and " << r.degenerate_faces
-          << " degenerate faces (flat, or collapsed below double precision far from the cones): not a bijective map"
-          << (r.weight_stats.negative_edges > 0 && opt.negative_weights == NegativeWeightPolicy::Keep
-                  ? " (negative cotan weights were kept)" : "");
+    } else {
+      r.status = last_verdict.status;
+      msg << last_verdict.message;
+      if (r.flipped_faces + r.degenerate_faces > 0 && r.weight_stats.negative_edges > 0 &&
+          opt.negative_weights == NegativeWeightPolicy::Keep)
+        msg << " (negative cotan weights were kept)";
     }
     r.message = msg.str();
     return r;
@@ -344,7 +376,8 @@ OrbifoldSolver::~OrbifoldSolver() = default;
 OrbifoldSolver::OrbifoldSolver(OrbifoldSolver&&) noexcept = default;
 namespace {
 void check_shape(const Eigen::Matrix2d& D, const Tile& t, const WallpaperGroup& g) {
-  if (!(D.determinant() > 1e-12)) throw InputError("tile shape map must have a positive determinant");
+  std::string why;
+  if (!tile_shape_valid(D, &why)) throw InputError(why);
   for (const auto& s : t.sides)
     if ((D * s.g.A - s.g.A * D).norm() > 1e-9 * D.norm())
       throw InputError("tile shape map does not commute with the point group of " + g.conway +

@@ -17,7 +17,7 @@ std::string EmbedResult::brief_report() const {
   std::ostringstream s;
   s.precision(4);
   s << method << " " << group_conway << " (" << group_iuc << "): " << to_string(status) << ", " << uv_faces.rows()
-    << " faces, " << flipped_faces << " flipped, " << degenerate_faces << " degenerate; distortion mean "
+    << " faces, " << flipped_faces << " flipped, " << degenerate_faces << " degenerate, " << collapsed_faces << " collapsed; distortion mean "
     << distortion_mean << " max " << distortion_max << "; residuals harmonic " << residuals.harmonic << " twin "
     << residuals.twin << "; " << times.total << " s";
   s << "\n  " << unknowns << " unknowns, solver: " << (solver.empty() ? "none" : solver);

@@ -4,6 +4,7 @@
 #include <limits>
 #include "orbifold/core/distortion.h"
 #include "orbifold/core/errors.h"
+#include "orbifold/core/orient2d.h"
 
 namespace orb {
 
@@ -37,21 +38,27 @@ double glued_harmonic_residual(const GluedEquations& eq, const ConstraintFrames&
   return res;
 }
 
+double collapsed_area_bound(double scale) {
+  const double u = std::numeric_limits<double>::epsilon() * scale;
+  return 1e4 * u * u;
+}
+
 FaceOrientation face_orientation(const RowMat3i& F, const RowMat2d& uv, double scale) {
   FaceOrientation o;
-  const double eps = std::numeric_limits<double>::epsilon();
+  const double min_det = collapsed_area_bound(scale);
   for (int f = 0; f < F.rows(); ++f) {
     const Eigen::Vector2d a = uv.row(F(f, 0)), b = uv.row(F(f, 1)), c = uv.row(F(f, 2));
-    const double ar = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-    o.total_area += ar;
-    // Degenerate: the sign of the area is below what double rounding can resolve, either
-    // because the triangle is flat or because it collapsed to a point at the precision of the
-    // coordinates (harmonic maps shrink protrusions far from the cones exponentially).
-    const double tol = 8 * eps * (b - a).norm() * (c - a).norm();
-    const double longest = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
-    if (std::abs(ar) <= tol || longest <= 1e3 * eps * scale) ++o.degenerate;
-    else if (ar < 0) ++o.flipped;
+    o.total_area += 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    switch (classify_triangle(a, b, c, min_det)) {
+      case TriangleOrientation::Positive: break;
+      case TriangleOrientation::Collapsed: o.collapsed_ids.push_back(f); break;
+      case TriangleOrientation::Degenerate: o.degenerate_ids.push_back(f); break;
+      case TriangleOrientation::Flipped: o.flipped_ids.push_back(f); break;
+    }
   }
+  o.flipped = static_cast<int>(o.flipped_ids.size());
+  o.degenerate = static_cast<int>(o.degenerate_ids.size());
+  o.collapsed = static_cast<int>(o.collapsed_ids.size());
   return o;
 }
 

@@ -6,13 +6,8 @@
 namespace orb {
 
 namespace {
-constexpr NameEntry<MapStatus> kStatusNames[] = {{MapStatus::Ok, "ok"},
-                                   {MapStatus::InaccurateSolve, "inaccurate-solve"},
-                                   {MapStatus::FlippedFaces, "flipped-faces"}};
 double finite_or(double x, double alt) { return std::isfinite(x) ? x : alt; }
 }  // namespace
-
-ORB_DEFINE_NAME_TABLE(MapStatus, "map status", kStatusNames, all_map_statuses)
 
 double StageTimes::sum() const {
   return validate + cut + weights + assemble + analyze + factorize + solve + shape_fix + measure;
@@ -29,7 +24,7 @@ std::string ParameterizationResult::brief_report() const {
   std::ostringstream s;
   s.precision(4);
   s << method << ": " << to_string(status) << ", " << uv_faces.rows() << " faces, " << flipped_faces << " flipped, "
-    << degenerate_faces << " degenerate; distortion mean " << distortion_mean << " max " << distortion_max
+    << degenerate_faces << " degenerate, " << collapsed_faces << " collapsed; distortion mean " << distortion_mean << " max " << distortion_max
     << "; harmonic residual " << harmonic_residual << "; " << times.total << " s";
   s << "\n  " << unknowns << " unknowns, solver: " << (solver.empty() ? "none" : solver);
   if (solver_iterations > 0) s << " (" << solver_iterations << " iterations)";
@@ -48,6 +43,10 @@ nlohmann::json ParameterizationResult::to_json() const {
   j["faces"] = uv_faces.rows();
   j["flipped_faces"] = flipped_faces;
   j["degenerate_faces"] = degenerate_faces;
+  j["collapsed_faces"] = collapsed_faces;
+  nlohmann::json fj = nlohmann::json::array();
+  for (const MapWarning& w : findings) fj.push_back(w.to_json());
+  j["findings"] = fj;
   j["distortion"] = {{"area_weighted_mean", distortion_mean}, {"max", finite_or(distortion_max, -1)}};
   j["harmonic_residual"] = harmonic_residual;
   j["unknowns"] = unknowns;

@@ -189,6 +189,7 @@ ParameterizationResult tutte_fixed_boundary(const TriMesh& mesh, const TutteOpti
   const FaceOrientation o = face_orientation(mesh.F, r.uv, diam);
   r.flipped_faces = o.flipped;
   r.degenerate_faces = o.degenerate;
+  r.collapsed_faces = o.collapsed;
   const FaceDistortion d = face_conformal_distortion(mesh.V, mesh.F, r.uv, mesh.F);
   r.distortion = d.per_face;
   r.distortion_mean = d.mean;
@@ -200,11 +201,16 @@ ParameterizationResult tutte_fixed_boundary(const TriMesh& mesh, const TutteOpti
   if (!(r.harmonic_residual <= opt.max_residual) || !r.uv.allFinite()) {
     r.status = MapStatus::InaccurateSolve;
     msg << "residual too large (harmonic " << r.harmonic_residual << "): the result is not usable";
-  } else if (r.flipped_faces + r.degenerate_faces > 0) {
-    r.status = MapStatus::FlippedFaces;
-    msg << r.flipped_faces << " flipped and " << r.degenerate_faces << " degenerate faces: not a bijective map"
-        << (ws.negative_edges > 0 && opt.negative_weights == NegativeWeightPolicy::Keep
-                ? " (negative cotan weights were kept)" : "");
+  } else {
+    MapQualityInput q;
+    q.V = &mesh.V;
+    q.F3 = &mesh.F;
+    const FaceVerdict v = face_verdict(o, r.distortion, q);
+    r.status = v.status;
+    r.findings = v.findings;
+    msg << v.message;
+    if (r.flipped_faces + r.degenerate_faces > 0 && ws.negative_edges > 0 && opt.negative_weights == NegativeWeightPolicy::Keep)
+      msg << " (negative cotan weights were kept)";
   }
   r.message = msg.str();
   return r;

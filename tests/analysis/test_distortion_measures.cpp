@@ -115,12 +115,45 @@ TEST(DistortionMeasures, AreaDistortionOfTwoFacesScaledDifferently) {
   // Totals: 3D 1, plane 0.5 + 2 = 2.5; normalized shares 0.5/2.5 vs 0.5, 2/2.5 vs 0.5.
   EXPECT_NEAR(fm.of("area_log")[0], std::log(0.2 / 0.5), 1e-12);
   EXPECT_NEAR(fm.of("area_log")[1], std::log(0.8 / 0.5), 1e-12);
-  // A flipped face: NaN area distortion, infinite conformal and symmetric Dirichlet.
+  // A flipped face: NaN area distortion, infinite symmetric Dirichlet (K: see the next test).
   uv.row(1).swap(uv.row(2));
   const FaceMeasures flip = face_measures(V, F, uv, Fuv);
   EXPECT_TRUE(std::isnan(flip.of("area_log")[0]));
   EXPECT_TRUE(std::isinf(flip.of("symmetric_dirichlet")[0]));
   EXPECT_THROW(face_measures(V, F, uv, RowMat3i(Fuv.topRows(1))), InputError);
+}
+
+// The header's contract for flipped and zero-area faces (distortion_measures.h): K is the ratio of
+// the singular values whatever the orientation, so a mirror image keeps the K of the map it
+// mirrors; the orientation-aware measures say it is flipped.
+TEST(DistortionMeasures, FlippedFaceKeepsTheSingularValueRatioZeroAreaIsInfinite) {
+  auto rot = [](double a) { Eigen::Matrix2d R; R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a); return R; };
+  const Eigen::Matrix2d M = rot(0.3) * Eigen::Vector2d(3.0, 0.5).asDiagonal() * rot(-1.1);  // K = 6
+  const Eigen::Matrix2d reflect = Eigen::Vector2d(1.0, -1.0).asDiagonal();
+  for (const Eigen::Matrix2d& A : {Eigen::Matrix2d(reflect), Eigen::Matrix2d(reflect * M)}) {
+    const Mapped m = affine_image(A);
+    const FaceMeasures fm = face_measures(m.V, m.F, m.uv, m.F);
+    const double k = A.isApprox(reflect) ? 1.0 : 6.0;
+    for (int f = 0; f < m.F.rows(); ++f) {
+      EXPECT_NEAR(fm.of("conformal")[f], k, 1e-9) << "K of a flipped face is finite: s1/s2";
+      EXPECT_TRUE(std::isnan(fm.of("area_log")[f]));
+      EXPECT_TRUE(std::isinf(fm.of("symmetric_dirichlet")[f]));
+      EXPECT_NEAR(fm.of("dirichlet")[f], A.squaredNorm(), 1e-9);
+      const double lscm = std::pow(A(0, 0) - A(1, 1), 2) + std::pow(A(0, 1) + A(1, 0), 2);
+      EXPECT_NEAR(fm.of("lscm")[f], lscm, 1e-9);
+    }
+    if (A.isApprox(reflect)) EXPECT_NEAR(fm.of("lscm")[0], 4.0, 1e-12);
+  }
+  // Zero-area image (rank 1): K and symmetric Dirichlet infinite, area_log NaN.
+  Eigen::Matrix2d P;
+  P << 1, 0, 0, 0;
+  const Mapped z = affine_image(P);
+  const FaceMeasures fz = face_measures(z.V, z.F, z.uv, z.F);
+  for (int f = 0; f < z.F.rows(); ++f) {
+    EXPECT_TRUE(std::isinf(fz.of("conformal")[f]));
+    EXPECT_TRUE(std::isinf(fz.of("symmetric_dirichlet")[f]));
+    EXPECT_TRUE(std::isnan(fz.of("area_log")[f]));
+  }
 }
 
 TEST(DistortionMeasures, StatisticsByHand) {

@@ -67,18 +67,36 @@ TEST(Orient2d, ExactlyCollinearAndTinyTriangles) {
 TEST(Orient2d, ClassificationOverEveryValue) {
   std::set<std::string> names;
   for (TriangleOrientation o : all_triangle_orientations()) EXPECT_TRUE(names.insert(to_string(o)).second);
-  EXPECT_EQ(names, (std::set<std::string>{"positive", "collapsed", "flipped"}));
+  EXPECT_EQ(names, (std::set<std::string>{"positive", "collapsed", "degenerate", "flipped"}));
   const Eigen::Vector2d o(0.3, 0.7);
   EXPECT_EQ(classify_triangle(o, o + Eigen::Vector2d(1, 0), o + Eigen::Vector2d(0, 1)), TriangleOrientation::Positive);
   EXPECT_EQ(classify_triangle(o, o + Eigen::Vector2d(0, 1), o + Eigen::Vector2d(1, 0)), TriangleOrientation::Flipped);
-  // Positive, but a sliver far below the resolution of coordinates near 1: collapsed, not flipped.
+  // Positive, but a one-ulp triangle near (1, 1): doubled area 2^-104, below a size bound of
+  // 1e4 ulp^2 (the embedding's resolution): collapsed, not flipped.
+  const double ulp = std::ldexp(1.0, -52);
   const Eigen::Vector2d p(1.0, 1.0), q(std::nextafter(1.0, 2.0), 1.0), r(1.0, std::nextafter(1.0, 2.0));
   EXPECT_EQ(orient2d_sign(p, q, r), 1);
-  EXPECT_EQ(classify_triangle(p, q, r, 1e-12), TriangleOrientation::Collapsed);
-  // Exactly collinear: collapsed.
-  EXPECT_EQ(classify_triangle({0.5, 0.5}, {12, 12}, {24, 24}), TriangleOrientation::Collapsed);
+  EXPECT_EQ(classify_triangle(p, q, r, 1e4 * ulp * ulp), TriangleOrientation::Collapsed);
+  EXPECT_EQ(classify_triangle(p, q, r), TriangleOrientation::Positive);  // no size bound: resolved and positive
   // A clockwise sliver is flipped however small.
-  EXPECT_EQ(classify_triangle(p, r, q, 1e-12), TriangleOrientation::Flipped);
+  EXPECT_EQ(classify_triangle(p, r, q, 1e4 * ulp * ulp), TriangleOrientation::Flipped);
+  // Exactly collinear, also where rounding gives a non-zero value: degenerate.
+  EXPECT_EQ(classify_triangle({0.5, 0.5}, {12, 12}, {24, 24}), TriangleOrientation::Degenerate);
+  EXPECT_EQ(classify_triangle(p, p, q), TriangleOrientation::Degenerate);
+  EXPECT_EQ(classify_triangle(p, {NAN, 1}, q), TriangleOrientation::Degenerate);
+  // Exactly positive but within the rounding of its own area (k ulps off the diagonal, far
+  // out): collapsed whatever the size bound; exactly negative ones: flipped.
+  Eigen::Vector2d ak(0.5, 0.5);
+  int collapsed = 0;
+  for (int k = 1; k < 64; ++k) {
+    ak.x() = std::nextafter(ak.x(), 1.0);
+    EXPECT_EQ(classify_triangle(ak, {12, 12}, {24, 24}), TriangleOrientation::Flipped) << k;
+    const TriangleOrientation up = classify_triangle(Eigen::Vector2d(0.5, ak.x()), {12, 12}, {24, 24});
+    EXPECT_NE(up, TriangleOrientation::Flipped);
+    EXPECT_NE(up, TriangleOrientation::Degenerate);
+    collapsed += up == TriangleOrientation::Collapsed;
+  }
+  EXPECT_GT(collapsed, 0) << "some of these must be below the rounding bound";
   // Small but well resolved (no size bound): positive.
   EXPECT_EQ(classify_triangle({0, 0}, {1e-100, 0}, {0, 1e-100}), TriangleOrientation::Positive);
 }

@@ -58,13 +58,21 @@ TEST_P(RealMesh, PositiveWeightsGiveAnExactBijectiveEmbedding) {
   tol.allow_collapsed = true;
   test::expect_orbifold_invariants(m, g, r, c.w, tol);
   EXPECT_EQ(r.flipped_faces, 0) << r.message;
-  if (r.degenerate_faces == 0) {
-    EXPECT_EQ(r.status, EmbedStatus::Ok) << r.message;
-  } else {
+  // Collapsed faces are a warning (bijective, exit 0) naming the region and a hint; zero-area
+  // faces are not bijective.
+  if (r.degenerate_faces > 0) {
     EXPECT_EQ(r.status, EmbedStatus::FlippedFaces);
-    std::printf("%s %s %s: %d faces collapsed below double precision (flagged not usable)\n", c.file.c_str(),
-                c.group.c_str(), to_string(c.w), r.degenerate_faces);
+  } else if (r.collapsed_faces > 0) {
+    EXPECT_EQ(r.status, EmbedStatus::CollapsedFaces) << r.message;
+    EXPECT_TRUE(r.usable());
+    EXPECT_NE(r.message.find("--cones auto"), std::string::npos) << r.message;
+  } else {
+    EXPECT_TRUE(r.status == EmbedStatus::Ok || r.status == EmbedStatus::ExtremeDistortion) << r.message;
+    EXPECT_EQ(r.status == EmbedStatus::ExtremeDistortion, r.distortion_max > kExtremeDistortion) << r.message;
   }
+  if (r.status != EmbedStatus::Ok)
+    std::printf("%s %s %s: %s: %d zero-area, %d collapsed faces, max K %.3g\n", c.file.c_str(), c.group.c_str(),
+                to_string(c.w), to_string(r.status), r.degenerate_faces, r.collapsed_faces, r.distortion_max);
 }
 
 // Tests are generated from the manifest; an empty list (no shared folder) is allowed.

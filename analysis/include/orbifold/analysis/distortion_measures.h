@@ -1,6 +1,10 @@
 #pragma once
 // Per-face distortion measures of a planar map of a triangle mesh (the rows of measure_table.h:
 // conformal K, area_log, dirichlet, lscm, symmetric_dirichlet, ...), and their statistics.
+// Flipped faces (det J < 0): conformal is still s1 / s2, finite and blind to orientation (a
+// mirrored similarity has K = 1; flips are counted apart, e.g. LayoutMeasurement::flipped_faces);
+// area_log is NaN, symmetric_dirichlet inf, lscm finite (a reflection has lscm 4). Zero-area
+// images (det J = 0): conformal and symmetric_dirichlet inf, area_log NaN.
 #include <string>
 #include <vector>
 #include <Eigen/Core>

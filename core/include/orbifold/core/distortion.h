@@ -22,7 +22,8 @@ std::vector<Eigen::Matrix2d> face_jacobians(const std::vector<Eigen::Matrix2d>& 
 /// 3D face areas (#F).
 Eigen::VectorXd face_areas(const RowMat3d& V, const RowMat3i& F);
 
-/// sigma_max / sigma_min of J (>= 1; +inf if singular or NaN).
+/// sigma_max / sigma_min of J (>= 1; +inf if singular or NaN). Blind to orientation: J and J
+/// composed with a reflection give the same value.
 double conformal_distortion(const Eigen::Matrix2d& J);
 
 /// Q (4x4, symmetric PSD) with E(L) = vec(L)^T Q vec(L) = sum_f area_f * LSCM(L J_f), where

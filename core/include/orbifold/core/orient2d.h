@@ -14,19 +14,21 @@ int orient2d_sign(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eige
 
 /// How a triangle's image is oriented, in the sense of the embedding checks.
 enum class TriangleOrientation {
-  Positive,   ///< positive area that double arithmetic resolves
-  Collapsed,  ///< exactly positive or zero, but below the resolution of its coordinates
-  Flipped,    ///< exactly negative
+  Positive,    ///< exactly positive, resolved by double arithmetic and not below the size bound
+  Collapsed,   ///< exactly positive, but below the size bound or within the rounding of its own area
+  Degenerate,  ///< exactly zero: collinear or coincident corners
+  Flipped,     ///< exactly negative
 };
-const char* to_string(TriangleOrientation o);  ///< "positive", "collapsed", "flipped"
+const char* to_string(TriangleOrientation o);  ///< "positive", "collapsed", "degenerate", "flipped"
 const std::vector<TriangleOrientation>& all_triangle_orientations();
 template <> const NameTable<TriangleOrientation>& name_table<TriangleOrientation>();  ///< core/name_table.h
 
-/// Classifies (a, b, c): Flipped iff the exact orientation is negative; Collapsed iff it is
-/// non-negative and the rounded area is within the rounding error bound of its computation
-/// (the floating-point value alone cannot tell its sign), or the triangle is shorter than
-/// `min_size` (e.g. a few ulps of the tile's diameter); Positive otherwise.
+/// Classifies (a, b, c) by the exact sign of det = 2 * signed area: Flipped iff det < 0,
+/// Degenerate iff det == 0 (or a coordinate is not finite); for det > 0, Collapsed iff
+/// det <= min_det or the rounded det is within its rounding error bound (a sliver flat at double
+/// precision), else Positive. Fast: the exact expansion runs only when the rounded det is within
+/// its error bound.
 TriangleOrientation classify_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                              double min_size = 0);
+                                      double min_det = 0);
 
 }  // namespace orb

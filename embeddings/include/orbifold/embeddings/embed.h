@@ -20,6 +20,14 @@
 
 namespace orb {
 
+/// The most a tile shape may stretch the tile (ratio of the singular values of tile_shape). The
+/// seam check resolves positions to 1e-9 of the tile size and a tile stretched by s carries
+/// rounding of about eps sqrt(s) of it, so s must stay far below (1e-9 / eps)^2 ~ 2e13.
+constexpr double kMaxTileAspect = 1e8;
+/// tile_shape's check: finite, determinant in (1e-12, 1e12), stretch at most kMaxTileAspect; else
+/// false with the reason in *why.
+bool tile_shape_valid(const Eigen::Matrix2d& D, std::string* why);
+
 struct EmbedOptions {
   WeightType weights = WeightType::Cotan;
   /// Default from the README table "Negative cotan weights": keep (with flip_fallback) has the

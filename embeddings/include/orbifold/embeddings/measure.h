@@ -30,12 +30,20 @@ double glued_harmonic_residual(const GluedEquations& eq, const ConstraintFrames&
                                const std::vector<Eigen::Matrix2d>& A, const std::vector<int>& copy_vertex,
                                const RowMat2d& uv, double scale);
 
-/// Signed-area census of a planar triangulation. F: #F by 3 rows of uv (#Vc by 2); scale: the
-/// size of the image (a face whose longest edge is below 1e3 eps scale counts as degenerate).
+/// The size below which a face of an image of diameter `scale` counts as collapsed: doubled area
+/// 1e4 (eps scale)^2 (eps = 2^-52), a square of 100 x 100 ulps at that scale. Rounding its
+/// corners to doubles then changes its shape (and K) by about 1% or more.
+double collapsed_area_bound(double scale);
+
+/// Exact orientation census of a planar triangulation (core/orient2d.h classify_triangle with
+/// min_det = collapsed_area_bound(scale)). F: #F by 3 rows of uv (#Vc by 2); scale: the size of
+/// the image (tile diameter). Only faces near zero area take the exact (slow) path.
 struct FaceOrientation {
-  int flipped = 0;       ///< negative signed area (clearly resolved)
-  int degenerate = 0;    ///< |signed area| below what double rounding resolves, or collapsed to a point
+  int flipped = 0;       ///< exactly negative signed area: not bijective
+  int degenerate = 0;    ///< exactly zero signed area (collinear or coincident corners): not bijective
+  int collapsed = 0;     ///< exactly positive but below collapsed_area_bound or flat at double precision
   double total_area = 0; ///< sum of signed areas
+  std::vector<int> flipped_ids, degenerate_ids, collapsed_ids;  ///< face ids, ascending
 };
 FaceOrientation face_orientation(const RowMat3i& F, const RowMat2d& uv, double scale);
 

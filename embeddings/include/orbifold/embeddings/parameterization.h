@@ -7,16 +7,10 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include "orbifold/core/mesh.h"
-#include "orbifold/core/name_table.h"
+#include "orbifold/embeddings/map_quality.h"
+#include "orbifold/embeddings/map_status.h"
 
 namespace orb {
-
-/// Whether a result is a usable map. Ok: usable; InaccurateSolve: residual too large (or not
-/// finite); FlippedFaces: solved, but some faces are flipped or degenerate (not bijective).
-enum class MapStatus { Ok, InaccurateSolve, FlippedFaces };
-const char* to_string(MapStatus s);  ///< "ok", "inaccurate-solve", "flipped-faces"
-const std::vector<MapStatus>& all_map_statuses();
-template <> const NameTable<MapStatus>& name_table<MapStatus>();  ///< core/name_table.h
 
 /// Seconds per stage (stages a method does not have stay 0).
 struct StageTimes {
@@ -31,10 +25,15 @@ struct ParameterizationResult {
   std::string method;             ///< "orbifold-tutte", "tutte-fixed-boundary", ...
   nlohmann::json options = nlohmann::json::object();  ///< the options it ran with
   MapStatus status = MapStatus::Ok;
-  std::string message;            ///< why the status is not ok
+  std::string message;            ///< why the status is not ok (every finding's message)
   RowMat2d uv;                    ///< #Vc by 2, one UV per vertex of the cut mesh
   RowMat3i uv_faces;              ///< #F by 3 rows of uv: corner (f, k) of the mesh has uv.row(uv_faces(f, k)) (cut orientation)
-  int flipped_faces = 0, degenerate_faces = 0;
+  /// Exact orientation census (measure.h face_orientation): flipped = negative, degenerate =
+  /// zero, collapsed = positive but below double-precision resolution.
+  int flipped_faces = 0, degenerate_faces = 0, collapsed_faces = 0;
+  /// What the status rests on: flipped / zero-area / collapsed faces, extreme distortion, each
+  /// with its faces, their region and a hint (map_quality.h); empty for a clean map.
+  std::vector<MapWarning> findings;
   Eigen::VectorXd distortion;     ///< #F conformal distortion sigma_max / sigma_min (inf if degenerate)
   double distortion_mean = 0;     ///< area-weighted mean (3D areas)
   double distortion_max = 0;
@@ -51,7 +50,8 @@ struct ParameterizationResult {
   ParameterizationResult& operator=(const ParameterizationResult&) = default;
   ParameterizationResult& operator=(ParameterizationResult&&) noexcept = default;
   virtual ~ParameterizationResult() = default;
-  bool usable() const { return status == MapStatus::Ok; }
+  /// Ok or a warning status (CollapsedFaces, ExtremeDistortion): the map is bijective.
+  bool usable() const { return is_usable(status); }
   /// One or two lines: method, status, faces/flips, distortion, residual, time, solver.
   virtual std::string brief_report() const;
   /// method, options, status, usable, message, counts, measures, solver, timings_s.
