@@ -139,13 +139,15 @@ int main(int argc, char** argv) {
           j.update({{"status", orb::to_string(r.status)}, {"negative_edges", negative},
                     {"clamped_entries", r.weight_stats.clamped_edges}, {"mean_K", r.distortion_mean},
                     {"max_K", std::isfinite(r.distortion_max) ? r.distortion_max : -1.0},
-                    {"flipped", r.flipped_faces}, {"degenerate", r.degenerate_faces}, {"total_s", r.times.total},
+                    {"flipped", r.flipped_faces}, {"degenerate", r.degenerate_faces},
+                    {"collapsed", r.collapsed_faces}, {"total_s", r.times.total},
                     {"wall_s", wall}, {"solver", r.solver}, {"applied", orb::to_string(r.weight_stats.policy)},
                     {"fallback", r.weight_fallback}});
           line += " " + fmt(r.distortion_mean, 3) + " / " +
                   (std::isfinite(r.distortion_max) ? fmtg(r.distortion_max) : std::string("inf")) + ", " +
                   std::to_string(r.flipped_faces) + " fl" +
-                  (r.degenerate_faces ? ", " + std::to_string(r.degenerate_faces) + " deg" : std::string()) + ", " +
+                  (r.degenerate_faces ? ", " + std::to_string(r.degenerate_faces) + " deg" : std::string()) +
+                  (r.collapsed_faces ? ", " + std::to_string(r.collapsed_faces) + " coll" : std::string()) + ", " +
                   fmt(wall, 2) + " s" + (r.weight_fallback.empty() ? "" : " (fell back)") + " |";
         } catch (const orb::Error& e) {
           j["error"] = e.what();

@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 #include "orbifold/core/errors.h"
 #include "orbifold/core/number_text.h"
+#include "orbifold/core/orient2d.h"
+#include "orbifold/embeddings/measure.h"
 
 namespace orb {
 
@@ -38,17 +40,21 @@ LayoutMeasurement measure_layout(const RowMat3d& V, const RowMat3i& F3, const Ro
   for (Eigen::Index i = 0; i < V.rows(); ++i)
     if (!V.row(i).allFinite()) throw InputError("3D vertex " + std::to_string(i) + " is not finite");
   const double eps = std::numeric_limits<double>::epsilon();
+  const double min_det = collapsed_area_bound((uv.colwise().maxCoeff() - uv.colwise().minCoeff()).norm());
   std::vector<int> flat3, flat_uv;
   LayoutMeasurement m;
   for (int f = 0; f < F3.rows(); ++f) {
     const Eigen::Vector3d a = V.row(F3(f, 0)), b = V.row(F3(f, 1)), c = V.row(F3(f, 2));
     const double e1 = (b - a).norm(), e2 = (c - a).norm();
     if (!((b - a).cross(c - a).norm() > 8 * eps * e1 * e2) || e1 == 0 || e2 == 0) flat3.push_back(f);
+    // The exact orientation census of the embedding (embeddings/measure.h), at the layout's scale.
     const Eigen::Vector2d p = uv.row(Fuv(f, 0)), q = uv.row(Fuv(f, 1)), r = uv.row(Fuv(f, 2));
-    const Eigen::Vector2d u = q - p, w = r - p;
-    const double ar = u.x() * w.y() - u.y() * w.x();
-    if (!(std::abs(ar) > 8 * eps * u.norm() * w.norm()) || u.norm() == 0 || w.norm() == 0) flat_uv.push_back(f);
-    else if (ar < 0) ++m.flipped_faces;
+    switch (classify_triangle(p, q, r, min_det)) {
+      case TriangleOrientation::Positive: break;
+      case TriangleOrientation::Collapsed: ++m.collapsed_faces; break;
+      case TriangleOrientation::Degenerate: flat_uv.push_back(f); break;
+      case TriangleOrientation::Flipped: ++m.flipped_faces; break;
+    }
   }
   if (!flat3.empty())
     throw InputError(std::to_string(flat3.size()) + " degenerate (zero-area) faces in the 3D mesh: " + face_list(flat3));

@@ -1,6 +1,7 @@
 // orbifold: command-line front end. Exit codes (README "Exit codes"):
 //   0 success; 1 bad command line; 2 bad input (mesh, file, marks, config, topology);
 //   3 solver failure; 4 solved but the result is not usable (flips / residual; outputs written);
+//   a usable result with a warning status (collapsed faces, extreme distortion) exits 0, warning on stderr;
 //   5 internal error (a bug).
 // The verbs live one per file in verbs/ (verbs/registry.cpp lists them); this file maps errors to exit codes.
 #include <CLI/CLI.hpp>

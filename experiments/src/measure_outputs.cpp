@@ -9,6 +9,7 @@
 #include "orbifold/analysis/render.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
+#include "orbifold/embeddings/map_status.h"
 #include "orbifold/experiments/version.h"
 
 namespace fs = std::filesystem;
@@ -38,7 +39,11 @@ LayoutMeasurement measure_uv_layout(const TriMesh* mesh, const UvObj& layout) {
   return measure_layout(mesh->V, mesh->F, layout.uv, layout.Fuv);
 }
 
-std::string measure_status(const LayoutMeasurement& m) { return m.flipped_faces > 0 ? "flipped-faces" : "ok"; }
+std::string measure_status(const LayoutMeasurement& m) {
+  return to_string(m.flipped_faces > 0     ? MapStatus::FlippedFaces
+                   : m.collapsed_faces > 0 ? MapStatus::CollapsedFaces
+                                           : MapStatus::Ok);
+}
 
 namespace {
 
@@ -88,6 +93,7 @@ void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, c
   j["faces"] = m.faces.of("conformal").size();
   j["uv_vertices"] = layout.uv.rows();
   j["flipped_faces"] = m.flipped_faces;
+  j["collapsed_faces"] = m.collapsed_faces;
   j["distortion"] = m.distortion_json();
   j["measures"] = measures_to_json(m.faces);
   j["git_revision"] = git_revision();

@@ -25,7 +25,11 @@ namespace {
   EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                                  \
       << "text: \"" << (haystack) << "\"\n does not contain: \"" << (needle) << "\""
 
-constexpr double kCapsuleLength = 30;
+// Tube lengths at which the far end of the capsule is collapsed (faces with doubled UV area down
+// to ~1e3 ulp^2 for cotan, ~4e2 ulp^2 for mvc, below the bound of ~1e4 ulp^2) but every face is
+// still exactly positive; some 4 units longer the solve's rounding flips faces there.
+constexpr double kCapsuleLength = 32;
+double collapsing_length(WeightType w) { return w == WeightType::MeanValue ? 30 : kCapsuleLength; }
 
 /// Three marks on ring 2 of the capsule (near its bottom end), a third of a turn apart.
 std::vector<int> bottom_marks(int n = 12) { return {2 * n, 2 * n + n / 3, 2 * n + 2 * n / 3}; }
@@ -43,7 +47,11 @@ TEST(MapQuality, CapsuleFixtureIsAClosedOutwardSphere) {
   const MeshReport rep = make_report(m);
   EXPECT_TRUE(rep.clean()) << rep.text();
   EXPECT_EQ(rep.surface, SurfaceType::Sphere);
-  EXPECT_TRUE(rep.outward);
+  EXPECT_TRUE(rep.oriented);
+  double volume = 0;  // positive for outward faces
+  for (int f = 0; f < m.num_faces(); ++f)
+    volume += Eigen::Vector3d(m.V.row(m.F(f, 0))).dot(Eigen::Vector3d(m.V.row(m.F(f, 1))).cross(Eigen::Vector3d(m.V.row(m.F(f, 2))))) / 6;
+  EXPECT_NEAR(volume, 3.0 * kCapsuleLength + 1.0, 1e-9);  // 12-gon prism (area 3) and two cones of height 0.5
 }
 
 // Issue 10.4: a harmonic map shrinks the far end of a long protrusion exponentially. Its faces
@@ -51,10 +59,11 @@ TEST(MapQuality, CapsuleFixtureIsAClosedOutwardSphere) {
 // where they are and how to avoid it, not "flipped" (before: status flipped-faces, "0 flipped and
 // N degenerate faces", exit 4).
 TEST(MapQuality, FarProtrusionIsCollapsedNotFlipped) {
-  const TriMesh m = test::capsule(kCapsuleLength);
   const WallpaperGroup& g = find_group("442");
   for (WeightType w : {WeightType::Cotan, WeightType::MeanValue}) {
     SCOPED_TRACE(to_string(w));
+    const double length = collapsing_length(w);
+    const TriMesh m = test::capsule(length);
     EmbedOptions o;
     o.weights = w;
     const EmbedResult r = embed(m, g, bottom_marks(), o);
@@ -79,14 +88,14 @@ TEST(MapQuality, FarProtrusionIsCollapsedNotFlipped) {
       ++counted;
       double z = 0;
       for (int k = 0; k < 3; ++k) z += m.V(r.cut.cut.orig[r.uv_faces(f, k)], 2) / 3;
-      EXPECT_GT(z, kCapsuleLength / 2) << "face " << f << " collapsed near the marks";
+      EXPECT_GT(z, length / 2) << "face " << f << " collapsed near the marks";
     }
     EXPECT_EQ(counted, r.collapsed_faces);
     // The region: one component at the far end, the nearest mark named, the hint a vertex in it.
     ASSERT_FALSE(c->regions.empty());
     const FaceRegion& reg = c->regions.front();
-    EXPECT_GT(reg.box_min.z(), kCapsuleLength / 2);
-    EXPECT_GT(m.V(reg.center_vertex, 2), kCapsuleLength / 2);
+    EXPECT_GT(reg.box_min.z(), length / 2);
+    EXPECT_GT(m.V(reg.center_vertex, 2), length / 2);
     EXPECT_GE(reg.nearest_mark, 0);
     EXPECT_EQ(reg.nearest_mark_vertex, bottom_marks()[static_cast<size_t>(reg.nearest_mark)]);
     EXPECT_CONTAINS(r.message, "e.g. vertex " + std::to_string(reg.center_vertex));
@@ -101,6 +110,7 @@ TEST(MapQuality, FarProtrusionIsCollapsedNotFlipped) {
     test::expect_orbifold_invariants(m, g, r, w, tol);
   }
   // The hint works: automatic marks spread along the tube leave nothing collapsed.
+  const TriMesh m = test::capsule(kCapsuleLength);
   const EmbedResult a = embed(m, g, suggest_marks(m, g));
   EXPECT_EQ(a.collapsed_faces + a.degenerate_faces + a.flipped_faces, 0) << a.brief_report();
 }

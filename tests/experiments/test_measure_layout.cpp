@@ -178,6 +178,37 @@ TEST(MeasureLayout, AffineImageOfPlanarMeshHasKEqualToSingularValueRatio) {
   EXPECT_EQ(measure_status(flipped), "flipped-faces");
 }
 
+// The layout's census is exact (core/orient2d.h, as embed's): a sliver one ulp off a line is
+// counted by its exact sign (before: refused as a zero-area face, exit 2), and a face a few ulps
+// wide is collapsed (before: status ok).
+TEST(MeasureLayout, OrientationIsExactAndTinyFacesAreCollapsed) {
+  RowMat3d V(5, 3);
+  V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1.5, 0;
+  RowMat3i F3(3, 3);
+  F3 << 0, 1, 2, 1, 3, 2, 1, 4, 3;
+  const double u = std::ldexp(1.0, -52);
+  RowMat2d uv(9, 2);
+  uv << 0, 0, 1, 0, 0, 1,                          // face 0: well shaped
+      1, 1, 1 + 8 * u, 1, 1, 1 + 8 * u,            // face 1: 8 ulps wide, positive
+      std::nextafter(0.5, 1.0), 0.5, 12, 12, 24, 24;  // face 2: one ulp right of the diagonal: clockwise
+  RowMat3i Fuv(3, 3);
+  Fuv << 0, 1, 2, 3, 4, 5, 6, 7, 8;
+  const LayoutMeasurement m = measure_layout(V, F3, uv, Fuv);
+  EXPECT_EQ(m.flipped_faces, 1);
+  EXPECT_EQ(m.collapsed_faces, 1);
+  EXPECT_EQ(measure_status(m), "flipped-faces");
+  const LayoutMeasurement two = measure_layout(V, RowMat3i(F3.topRows(2)), uv, RowMat3i(Fuv.topRows(2)));
+  EXPECT_EQ(two.flipped_faces, 0);
+  EXPECT_EQ(two.collapsed_faces, 1);
+  EXPECT_EQ(measure_status(two), "collapsed-faces");
+  // Mirrored: faces 0 and 1 are flipped; the sliver is now exactly positive but flat at double
+  // precision: collapsed.
+  const RowMat2d mirrored = (uv * Eigen::Vector2d(1, -1).asDiagonal()).eval();
+  const LayoutMeasurement f = measure_layout(V, F3, mirrored, Fuv);
+  EXPECT_EQ(f.flipped_faces, 2);
+  EXPECT_EQ(f.collapsed_faces, 1);
+}
+
 TEST(MeasureLayout, BadInputIsRefusedNamingWhatWasFound) {
   const test::TempDir t("orb_measure");
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";

@@ -74,6 +74,7 @@ int cmd_embed(const EmbedArgs& a) {
     std::fprintf(stderr, "orbifold: result not usable: %s\n", r.message.c_str());
     return 4;
   }
+  if (is_warning(r.status)) std::fprintf(stderr, "orbifold: warning (%s): %s\n", to_string(r.status), r.message.c_str());
   return 0;
 }
 

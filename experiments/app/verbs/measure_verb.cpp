@@ -41,6 +41,9 @@ int cmd_measure(const std::vector<std::string>& files, const std::string& out, b
   if (m.flipped_faces > 0)
     std::fprintf(stderr, "orbifold: the layout has %d flipped faces (status flipped-faces); measures written\n",
                  m.flipped_faces);
+  if (m.collapsed_faces > 0)
+    std::fprintf(stderr, "orbifold: warning: the layout has %d faces collapsed below the precision of its coordinates; "
+                 "measures written\n", m.collapsed_faces);
   return 0;
 }
 

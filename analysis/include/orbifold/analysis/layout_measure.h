@@ -11,7 +11,10 @@ namespace orb {
 struct LayoutMeasurement {
   FaceMeasures faces;       ///< every measure per face (#F)
   MeasureStats conformal;   ///< statistics of faces.of("conformal"), weighted by the 3D areas
-  int flipped_faces = 0;    ///< negative signed UV area (their K is still measured)
+  int flipped_faces = 0;    ///< exactly negative signed UV area (their K is still measured)
+  /// Exactly positive but below the resolution of the layout's coordinates (embeddings/measure.h
+  /// collapsed_area_bound of the UV bounding-box diagonal); measured too.
+  int collapsed_faces = 0;
   /// The `distortion` block of embed's summary.json (area_weighted_mean, max; -1 for an infinite
   /// max) plus the other statistics of K (mean, median, p95, p99, min, count, nonfinite).
   nlohmann::json distortion_json() const;
@@ -21,8 +24,8 @@ struct LayoutMeasurement {
 
 /// Measures the map from the 3D faces V/F3 (#V by 3; #F by 3) to uv/Fuv (#UV by 2; #F by 3; row f
 /// of both is the same face). Throws InputError naming what was found: different face counts, an
-/// index out of range, non-finite positions or UVs, zero-area 3D faces or zero-area UV faces
-/// (first few face ids listed).
+/// index out of range, non-finite positions or UVs, zero-area 3D faces or UV faces of exactly
+/// zero area (first few face ids listed).
 LayoutMeasurement measure_layout(const RowMat3d& V, const RowMat3i& F3, const RowMat2d& uv, const RowMat3i& Fuv);
 
 }  // namespace orb

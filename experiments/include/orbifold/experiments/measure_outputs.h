@@ -25,7 +25,8 @@ LayoutMeasurement measure_uv_layout(const TriMesh* mesh, const UvObj& layout);
 void write_measure_outputs(const std::string& dir, const LayoutMeasurement& m, const UvObj& layout,
                            const nlohmann::json& extra = nlohmann::json::object());
 
-/// "ok", or "flipped-faces" when a UV face has negative signed area (the numbers are still written).
+/// "flipped-faces" when a UV face has exactly negative signed area, else "collapsed-faces" when one
+/// is collapsed below the layout's resolution, else "ok" (the numbers are written in every case).
 std::string measure_status(const LayoutMeasurement& m);
 
 }  // namespace orb
