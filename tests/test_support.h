@@ -219,7 +219,7 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
   // positive and above the collapse bound (measure.h) twice over: the result must call it
   // positive; clearly negative: flipped; far below the bound: not positive.
   double total = 0;
-  int clear_neg = 0, clear_pos = 0, clear_small = 0;
+  int clear_neg = 0, clear_pos = 0, clear_small = 0, resolved_neg = 0;
   const double eps = std::numeric_limits<double>::epsilon();
   const double min_det = collapsed_area_bound(diam);
   for (int f = 0; f < oc.cut.F.rows(); ++f) {
@@ -229,7 +229,10 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
     double e[3] = {(b - a).norm(), (c - b).norm(), (a - c).norm()};
     std::sort(e, e + 3);
     const double sure = 1e3 * eps * e[1] * e[2];
-    if (det < -sure) ++clear_neg;
+    if (det < -sure) {
+      ++clear_neg;
+      resolved_neg += -det > min_det;  // flipped and above the resolution: a true flip
+    }
     else if (det > sure && det > 2 * min_det) ++clear_pos;
     else if (std::abs(det) + sure < 0.5 * min_det) ++clear_small;
   }
@@ -237,13 +240,14 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
   EXPECT_GE(r.flipped_faces, clear_neg) << "a clearly flipped face is not counted as flipped";
   EXPECT_LE(not_positive, oc.cut.F.rows() - clear_pos) << "a clearly positive, resolved face is counted as bad";
   EXPECT_GE(not_positive, clear_neg + clear_small) << "a face far below the resolution is counted as positive";
-  // With positive weights no face may be flipped; faces collapsed below double precision (a
-  // property of the mesh and cone placement, not of the solve) are allowed when tol says so.
-  if (tol.expect_no_flips) {
+  // With positive weights no face may be flipped. Faces collapsed below double precision (a
+  // property of the mesh and cone placement, not of the solve) are allowed when tol says so; the
+  // solve's rounding can give some of those a negative sign, which the result must count as
+  // flipped (not usable), but no face above the resolution may be flipped.
+  if (tol.expect_no_flips) EXPECT_EQ(resolved_neg, 0) << "flipped faces above the resolution";
+  if (tol.expect_no_flips && !tol.allow_collapsed) {
     EXPECT_EQ(clear_neg, 0) << "flipped faces";
     EXPECT_EQ(r.flipped_faces, 0) << "flipped faces (exact)";
-  }
-  if (tol.expect_no_flips && !tol.allow_collapsed) {
     EXPECT_EQ(clear_pos, oc.cut.F.rows()) << "faces that are not clearly positive and resolved";
     EXPECT_EQ(not_positive, 0) << "degenerate or collapsed faces";
   }

@@ -173,8 +173,8 @@ void bind_embed(py::module_& m) {
           },
           "(2, 2) float64: the linear map the shape fix applied")
       .def_property_readonly("status", [](const PyResult& p) { return std::string(orb::to_string(p.r.status)); },
-                             "\"ok\", \"flipped-faces\" or \"inaccurate-solve\"")
-      .def_property_readonly("usable", [](const PyResult& p) { return p.r.usable(); }, "status == \"ok\"")
+                             "\"ok\", \"collapsed-faces\" or \"extreme-distortion\" (warnings: usable), \"flipped-faces\" or \"inaccurate-solve\"")
+      .def_property_readonly("usable", [](const PyResult& p) { return p.r.usable(); }, "status is \"ok\" or a warning (the map is bijective)")
       .def_property_readonly("message", [](const PyResult& p) { return p.r.message; }, "why the status is not ok")
       .def_property_readonly("residuals", [](const PyResult& p) { return to_python(p.summary()["residuals"]); },
                              "dict: max residual of every equation family (twin, fixed, mirror, harmonic, area)")
@@ -184,6 +184,8 @@ void bind_embed(py::module_& m) {
       .def_property_readonly("unknowns", [](const PyResult& p) { return p.r.unknowns; })
       .def_property_readonly("flipped_faces", [](const PyResult& p) { return p.r.flipped_faces; })
       .def_property_readonly("degenerate_faces", [](const PyResult& p) { return p.r.degenerate_faces; })
+      .def_property_readonly("collapsed_faces", [](const PyResult& p) { return p.r.collapsed_faces; },
+                             "faces exactly positive but below double-precision resolution (a warning)")
       .def_property_readonly("distortion_mean", [](const PyResult& p) { return p.r.distortion_mean; },
                              "area-weighted mean conformal distortion")
       .def_property_readonly("distortion_max", [](const PyResult& p) { return p.r.distortion_max; })

@@ -99,4 +99,21 @@ TEST(Experiment, ShippedConfigsParse) {
   EXPECT_GE(n, 1);
 }
 
+// Issue 10.6: fig15's *2222 run is the paper's square tile (no shape fix, identity tile shape);
+// the default rectangle is a second run.
+TEST(Experiment, Fig15RunsStarTwoOnThePapersSquare) {
+  const auto e = load_experiment(std::string(ORB_SOURCE_DIR) + "/experiments/configs/fig15_disk_orbifolds.json");
+  const json j = e->resolved_json();
+  int square = 0, rectangle = 0;
+  for (const json& r : j.at("runs")) {
+    if (r.at("group") != "*2222") continue;
+    const json& ts = r.at("tile_shape");
+    const bool identity = ts == json({{1.0, 0.0}, {0.0, 1.0}});
+    if (r.at("shape_fix") == false && identity) ++square;
+    if (r.at("shape_fix") == true) ++rectangle;
+  }
+  EXPECT_EQ(square, 1) << j.dump();
+  EXPECT_EQ(rectangle, 1) << j.dump();
+}
+
 }  // namespace
