@@ -38,7 +38,7 @@ LinearSystemSolverOptions EmbedOptions::linear_solver_options(bool symmetric) co
 bool tile_shape_valid(const Eigen::Matrix2d& D, std::string* why) {
   auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
   if (!D.allFinite() || !(D.determinant() > 1e-12) || !(D.determinant() < 1e12))
-    return fail("tile_shape must be a finite 2x2 map with a determinant in (1e-12, 1e12)");
+    return fail("tile_shape must be a finite 2x2 map with a positive determinant in (1e-12, 1e12)");
   const Eigen::Vector2d sv = Eigen::JacobiSVD<Eigen::Matrix2d>(D).singularValues();
   if (!(sv[0] <= kMaxTileAspect * (1 + 1e-9) * sv[1])) {  // (1 + 1e-9): diag(1e4, 1e-4) is at the bound
     std::ostringstream s;
