@@ -102,7 +102,7 @@ TEST(Experiment, ShippedConfigsParse) {
 // Issue 10.6: fig15's *2222 run is the paper's square tile (no shape fix, identity tile shape);
 // the default rectangle is a second run.
 TEST(Experiment, Fig15RunsStarTwoOnThePapersSquare) {
-  const auto e = load_experiment(std::string(ORB_SOURCE_DIR) + "/experiments/configs/fig15_disk_orbifolds.json");
+  const auto e = load_experiment(std::string(ORB_SOURCE_DIR) + "/experiments/paper/fig15_disk_orbifolds.json");
   const json j = e->resolved_json();
   int square = 0, rectangle = 0;
   for (const json& r : j.at("runs")) {
