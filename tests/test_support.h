@@ -14,6 +14,7 @@
 #include <vector>
 #include "orbifold/core/generators.h"
 #include "orbifold/core/mesh.h"
+#include "orbifold/core/orient2d.h"
 #include "orbifold/core/weights.h"
 #include "orbifold/embeddings/embed.h"
 #include "orbifold/groups/group.h"
@@ -213,13 +214,14 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
   }
   // Pinned free vertices (torus base) carry no equation; they are few and excluded by kind.
   EXPECT_LT(worst, tol.harmonic) << "glued harmonic residual";
-  // Area: the image is one fundamental domain. Orientation, independently of the library's
-  // exact predicate: a face whose rounded doubled area exceeds 1e3 eps times the product of its
-  // two longest edges has that sign for certain (the rounding error is a few eps of it). Clearly
-  // positive and above the collapse bound (measure.h) twice over: the result must call it
-  // positive; clearly negative: flipped; far below the bound: not positive.
+  // Area: the image is one fundamental domain. Orientation: a face whose rounded doubled area
+  // exceeds 1e3 eps times the product of its two longest edges has that sign for certain (the
+  // rounding error is a few eps of it). Clearly positive and above the collapse bound
+  // (measure.h) twice over: the result must call it positive; clearly negative: flipped; far
+  // below the bound: not positive. The exact sign (core/orient2d.h) of every face: the result's
+  // flip count is the number of exactly negative faces.
   double total = 0;
-  int clear_neg = 0, clear_pos = 0, clear_small = 0, resolved_neg = 0;
+  int clear_neg = 0, clear_pos = 0, clear_small = 0, exact_neg = 0;
   const double eps = std::numeric_limits<double>::epsilon();
   const double min_det = collapsed_area_bound(diam);
   for (int f = 0; f < oc.cut.F.rows(); ++f) {
@@ -229,25 +231,24 @@ inline void expect_orbifold_invariants(const TriMesh& input, const WallpaperGrou
     double e[3] = {(b - a).norm(), (c - b).norm(), (a - c).norm()};
     std::sort(e, e + 3);
     const double sure = 1e3 * eps * e[1] * e[2];
-    if (det < -sure) {
-      ++clear_neg;
-      resolved_neg += -det > min_det;  // flipped and above the resolution: a true flip
-    }
+    if (det < -sure) ++clear_neg;
     else if (det > sure && det > 2 * min_det) ++clear_pos;
     else if (std::abs(det) + sure < 0.5 * min_det) ++clear_small;
+    exact_neg += orient2d_sign(a, b, c) < 0;
   }
   const int not_positive = r.flipped_faces + r.degenerate_faces + r.collapsed_faces;
-  EXPECT_GE(r.flipped_faces, clear_neg) << "a clearly flipped face is not counted as flipped";
+  EXPECT_GE(exact_neg, clear_neg) << "the exact predicate misses a clearly negative face";
+  EXPECT_EQ(r.flipped_faces, exact_neg) << "result's flip count differs from the exactly negative faces";
   EXPECT_LE(not_positive, oc.cut.F.rows() - clear_pos) << "a clearly positive, resolved face is counted as bad";
   EXPECT_GE(not_positive, clear_neg + clear_small) << "a face far below the resolution is counted as positive";
-  // With positive weights no face may be flipped. Faces collapsed below double precision (a
-  // property of the mesh and cone placement, not of the solve) are allowed when tol says so; the
-  // solve's rounding can give some of those a negative sign, which the result must count as
-  // flipped (not usable), but no face above the resolution may be flipped.
-  if (tol.expect_no_flips) EXPECT_EQ(resolved_neg, 0) << "flipped faces above the resolution";
-  if (tol.expect_no_flips && !tol.allow_collapsed) {
+  // With positive weights no face may be flipped: every face of negative exact orientation,
+  // however small, fails. Faces collapsed below double precision but still exactly positive (a
+  // property of the mesh and cone placement, not of the solve) are allowed when tol says so.
+  if (tol.expect_no_flips) {
+    EXPECT_EQ(exact_neg, 0) << "flipped faces (negative exact orientation)";
     EXPECT_EQ(clear_neg, 0) << "flipped faces";
-    EXPECT_EQ(r.flipped_faces, 0) << "flipped faces (exact)";
+  }
+  if (tol.expect_no_flips && !tol.allow_collapsed) {
     EXPECT_EQ(clear_pos, oc.cut.F.rows()) << "faces that are not clearly positive and resolved";
     EXPECT_EQ(not_positive, 0) << "degenerate or collapsed faces";
   }

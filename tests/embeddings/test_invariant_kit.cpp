@@ -4,6 +4,8 @@
 #include "orbifold/core/generators.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
+#include "orbifold/embeddings/measure.h"
+#include "mesh_fixtures.h"
 #include "test_support.h"
 
 using namespace orb;
@@ -17,11 +19,12 @@ EmbedResult solved(const TriMesh& m, const WallpaperGroup& g) {
 }
 
 /// Runs the kit on r and expects at least one failure whose message contains `what`.
-void expect_kit_catches(const TriMesh& m, const WallpaperGroup& g, const EmbedResult& r, const std::string& what) {
+void expect_kit_catches(const TriMesh& m, const WallpaperGroup& g, const EmbedResult& r, const std::string& what,
+                        const test::InvariantTolerances& tol = {}) {
   testing::TestPartResultArray results;
   {
     testing::ScopedFakeTestPartResultReporter capture(testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &results);
-    test::expect_orbifold_invariants(m, g, r, WeightType::MeanValue);
+    test::expect_orbifold_invariants(m, g, r, WeightType::MeanValue, tol);
   }
   bool found = false;
   for (int i = 0; i < results.size(); ++i) found = found || std::string(results.GetTestPartResult(i).message()).find(what) != std::string::npos;
@@ -89,6 +92,30 @@ TEST(InvariantKit, CatchesAFlippedFace) {
   const Eigen::Vector2d a = r.uv.row(r.cut.cut.F(0, 0)), b = r.uv.row(r.cut.cut.F(0, 1)), c = r.uv.row(r.cut.cut.F(0, 2));
   r.uv.row(r.cut.cut.F(0, 0)) = (b + c - a).transpose();
   expect_kit_catches(m, g, r, "flipped faces");
+}
+
+// A face of negative exact orientation fails the kit however small, also where collapsed faces
+// are allowed: collapsed means exactly positive. A capsule long enough that the solve's rounding
+// turns faces at its far end over (positive weights, marks near the other end) gives such faces,
+// all below the collapse bound (a check "no flip above the resolution" lets them pass).
+TEST(InvariantKit, CatchesAFlipBelowTheResolutionWhereCollapseIsAllowed) {
+  const TriMesh m = test::capsule(40);
+  const WallpaperGroup& g = find_group("442");
+  EmbedOptions o;
+  o.weights = WeightType::MeanValue;
+  const int n = 12;
+  const EmbedResult r = embed(m, g, {2 * n, 2 * n + n / 3, 2 * n + 2 * n / 3}, o);
+  ASSERT_GT(r.flipped_faces, 0) << r.brief_report();
+  EXPECT_EQ(r.status, EmbedStatus::FlippedFaces);
+  const double bound = collapsed_area_bound(tile_diameter(r.tile));
+  for (int f = 0; f < r.uv_faces.rows(); ++f) {
+    const Eigen::Vector2d a = r.uv.row(r.uv_faces(f, 0)), b = r.uv.row(r.uv_faces(f, 1)), c = r.uv.row(r.uv_faces(f, 2));
+    const double det = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (orient2d_sign(a, b, c) < 0) EXPECT_LE(-det, bound) << "face " << f << " is flipped above the resolution";
+  }
+  test::InvariantTolerances tol;
+  tol.allow_collapsed = true;
+  expect_kit_catches(m, g, r, "negative exact orientation", tol);
 }
 
 }  // namespace

@@ -52,20 +52,44 @@ TEST_P(RealMesh, PositiveWeightsGiveAnExactBijectiveEmbedding) {
   opt.weights = c.w;
   const EmbedResult r = embed(m, g, suggest_marks(m, g), opt);
   test::InvariantTolerances tol;
-  // Positive weights: no face may flip. Far from every cone a harmonic map shrinks long
-  // protrusions exponentially; faces that collapse below double precision are not flips, but the
-  // result must then be flagged as not usable.
+  // Positive weights: no face may flip. Far from every mark a harmonic map shrinks long
+  // protrusions and corridors exponentially; faces that collapse below double precision but stay
+  // exactly positive are not flips (the map is bijective; the status warns).
   tol.allow_collapsed = true;
-  test::expect_orbifold_invariants(m, g, r, c.w, tol);
-  // Collapsed faces are a warning (bijective, exit 0) naming the region and a hint; zero-area
-  // faces, and faces deep in a collapsed region that the solve's rounding left exactly negative,
-  // are not bijective. Any flipped face must be such a one (below the resolution).
-  const double bound = collapsed_area_bound(tile_diameter(r.tile));
-  for (int f = 0; f < r.uv_faces.rows(); ++f) {
-    const Eigen::Vector2d a = r.uv.row(r.uv_faces(f, 0)), b = r.uv.row(r.uv_faces(f, 1)), d = r.uv.row(r.uv_faces(f, 2));
-    const double det = (b - a).x() * (d - a).y() - (b - a).y() * (d - a).x();
-    EXPECT_FALSE(det < -bound) << "face " << f << " flipped above the resolution: " << det;
+  if (r.flipped_faces > 0 && r.collapsed_faces + r.degenerate_faces > 0) {
+    // Where the exact map is far below double precision (e.g. maze.obj's corridors under the
+    // mirror groups: images of 1e-20 and less), the solve's rounding turns faces over. Such a
+    // result must say so (flipped-faces: not usable, exit 4, region and hint), and every flipped
+    // face must lie in a region the result reports collapsed or zero-area: a flip where the map
+    // is resolved (a component of non-positive faces with no collapsed face) still fails. The kit checks everything but the flips.
+    tol.expect_no_flips = false;
+    test::expect_orbifold_invariants(m, g, r, c.w, tol);
+    EXPECT_EQ(r.status, EmbedStatus::FlippedFaces);
+    EXPECT_FALSE(r.usable());
+    EXPECT_NE(r.message.find("--cones auto"), std::string::npos) << r.message;
+    const FaceOrientation o = face_orientation(r.uv_faces, r.uv, tile_diameter(r.tile));
+    // Components (sharing a vertex) of the faces that are not positive: each one holding a
+    // flipped face must hold a collapsed or zero-area one.
+    std::vector<int> parent(r.uv.rows());
+    for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+    auto root = [&](int x) { while (parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+    for (const std::vector<int>* ids : {&o.flipped_ids, &o.collapsed_ids, &o.degenerate_ids})
+      for (int f : *ids)
+        for (int k = 1; k < 3; ++k) parent[root(r.uv_faces(f, k))] = root(r.uv_faces(f, 0));
+    std::vector<char> unresolved(r.uv.rows(), 0);
+    for (const std::vector<int>* ids : {&o.collapsed_ids, &o.degenerate_ids})
+      for (int f : *ids) unresolved[root(r.uv_faces(f, 0))] = 1;
+    int outside = 0;
+    for (int f : o.flipped_ids) outside += !unresolved[root(r.uv_faces(f, 0))];
+    EXPECT_EQ(outside, 0) << "flipped faces outside every collapsed region (of " << o.flipped << ")";
+    std::printf("%s %s %s: flipped-faces below double precision: %d flipped, %d zero-area, %d collapsed\n",
+                c.file.c_str(), c.group.c_str(), to_string(c.w), r.flipped_faces, r.degenerate_faces,
+                r.collapsed_faces);
+    return;
   }
+  test::expect_orbifold_invariants(m, g, r, c.w, tol);
+  // Zero-area faces are not bijective (flipped-faces); no face may be flipped.
+  EXPECT_EQ(r.flipped_faces, 0) << r.message;
   if (r.flipped_faces + r.degenerate_faces > 0) {
     EXPECT_EQ(r.status, EmbedStatus::FlippedFaces);
   } else if (r.collapsed_faces > 0) {
