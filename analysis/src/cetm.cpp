@@ -85,6 +85,7 @@ void solve_on_cut(const TriMesh& mesh, const WallpaperGroup& group, const CetmOp
   const FaceOrientation o = face_orientation(r.cut.cut.F, r.uv, tile_diameter(r.tile));
   r.flipped_faces = o.flipped;
   r.degenerate_faces = o.degenerate;
+  r.collapsed_faces = o.collapsed;
   const FaceDistortion d = face_conformal_distortion(mesh.V, faces_in_mesh_ids(r.cut.cut), r.uv, r.cut.cut.F);
   r.distortion = d.per_face;
   r.distortion_mean = d.mean;
@@ -108,7 +109,10 @@ void solve_on_cut(const TriMesh& mesh, const WallpaperGroup& group, const CetmOp
         << ", mirror " << r.mirror_residual << " (tolerance " << opt.max_layout_residual << ")";
   } else if (r.flipped_faces + r.degenerate_faces > 0) {
     r.status = MapStatus::FlippedFaces;
-    msg << r.flipped_faces << " flipped and " << r.degenerate_faces << " degenerate faces in the layout";
+    msg << r.flipped_faces << " flipped and " << r.degenerate_faces << " zero-area faces in the layout";
+  } else if (r.collapsed_faces > 0) {
+    r.status = MapStatus::CollapsedFaces;
+    msg << r.collapsed_faces << " faces of the layout collapsed below double precision (positive, not flipped)";
   }
   r.message = msg.str();
 }

@@ -236,7 +236,8 @@ TEST(Cetm, TriangleInequalityViolationsAreReportedWithTheirFaces) {
     if (l[0] >= l[1] + l[2] || l[1] >= l[0] + l[2] || l[2] >= l[0] + l[1]) broken.push_back(f);
   }
   EXPECT_EQ(broken, r.violated_faces);
-  EXPECT_GE(r.degenerate_faces + r.flipped_faces, 1);
+  // Laid out flat: zero-area, flipped, or positive below double precision (the exact census).
+  EXPECT_GE(r.degenerate_faces + r.flipped_faces + r.collapsed_faces, 1);
   EXPECT_EQ(r.to_json()["cetm"]["violated_faces"].size(), r.violated_faces.size());
 }
 
