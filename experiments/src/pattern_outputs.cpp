@@ -1,4 +1,5 @@
 #include "orbifold/experiments/pattern_outputs.h"
+#include "plane_picture.h"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -64,19 +65,7 @@ namespace {
 
 /// The embedding in the plane, every pixel inside a face coloured by the pattern at that point.
 Image pattern_picture(const EmbedResult& r, const SymmetricPattern& p, int width) {
-  const Eigen::Vector2d lo = r.uv.colwise().minCoeff().transpose(), hi = r.uv.colwise().maxCoeff().transpose();
-  const Eigen::Vector2d ext = (hi - lo).cwiseMax(1e-12);
-  const double margin = 0.03 * ext.maxCoeff();
-  const double scale = (width - 1) / (ext.x() + 2 * margin);
-  Image img(width, std::max(1, static_cast<int>(std::ceil((ext.y() + 2 * margin) * scale))));
-  const GroupPointLocator loc(r.uv, r.uv_faces, {Isometry::identity()});
-  for (int j = 0; j < img.height; ++j)
-    for (int i = 0; i < img.width; ++i) {
-      const Eigen::Vector2d q(lo.x() - margin + (i + 0.5) / scale, hi.y() + margin - (j + 0.5) / scale);
-      if (loc.locate_face(q) < 0) continue;
-      img.set(i, j, p.colour(q));
-    }
-  return img;
+  return detail::paint_uv_plane(r, width, [&](const Eigen::Vector2d& q, double) { return p.colour(q); });
 }
 
 std::string pattern_obj(const TriMesh& mesh, const EmbedResult& r, const SymmetricPattern& p) {

@@ -1,4 +1,5 @@
 #include "orbifold/experiments/quad_outputs.h"
+#include "plane_picture.h"
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -30,26 +31,14 @@ namespace {
 
 /// The embedding in the plane with its quad cells (the integer grid scaled by N) as a checkerboard.
 Image quad_picture(const EmbedResult& r, int N, int width) {
-  const Eigen::Vector2d lo = r.uv.colwise().minCoeff().transpose(), hi = r.uv.colwise().maxCoeff().transpose();
-  const Eigen::Vector2d ext = (hi - lo).cwiseMax(1e-12);
-  const double margin = 0.03 * ext.maxCoeff();
-  const double scale = (width - 1) / (ext.x() + 2 * margin);
-  Image img(width, std::max(1, static_cast<int>(std::ceil((ext.y() + 2 * margin) * scale))));
-  const GroupPointLocator loc(r.uv, r.uv_faces, {Isometry::identity()});
-  for (int j = 0; j < img.height; ++j)
-    for (int i = 0; i < img.width; ++i) {
-      const Eigen::Vector2d q(lo.x() - margin + (i + 0.5) / scale, hi.y() + margin - (j + 0.5) / scale);
-      if (loc.locate_face(q) < 0) continue;
-      const double a = q.x() * N, b = q.y() * N;
-      const double fa = a - std::floor(a), fb = b - std::floor(b);
-      const bool line = std::min({fa, 1 - fa, fb, 1 - fb}) * scale / N < 1.0;  // cell borders about 2 pixels wide
-      const bool odd = (static_cast<long>(std::floor(a)) + static_cast<long>(std::floor(b))) & 1;
-      const std::uint8_t v[3] = {static_cast<std::uint8_t>(line ? 30 : odd ? 70 : 235),
-                                 static_cast<std::uint8_t>(line ? 30 : odd ? 110 : 228),
-                                 static_cast<std::uint8_t>(line ? 40 : odd ? 170 : 210)};
-      std::copy(v, v + 3, img.rgb.begin() + 3 * (static_cast<size_t>(j) * img.width + i));
-    }
-  return img;
+  return detail::paint_uv_plane(r, width, [N](const Eigen::Vector2d& q, double scale) {
+    const double a = q.x() * N, b = q.y() * N;
+    const double fa = a - std::floor(a), fb = b - std::floor(b);
+    const bool line = std::min({fa, 1 - fa, fb, 1 - fb}) * scale / N < 1.0;  // cell borders about 2 pixels wide
+    const bool odd = (static_cast<long>(std::floor(a)) + static_cast<long>(std::floor(b))) & 1;
+    const auto c = [](int r, int g, int b) { return Rgb{r / 255.0, g / 255.0, b / 255.0}; };
+    return line ? c(30, 30, 40) : odd ? c(70, 110, 170) : c(235, 228, 210);
+  });
 }
 
 }  // namespace
