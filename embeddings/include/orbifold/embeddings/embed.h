@@ -43,8 +43,9 @@ struct EmbedOptions {
   double cg_tolerance = 1e-12;  ///< relative residual target of the iterative paths (cg, amg)
   /// Solver auto: symmetric systems with at least this many unknowns use CG with the AMG
   /// preconditioner (falling back to CHOLMOD if it does not converge); smaller ones CHOLMOD.
-  /// 0 = never AMG. (A complex system counts its complex unknowns.)
-  int amg_min_unknowns = 8000;
+  /// 0 = never AMG. (A complex system counts its complex unknowns.) 130000 from the measured
+  /// crossover on real meshes and icospheres (bench/README.md "Solver crossover").
+  int amg_min_unknowns = 130000;
   AmgOptions amg;               ///< multigrid settings of the amg path
   /// Split interior edges joining two boundary vertices first (they would lie on a mirror line
   /// and flatten their faces). Adds vertices at the end; mark ids stay valid.
