@@ -3,6 +3,7 @@
 // table). Options are keyword arguments with the JSON keys of the option table
 // (embeddings/option_table.h, run_option_table.cpp): the same names, values, checks and defaults as
 // an experiment JSON run; unknown keys are errors.
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <pybind11/stl.h>
@@ -29,6 +30,7 @@ struct PyResult {
   std::shared_ptr<const orb::TriMesh> input;  ///< the mesh as given (r.mesh(*input) is the one embedded)
   orb::EmbedOptions options;                  ///< as requested; tile_shape = the shape asked for
   std::vector<int> marks;                     ///< as used (automatic ones filled in)
+  double call_seconds = 0;                    ///< wall time of the C++ call (GIL released)
 
   const orb::TriMesh& mesh() const { return r.mesh(*input); }
   /// summary.json's record: the library's (experiments/outputs.h) plus the marks, as the CLI adds.
@@ -88,6 +90,10 @@ void fill_marks(EmbedArgs& a) {
   a.marks = orb::suggest_marks(*a.mesh, a.group);
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 py::array vec_view(const Eigen::VectorXd& v, py::handle owner) { return view(v.data(), {v.size()}, owner); }
 
 /// Solves under a mutex: a Solver may be shared between Python threads (the GIL is released).
@@ -101,7 +107,9 @@ struct PySolver {
     {
       py::gil_scoped_release nogil;
       std::lock_guard<std::mutex> lock(mu);
+      const auto t0 = std::chrono::steady_clock::now();
       out->r = D ? solver->solve_with_shape(*D) : solver->solve();
+      out->call_seconds = seconds_since(t0);
     }
     out->input = args.mesh;
     out->options = args.options;
@@ -180,6 +188,9 @@ void bind_embed(py::module_& m) {
                              "dict: max residual of every equation family (twin, fixed, mirror, harmonic, area)")
       .def_property_readonly("timings", [](const PyResult& p) { return to_python(p.r.times.to_json()); },
                              "dict: seconds per stage (validate, cut, weights, ..., total)")
+      .def_property_readonly("call_seconds", [](const PyResult& p) { return p.call_seconds; },
+                             "wall-clock seconds of the C++ call (orb::embed / solve, GIL released): the stages "
+                             "of timings plus the copies and clean-up they do not time")
       .def_property_readonly("solver", [](const PyResult& p) { return p.r.solver; }, "the linear-solver path that ran")
       .def_property_readonly("unknowns", [](const PyResult& p) { return p.r.unknowns; })
       .def_property_readonly("flipped_faces", [](const PyResult& p) { return p.r.flipped_faces; })
@@ -231,7 +242,9 @@ void bind_embed(py::module_& m) {
         {
           py::gil_scoped_release nogil;
           fill_marks(a);
+          const auto t0 = std::chrono::steady_clock::now();
           out->r = orb::embed(*a.mesh, a.group, a.marks, a.options);
+          out->call_seconds = seconds_since(t0);
         }
         out->input = a.mesh;
         out->options = a.options;

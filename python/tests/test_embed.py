@@ -57,6 +57,8 @@ def test_results_are_views_kept_alive_by_their_arrays(meshes):
     assert not uv.flags.writeable and not r.cut_to_original.flags.writeable
     with pytest.raises(ValueError):
         uv[0, 0] = 1.0
+    # The stages the library times run inside the C++ call.
+    assert r.call_seconds >= r.timings["total"] * (1 - 1e-9) > 0
     saved = uv.copy()
     del r
     gc.collect()
