@@ -31,11 +31,12 @@ from ._orbifold import (  # noqa: F401
     read_mesh,
     run_experiment,
     suggest_marks,
+    surface_map,
     write_mesh,
 )
 
 __all__ = [
     "ConfigError", "Error", "InputError", "InternalError", "IOError", "MeshError", "Result", "Solver",
     "SolverError", "embed", "generate", "generator_names", "git_revision", "group", "groups", "measure",
-    "options", "read_mesh", "run_experiment", "suggest_marks", "write_mesh",
+    "options", "read_mesh", "run_experiment", "suggest_marks", "surface_map", "write_mesh",
 ]

@@ -24,3 +24,14 @@ namespace orbpy {
 orb::WallpaperGroup group_arg(pybind11::handle g);
 
 }  // namespace orbpy
+
+#include "orbifold/embeddings/embed.h"
+
+namespace orbpy {
+
+/// Keyword options -> EmbedOptions through the run-option table (embed_bindings.cpp): JSON keys,
+/// None = default, "a.b" = {"a": {"b": ...}}. Throws orb::ConfigError naming the key (unknown key,
+/// bad value) or "options: <why>" when the options are not valid together.
+orb::EmbedOptions embed_options_from(const pybind11::dict& kw);
+
+}  // namespace orbpy

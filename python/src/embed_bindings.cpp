@@ -49,9 +49,9 @@ struct EmbedArgs {
   orb::EmbedOptions options;
 };
 
-/// Keyword options -> EmbedOptions through the option table. None means "the default"; a dotted
-/// key ("amg.sweeps") is the same as a nested dict (amg={"sweeps": ...}).
-orb::EmbedOptions options_from(const py::dict& kw) {
+}  // namespace
+
+orb::EmbedOptions embed_options_from(const py::dict& kw) {
   json obj = json::object();
   for (auto kv : kw) {
     if (kv.second.is_none()) continue;
@@ -67,6 +67,8 @@ orb::EmbedOptions options_from(const py::dict& kw) {
   return o;
 }
 
+namespace {
+
 EmbedArgs embed_args(py::handle V, py::handle F, py::handle group, py::handle cones, py::dict kw) {
   EmbedArgs a;
   if (kw.contains("marks")) {
@@ -79,7 +81,7 @@ EmbedArgs embed_args(py::handle V, py::handle F, py::handle group, py::handle co
   a.mesh->F = index_rows3(F, "F");
   a.group = group_arg(group);
   if (!(py::isinstance<py::str>(cones) && cones.cast<std::string>() == "auto")) a.marks = int_list(cones, "cones");
-  a.options = options_from(kw);
+  a.options = embed_options_from(kw);
   return a;
 }
 

@@ -19,6 +19,8 @@ CASES = [
 
 
 def assert_same_json(a, b, path="", tol=1e-12):
+    if path == ".git_revision":  # asked of git at run time: a tree edited between two runs turns "-dirty"
+        a, b = a.removesuffix("-dirty"), b.removesuffix("-dirty")
     if isinstance(a, dict):
         assert isinstance(b, dict) and sorted(a) == sorted(b), f"{path}: keys {sorted(a)} vs {sorted(b)}"
         for k in a:
