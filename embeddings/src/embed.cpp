@@ -262,6 +262,7 @@ struct OrbifoldSolver::Impl {
       // Without a fix (turned off, none for the group, or a re-solve with a given shape) the
       // identity comes back with the result's own energy, so the energy is always reported.
       const ShapeFix kind = allow_fix && opt.shape_fix ? group.shape_fix : ShapeFix::None;
+      r.shape_fix_applied = kind != ShapeFix::None;
       ShapeFixEnergy e;
       const Eigen::Matrix2d L =
           lscm_shape_map(J, opt.shape_fix_weights == ShapeFixWeights::Area
@@ -295,7 +296,6 @@ struct OrbifoldSolver::Impl {
     r.group_iuc = group.iuc;
     r.group_paper_type = group.paper_type;
     r.shape_fix_kind = group.shape_fix;
-    r.shape_fix_applied = opt.shape_fix && group.shape_fix != ShapeFix::None;
     r.times = setup;
     r.weight_stats = wstats;
     r.weights_symmetrized = symmetrized;

@@ -122,6 +122,22 @@ def test_solver_resolves_with_a_new_tile_shape(meshes):
         solver.solve(tile_shape=[1, 2, 3])
 
 
+def test_shape_fix_applied_only_when_the_fix_ran(meshes):
+    """A re-solve with a given tile shape never runs the shape fix: its map is the shape asked
+    for and summary()["shape_fix"]["applied"] says false (it said true before the fix)."""
+    m = meshes["torus"]
+    solver = orbifold.Solver(m.V, m.F, group="o", weights="mvc")
+    fixed = solver.solve()
+    assert fixed.summary()["shape_fix"]["applied"] is True
+    assert not np.allclose(fixed.shape_map, np.eye(2))  # the fix did change the map
+    D = np.array([[1.0, 0.0], [0.3, 2.0]])
+    given = solver.solve(tile_shape=D)
+    sf = given.summary()["shape_fix"]
+    assert np.allclose(given.shape_map, D, atol=1e-14) and sf["lscm_before"] == sf["lscm_after"]
+    assert sf["applied"] is False
+    assert orbifold.embed(m.V, m.F, group="o", shape_fix=False).summary()["shape_fix"]["applied"] is False
+
+
 def test_solves_release_the_gil():
     V, F = orbifold.generate("icosphere", subdivisions=5, noise=0.1)
     window = {}

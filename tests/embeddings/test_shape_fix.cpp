@@ -113,4 +113,38 @@ TEST(ShapeFixWeights, EnergyIsReportedWithoutAFix) {
   EXPECT_DOUBLE_EQ(c.lscm_before, c.lscm_after);
 }
 
+// shape_fix.applied says whether the fix ran on this result: true for solve() with the fix on and
+// a group that has one (the map is then not the identity), false for a re-solve with a given
+// shape (solve_with_shape never fixes: the result's map is the D asked for), with the fix off,
+// and for groups without one; summary.json's shape_fix.applied is the same flag.
+TEST(ShapeFixApplied, IsTrueOnlyWhenTheFixRan) {
+  const TriMesh m = test::mesh_of(SurfaceType::Torus, 4);
+  const WallpaperGroup& g = find_group("o");
+  const auto marks = suggest_marks(m, g);
+  EmbedOptions o;
+  o.weights = WeightType::MeanValue;
+  OrbifoldSolver s(m, g, marks, o);
+  const EmbedResult fixed = s.solve();
+  ASSERT_TRUE(fixed.usable()) << fixed.message;
+  EXPECT_TRUE(fixed.shape_fix_applied);
+  EXPECT_GT((fixed.shape_map - Eigen::Matrix2d::Identity()).norm(), 1e-6) << "the fix should change the map here";
+  EXPECT_TRUE(fixed.to_json()["shape_fix"]["applied"].get<bool>());
+
+  Eigen::Matrix2d D;
+  D << 1.5, 0.25, 0, 0.8;
+  const EmbedResult given = s.solve_with_shape(D);
+  ASSERT_TRUE(given.usable()) << given.message;
+  EXPECT_TRUE(given.shape_map.isApprox(D, 1e-12)) << "a re-solve with a given shape keeps that shape";
+  EXPECT_DOUBLE_EQ(given.lscm_before, given.lscm_after);
+  EXPECT_FALSE(given.shape_fix_applied);
+  EXPECT_FALSE(given.to_json()["shape_fix"]["applied"].get<bool>());
+
+  EmbedOptions off = o;
+  off.shape_fix = false;
+  EXPECT_FALSE(embed(m, g, marks, off).shape_fix_applied);
+  const TriMesh sphere = test::mesh_of(SurfaceType::Sphere, 2);
+  const WallpaperGroup& g442 = find_group("442");
+  EXPECT_FALSE(embed(sphere, g442, suggest_marks(sphere, g442)).shape_fix_applied);
+}
+
 }  // namespace

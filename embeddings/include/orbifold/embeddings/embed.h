@@ -85,7 +85,7 @@ struct EmbedResult : ParameterizationResult {
   Tile tile;                      ///< tile of the result (the matched tile mapped by shape_map)
   Residuals residuals;
   ShapeFix shape_fix_kind = ShapeFix::None;  ///< the group's shape fix
-  bool shape_fix_applied = false; ///< options.shape_fix and the group has one
+  bool shape_fix_applied = false; ///< the fix ran: options.shape_fix, the group has one, and not solve_with_shape
   /// Normalized LSCM energy (shape_fix_weights) before / after the shape fix; equal (the result's
   /// energy) when no fix was applied.
   double lscm_before = 0, lscm_after = 0;
