@@ -20,6 +20,8 @@ from ._orbifold import (  # noqa: F401
     Solver,
     SolverError,
     __version__,
+    compare,
+    draw_tile,
     embed,
     generate,
     generator_names,
@@ -28,7 +30,11 @@ from ._orbifold import (  # noqa: F401
     groups,
     measure,
     options,
+    pattern,
+    project_to_pixels,
+    quads,
     read_mesh,
+    render,
     run_experiment,
     suggest_marks,
     surface_map,
@@ -37,6 +43,7 @@ from ._orbifold import (  # noqa: F401
 
 __all__ = [
     "ConfigError", "Error", "InputError", "InternalError", "IOError", "MeshError", "Result", "Solver",
-    "SolverError", "embed", "generate", "generator_names", "git_revision", "group", "groups", "measure",
-    "options", "read_mesh", "run_experiment", "suggest_marks", "surface_map", "write_mesh",
+    "SolverError", "compare", "draw_tile", "embed", "generate", "generator_names", "git_revision", "group",
+    "groups", "measure", "options", "pattern", "project_to_pixels", "quads", "read_mesh", "render",
+    "run_experiment", "suggest_marks", "surface_map", "write_mesh",
 ]

@@ -14,9 +14,6 @@ namespace py = pybind11;
 
 namespace orbpy {
 
-namespace {
-
-/// Per-face arrays of every measure plus area3d (moved, no copy).
 py::dict measures_dict(orb::FaceMeasures& fm) {
   py::dict d;
   for (size_t k = 0; k < fm.values.size(); ++k) {
@@ -28,6 +25,8 @@ py::dict measures_dict(orb::FaceMeasures& fm) {
   d["area3d"] = owning(std::move(fm.area3d), {n});
   return d;
 }
+
+namespace {
 
 py::dict direction_dict(orb::MapDirection& d) {
   const py::ssize_t n = static_cast<py::ssize_t>(d.image.size());

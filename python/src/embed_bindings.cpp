@@ -28,6 +28,7 @@ namespace {
 struct PyResult {
   orb::EmbedResult r;
   std::shared_ptr<const orb::TriMesh> input;  ///< the mesh as given (r.mesh(*input) is the one embedded)
+  std::shared_ptr<const orb::WallpaperGroup> group;  ///< the group embedded onto
   orb::EmbedOptions options;                  ///< as requested; tile_shape = the shape asked for
   std::vector<int> marks;                     ///< as used (automatic ones filled in)
   double call_seconds = 0;                    ///< wall time of the C++ call (GIL released)
@@ -39,14 +40,6 @@ struct PyResult {
     j["marks"] = marks;
     return j;
   }
-};
-
-/// The arguments common to embed() and Solver().
-struct EmbedArgs {
-  std::shared_ptr<orb::TriMesh> mesh;
-  orb::WallpaperGroup group;
-  std::vector<int> marks;  ///< empty: automatic
-  orb::EmbedOptions options;
 };
 
 }  // namespace
@@ -67,8 +60,6 @@ orb::EmbedOptions embed_options_from(const py::dict& kw) {
   return o;
 }
 
-namespace {
-
 EmbedArgs embed_args(py::handle V, py::handle F, py::handle group, py::handle cones, py::dict kw) {
   EmbedArgs a;
   if (kw.contains("marks")) {
@@ -85,12 +76,33 @@ EmbedArgs embed_args(py::handle V, py::handle F, py::handle group, py::handle co
   return a;
 }
 
-/// Automatic marks, as the CLI chooses them (call without the GIL).
 void fill_marks(EmbedArgs& a) {
   if (!a.marks.empty() || a.group.marks().empty()) return;
   orb::check_topology(*a.mesh, a.group);
   a.marks = orb::suggest_marks(*a.mesh, a.group);
 }
+
+py::object make_result(orb::EmbedResult r, std::shared_ptr<const orb::TriMesh> input, const orb::WallpaperGroup& group,
+                       const orb::EmbedOptions& options, std::vector<int> marks, double call_seconds) {
+  auto out = std::make_shared<PyResult>();
+  out->r = std::move(r);
+  out->input = std::move(input);
+  out->group = std::make_shared<const orb::WallpaperGroup>(group);
+  out->options = options;
+  out->marks = std::move(marks);
+  out->call_seconds = call_seconds;
+  return py::cast(out);
+}
+
+ResultRef result_ref(py::handle obj, const char* name) {
+  if (!py::isinstance<PyResult>(obj))
+    throw orb::InputError(std::string(name) + ": expected an orbifold.Result, found " +
+                          py::str(obj.get_type().attr("__name__")).cast<std::string>());
+  const PyResult& p = obj.cast<const PyResult&>();
+  return {&p.r, &p.mesh(), &p.options, p.group.get()};
+}
+
+namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -101,6 +113,7 @@ py::array vec_view(const Eigen::VectorXd& v, py::handle owner) { return view(v.d
 /// Solves under a mutex: a Solver may be shared between Python threads (the GIL is released).
 struct PySolver {
   EmbedArgs args;
+  std::shared_ptr<const orb::WallpaperGroup> group;  ///< args.group, shared by the results
   std::unique_ptr<orb::OrbifoldSolver> solver;
   std::mutex mu;
 
@@ -114,6 +127,7 @@ struct PySolver {
       out->call_seconds = seconds_since(t0);
     }
     out->input = args.mesh;
+    out->group = group;
     out->options = args.options;
     if (D) out->options.tile_shape = *D;
     out->marks = args.marks;
@@ -249,6 +263,7 @@ void bind_embed(py::module_& m) {
           out->call_seconds = seconds_since(t0);
         }
         out->input = a.mesh;
+        out->group = std::make_shared<const orb::WallpaperGroup>(a.group);
         out->options = a.options;
         out->marks = a.marks;
         return out;
@@ -278,6 +293,7 @@ factorization. Safe to share between threads (solves are serialized; the GIL is 
       .def(py::init([](py::handle V, py::handle F, py::handle group, py::handle cones, py::kwargs kw) {
              auto s = std::make_unique<PySolver>();
              s->args = embed_args(V, F, group, cones, kw);
+             s->group = std::make_shared<const orb::WallpaperGroup>(s->args.group);
              py::gil_scoped_release nogil;
              fill_marks(s->args);
              s->solver = std::make_unique<orb::OrbifoldSolver>(*s->args.mesh, s->args.group, s->args.marks, s->args.options);

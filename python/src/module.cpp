@@ -9,6 +9,8 @@ PYBIND11_MODULE(_orbifold, m) {
   orbpy::bind_groups(m);
   orbpy::bind_embed(m);
   orbpy::bind_analysis(m);
+  orbpy::bind_applications(m);
+  orbpy::bind_render(m);
   orbpy::bind_experiments(m);
   m.attr("__version__") = orb::version_string();
   m.attr("git_revision") = orb::git_revision();

@@ -80,3 +80,51 @@ def read_embedding_obj(path):
 def read_json(path):
     with open(path) as fh:
         return json.load(fh)
+
+
+def read_png(path):
+    """An 8-bit RGB or RGBA non-interlaced PNG (what Cairo writes) as an (h, w, 3) uint8 array;
+    alpha is composited over white, as orbifold's read_png does."""
+    import struct
+    import zlib
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", f"{path}: not a PNG"
+    pos, idat, w = 8, b"", None
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", body)
+            assert depth == 8 and colour in (2, 6) and interlace == 0, (depth, colour, interlace)
+            ch = 3 if colour == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw = zlib.decompress(idat)
+    stride = w * ch
+    out = np.zeros((h, stride), dtype=np.int64)
+    prev = np.zeros(stride, dtype=np.int64)
+    for y in range(h):
+        ftype, line = raw[y * (stride + 1)], np.frombuffer(raw, np.uint8, stride, y * (stride + 1) + 1).astype(np.int64)
+        cur = np.zeros(stride, dtype=np.int64)
+        if ftype in (0, 2):
+            cur = (line + (prev if ftype == 2 else 0)) % 256
+        else:  # sub, average, Paeth: sequential over the bytes
+            for i in range(stride):
+                a = cur[i - ch] if i >= ch else 0
+                b, c = prev[i], (prev[i - ch] if i >= ch else 0)
+                if ftype == 1:
+                    pred = a
+                elif ftype == 3:
+                    pred = (a + b) // 2
+                else:
+                    p = a + b - c
+                    pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                    pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+                cur[i] = (line[i] + pred) % 256
+        out[y], prev = cur, cur
+    img = out.reshape(h, w, ch)
+    if ch == 4:
+        alpha = img[:, :, 3:4] / 255.0
+        img = np.rint(img[:, :, :3] * alpha + 255 * (1 - alpha))
+    return img.astype(np.uint8)

@@ -1,0 +1,192 @@
+"""orbifold.compare, quads and pattern: the mathematics of each result, checked with numpy from
+the definitions (compare's orbifold row is embed's distortion, the fixed boundaries lie on the
+square / circle, CETM keeps the length cross-ratios, quad vertices are integer points of the map,
+the pattern is seamless), and the typed errors for bad input."""
+import numpy as np
+import pytest
+
+import orbifold
+
+
+def boundary_vertices(F):
+    """Vertices on edges used by one face only."""
+    e = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    u, c = np.unique(e, axis=0, return_counts=True)
+    return np.unique(u[c == 1])
+
+
+def signed_areas(uv, faces):
+    a, b, c = uv[faces[:, 0]], uv[faces[:, 1]], uv[faces[:, 2]]
+    return 0.5 * ((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+
+
+def test_compare_table_rows_are_the_methods_maps(meshes):
+    m = meshes["blob"]
+    out = orbifold.compare(m.V, m.F, group="442", weights="mvc")
+    t = out["table"]
+    assert t["method"] == ["orbifold", "fixed-square", "fixed-circle"]
+    assert t["mean_K"].shape == (3,) and t["flips"].dtype == np.int32
+    assert t["status"] == ["ok", "ok", "ok"] and np.all(t["flips"] == 0)
+    # The orbifold row is embed()'s distortion with the same marks and options.
+    r = orbifold.embed(m.V, m.F, group="442", cones=out["marks"], weights="mvc")
+    assert t["mean_K"][0] == pytest.approx(r.distortion_mean, rel=1e-12)
+    assert t["max_K"][0] == pytest.approx(r.distortion_max, rel=1e-12)
+    assert np.allclose(out["methods"]["orbifold"]["uv"], r.uv, atol=1e-12, rtol=0)
+    assert out["orbifold"].distortion_mean == pytest.approx(r.distortion_mean, rel=1e-12)
+    CV, CF = out["cut_mesh"]
+    assert np.array_equal(CF, r.cut_faces)
+    assert np.array_equal(CV, m.V[r.cut_to_original])
+    bnd = boundary_vertices(CF)
+    sq, ci = out["methods"]["fixed-square"], out["methods"]["fixed-circle"]
+    # Fixed boundaries: every boundary vertex of the cut disk on the square / the unit circle,
+    # the four tile corners at the square's corners, interior vertices strictly inside.
+    assert np.max(np.abs(np.max(np.abs(sq["uv"][bnd]), axis=1) - 1)) <= 1e-12
+    corners = np.abs(np.abs(sq["uv"][bnd]) - 1).max(axis=1) <= 1e-12
+    assert corners.sum() == 4
+    assert np.max(np.abs(np.linalg.norm(ci["uv"][bnd], axis=1) - 1)) <= 1e-12
+    inner = np.setdiff1d(np.arange(len(CV)), bnd)
+    assert np.max(np.abs(sq["uv"][inner])) < 1 and np.max(np.linalg.norm(ci["uv"][inner], axis=1)) < 1
+    for meth in (sq, ci):
+        assert np.all(signed_areas(meth["uv"], meth["uv_faces"]) > 0)  # mvc: a bijection onto the disk
+    # Each row's numbers are those of its own map, measured again by orbifold.measure.
+    for i, name in enumerate(t["method"]):
+        d = out["methods"][name]
+        mm = orbifold.measure(CV, CF, d["uv"], d["uv_faces"])
+        assert t["mean_K"][i] == pytest.approx(mm["distortion"]["area_weighted_mean"], rel=1e-9)
+        assert np.allclose(d["distortion"], mm["conformal"], rtol=1e-9, atol=0)
+        assert sum(d["histogram"]["counts"]) + d["histogram"]["above"] == pytest.approx(len(CF))
+    # The fixed boundaries distort more than the orbifold map (Fig. 8).
+    assert t["mean_K"][0] < t["mean_K"][1] and t["mean_K"][0] < t["mean_K"][2]
+
+
+def test_compare_cetm_keeps_the_length_cross_ratios(meshes):
+    """CETM is a discrete conformal map: vertex scale factors change edge lengths by
+    e^((u_i + u_j) / 2), which leaves every interior edge's length cross-ratio unchanged."""
+    m = meshes["blob"]
+    out = orbifold.compare(m.V, m.F, group="2222", methods=["orbifold", "cetm"])
+    assert out["table"]["method"] == ["orbifold", "cetm"]
+    CV, CF = out["cut_mesh"]
+
+    def cross_ratios(P, faces):
+        ratios = {}
+        for f in faces:
+            for k in range(3):
+                i, j, o = f[k], f[(k + 1) % 3], f[(k + 2) % 3]
+                ratios.setdefault((min(i, j), max(i, j)), []).append((i, j, o))
+        out = []
+        L = lambda a, b: np.linalg.norm(P[a] - P[b])
+        for (i, j), sides in ratios.items():
+            if len(sides) == 2:
+                (a, b, k), (_, _, l) = sides
+                out.append(L(a, l) * L(b, k) / (L(k, a) * L(l, b)))
+        return np.array(out)
+
+    uv3 = lambda uv: np.column_stack([uv, np.zeros(len(uv))])
+    c3d = cross_ratios(CV, CF)
+    cetm = out["methods"]["cetm"]
+    assert cetm["status"] == "ok", cetm["message"]
+    ccetm = cross_ratios(uv3(cetm["uv"]), cetm["uv_faces"])
+    corb = cross_ratios(uv3(out["methods"]["orbifold"]["uv"]), CF)
+    assert np.max(np.abs(np.log(ccetm / c3d))) <= 1e-6
+    assert np.max(np.abs(np.log(corb / c3d))) > 1e-3  # the orbifold map is not discrete conformal
+
+
+def test_compare_errors(meshes):
+    m = meshes["blob"]
+    with pytest.raises(orbifold.InputError, match="unknown.*fixed-square"):
+        orbifold.compare(m.V, m.F, methods=["orbifold", "fixed-triangle"])
+    with pytest.raises(orbifold.InputError, match="listed twice"):
+        orbifold.compare(m.V, m.F, methods=["orbifold", "orbifold"])
+    with pytest.raises(orbifold.InputError, match="away_radius"):
+        orbifold.compare(m.V, m.F, away_radius=-0.1)
+    with pytest.raises(orbifold.ConfigError, match="histogram"):
+        orbifold.compare(m.V, m.F, histogram={"bins": 0})
+    with pytest.raises(orbifold.ConfigError, match="^wieghts: unknown key"):
+        orbifold.compare(m.V, m.F, wieghts="mvc")
+
+
+def test_quad_vertices_are_integer_points_of_the_map(meshes):
+    m = meshes["blob"]
+    N = 6
+    q = orbifold.quads(m.V, m.F, group="2222", resolution=N)
+    assert q["status"] == "ok", q["message"]
+    r = q["embedding"]
+    V, F = r.mesh
+    assert np.array_equal(F, m.F)  # a sphere: nothing split, the embedded mesh is the input
+    Q, QV = q["quads"], q["V"]
+    assert Q.shape[1] == 4 and Q.dtype == np.int32 and QV.shape == (len(q["vertex_uv"]), 3)
+    # Each quad vertex: a point of a mesh face whose image under the map, scaled by N, is its
+    # integer grid point; its 3D position is that point of the face.
+    f, l = q["vertex_face"], q["vertex_bary"]
+    assert np.all(f >= 0) and np.allclose(l.sum(axis=1), 1, atol=1e-12) and np.all(l >= -1e-9)
+    cut_corner = np.empty_like(F)
+    for k in range(3):  # which cut vertex of face f copies mesh corner k
+        match = r.cut_to_original[r.cut_faces] == F[:, [k]]
+        assert np.all(match.sum(axis=1) == 1)
+        cut_corner[:, k] = r.cut_faces[np.arange(len(F)), match.argmax(axis=1)]
+    uv = np.einsum("nk,nkd->nd", l, r.uv[cut_corner[f]])
+    assert np.max(np.abs(N * uv - q["vertex_uv"])) <= 1e-7
+    assert np.array_equal(q["vertex_uv"], np.round(q["vertex_uv"]))
+    assert np.max(np.linalg.norm(np.einsum("nk,nkd->nd", l, m.V[F[f]]) - QV, axis=1)) <= 1e-12
+    # A closed quad mesh of the sphere: every edge in two quads, V - E + F = 2, valence 4 but 2 at
+    # the four order-2 cones.
+    E = np.sort(np.concatenate([Q[:, [k, (k + 1) % 4]] for k in range(4)]), axis=1)
+    edges, uses = np.unique(E, axis=0, return_counts=True)
+    assert np.all(uses == 2)
+    assert len(QV) - len(edges) + len(Q) == 2 == q["euler_characteristic"]
+    val = np.bincount(edges.ravel(), minlength=len(QV))
+    assert np.array_equal(val, q["valence"])
+    marks = np.array(q["mark_vertex"])
+    assert len(marks) == 4 and np.all(val[marks] == 2) and np.sum(val != 4) == 4
+    # Consistently oriented (all counter-clockwise in the plane): every directed edge once, its
+    # reverse in the neighbouring quad.
+    D = np.concatenate([Q[:, [k, (k + 1) % 4]] for k in range(4)])
+    assert len(np.unique(D, axis=0)) == len(D)
+    assert set(map(tuple, D)) == set(map(tuple, D[:, ::-1]))
+
+
+def test_quads_errors(meshes):
+    m = meshes["blob"]
+    with pytest.raises(orbifold.InputError, match="333 is not supported"):
+        orbifold.quads(m.V, m.F, group="333")
+    with pytest.raises(orbifold.InputError, match="resolution"):
+        orbifold.quads(m.V, m.F, resolution=0)
+    with pytest.raises(orbifold.InputError, match="not an integer point"):
+        orbifold.quads(m.V, m.F, tile_shape=[[1.5, 0], [0, 1]])
+
+
+@pytest.mark.parametrize("group,pattern", [("442", "squares"), ("632", "hexagons"), ("333", "triangles")])
+def test_pattern_is_seamless(meshes, group, pattern):
+    m = meshes["blob"]
+    p = orbifold.pattern(m.V, m.F, group=group, pattern=pattern, scale=3, texture_size=64)
+    r = p["embedding"]
+    assert p["status"] == "ok" and r.usable
+    tc, col = p["texture_coordinates"], p["colours"]
+    assert tc.shape == (len(r.uv), 2) and col.shape == (len(r.uv), 3)
+    # Texture coordinates are lattice coordinates of the UVs.
+    assert np.allclose(tc, np.linalg.solve(p["lattice"], (r.uv - p["origin"]).T).T, atol=1e-12)
+    # Every copy of a mesh vertex (the seams' two sides) has the same colour.
+    order = np.argsort(r.cut_to_original, kind="stable")
+    v = r.cut_to_original[order]
+    same = v[1:] == v[:-1]
+    assert same.sum() > 0  # there are seam copies to compare
+    assert np.max(np.abs(col[order][1:][same] - col[order][:-1][same])) <= 1e-9
+    assert not np.allclose(col, col[0])  # not a constant pattern
+    # The cosets are isometries, identity first; the pattern is invariant under them.
+    A, t = p["cosets"]
+    assert np.allclose(A[0], np.eye(2)) and np.allclose(t[0], 0)
+    assert np.allclose(np.einsum("kij,kil->kjl", A, A), np.eye(2), atol=1e-12)
+    assert p["invariance"]["pattern_max_difference"] <= 1e-9
+    assert p["texture"].shape == (64, 64, 3) and p["texture"].dtype == np.uint8
+
+
+def test_pattern_errors(meshes, tmp_path):
+    m = meshes["blob"]
+    with pytest.raises(orbifold.InputError, match="dots"):
+        orbifold.pattern(m.V, m.F, pattern="dots")
+    with pytest.raises(orbifold.InputError, match="scale"):
+        orbifold.pattern(m.V, m.F, scale=0)
+    with pytest.raises(orbifold.InputError, match="texture_size"):
+        orbifold.pattern(m.V, m.F, texture_size=4)
+    with pytest.raises(orbifold.IOError, match="missing.png"):
+        orbifold.pattern(m.V, m.F, pattern="image", image=tmp_path / "missing.png")
