@@ -54,3 +54,8 @@ set_target_properties(orbifold_marks_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 add_executable(orbifold_solver_bench solver_bench.cpp)
 target_link_libraries(orbifold_solver_bench PRIVATE orb_embeddings orb_process)
 set_target_properties(orbifold_solver_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The whole `orbifold embed` process against the CGAL peer's process (bench/README.md "End to end")
+add_executable(orbifold_e2e_bench e2e_bench.cpp)
+target_link_libraries(orbifold_e2e_bench PRIVATE orb_experiments orb_process nlohmann_json::nlohmann_json)
+set_target_properties(orbifold_e2e_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -10,7 +10,8 @@
 // multipliers for cone positions and seam rotations) and solves it with UMFPACK (64-bit indices;
 // --solver umfpack, the default: the fastest solver CGAL's traits can use) or CGAL's default Eigen
 // SparseLU (COLAMD ordering; --solver sparselu). A timing wrapper around the solver traits splits
-// the linear solve.
+// the linear solve. --obj FILE writes the cut (seam) mesh with its UVs as an OBJ (v, vt, f a/a b/b c/c),
+// the same kind of file `orbifold embed` writes, so that process walls compare the same work.
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -28,6 +29,7 @@
 #include <fstream>
 #include <iostream>
 #include <list>
+#include <set>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -111,14 +113,52 @@ struct Timed_solver_traits : public CGAL::Eigen_solver_traits<LU> {
   }
 };
 
+/// The seam edges (mesh vertex pairs) of orbifold's cut, read from `orbifold embed` outputs: the
+/// boundary edges of the cut mesh (embedding.obj's faces over cut vertices) mapped to mesh vertices
+/// through cut_vertices.csv, each seam edge once. Edges at vertices the chord splitter added are not
+/// mesh edges: then the cut cannot be used (throws).
+std::vector<std::pair<long, long>> seams_of_orbifold_output(const std::string& obj, const std::string& csv) {
+  const orb::TriMesh cut = orb::read_mesh(obj);
+  std::vector<long> orig(static_cast<size_t>(cut.num_vertices()), -1);
+  std::vector<char> added(orig.size(), 0);
+  {
+    std::ifstream in(csv);
+    if (!in) throw std::runtime_error("cannot read " + csv);
+    std::string line;
+    std::getline(in, line);  // header
+    long c, v, a;
+    char k1, k2;
+    while (in >> c >> k1 >> v >> k2 >> a) {
+      if (c < 0 || c >= static_cast<long>(orig.size())) throw std::runtime_error(csv + ": bad cut vertex");
+      orig[static_cast<size_t>(c)] = v;
+      added[static_cast<size_t>(c)] = a != 0;
+    }
+  }
+  std::set<std::pair<int, int>> half;
+  for (int f = 0; f < cut.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) half.insert({cut.F(f, k), cut.F(f, (k + 1) % 3)});
+  std::set<std::pair<long, long>> seams;
+  for (const auto& [a, b] : half) {
+    if (half.count({b, a})) continue;  // interior edge of the cut mesh
+    if (added[static_cast<size_t>(a)] || added[static_cast<size_t>(b)])
+      throw std::runtime_error("orbifold's cut splits edges (added vertices): not a cut of the input mesh");
+    const long u = orig[static_cast<size_t>(a)], v = orig[static_cast<size_t>(b)];
+    seams.insert({std::min(u, v), std::max(u, v)});
+  }
+  return {seams.begin(), seams.end()};
+}
+
 [[noreturn]] void usage(const std::string& err) {
   std::fprintf(stderr, "orbifold_cgal_peer: %s\n", err.c_str());
   std::fprintf(stderr,
                "usage: orbifold_cgal_peer (--size N [--noise 0.2] [--seed 1] | --mesh FILE) --cones a,b,c[,d]\n"
                "                          [--type square|diamond|triangle|parallelogram] [--weights cotan|mvc]\n"
-               "                          [--seams FILE] [--solver umfpack|sparselu] [--out FILE]\n"
+               "                          [--seams FILE | --seams-from EMBEDDING.obj CUT_VERTICES.csv]\n"
+               "                          [--solver umfpack|sparselu] [--obj FILE] [--out FILE]\n"
                "  cones: 0-based vertex ids in the order the seam visits them (square: order-4, order-2, order-4)\n"
-               "  seams: 'u v' vertex pairs of a cut through the cones, used if CGAL's own paths overlap\n");
+               "  seams: 'u v' vertex pairs of a cut through the cones, used if CGAL's own paths overlap\n"
+               "  seams-from: the same cut read from `orbifold embed` outputs (its cut mesh's boundary edges)\n"
+               "  obj: the seam mesh with the UVs (one v and one vt line per seam-mesh vertex, f a/a b/b c/c)\n");
   std::exit(2);
 }
 
@@ -129,7 +169,7 @@ int main(int argc, char** argv) {
   int size = 0;
   double noise = 0.2;
   std::uint64_t seed = 1;
-  std::string mesh_file, out_file, seams_file, type = "square", weights = "cotan";
+  std::string mesh_file, out_file, obj_file, seams_file, seams_obj, seams_csv, type = "square", weights = "cotan";
   std::vector<int> cones;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -142,7 +182,14 @@ int main(int argc, char** argv) {
     else if (a == "--seed") seed = std::strtoull(next().c_str(), nullptr, 10);
     else if (a == "--mesh") mesh_file = next();
     else if (a == "--out") out_file = next();
+    else if (a == "--obj") obj_file = next();
     else if (a == "--seams") seams_file = next();
+    else if (a == "--seams-from") {
+      // orbifold embed's output folder files: embedding.obj (cut faces) and cut_vertices.csv
+      seams_obj = next();
+      if (i + 1 >= argc) usage("--seams-from needs EMBEDDING.obj CUT_VERTICES.csv");
+      seams_csv = argv[++i];
+    }
     else if (a == "--type") type = next();
     else if (a == "--weights") weights = next();
     else if (a == "--solver") {
@@ -236,12 +283,19 @@ int main(int argc, char** argv) {
     bool located = build_seam_mesh("");
     out["seam_mesh"] = since(t0);
     if (!located) {
-      if (seams_file.empty()) throw std::runtime_error("CGAL locate_cones: invalid cone placement (overlapping seam paths)");
-      std::ifstream in(seams_file);
-      if (!in) throw std::runtime_error("cannot read " + seams_file);
+      if (seams_file.empty() && seams_obj.empty())
+        throw std::runtime_error("CGAL locate_cones: invalid cone placement (overlapping seam paths)");
       seam_pairs.clear();
-      long u, v;
-      while (in >> u >> v) {
+      std::vector<std::pair<long, long>> edges;
+      if (!seams_file.empty()) {
+        std::ifstream in(seams_file);
+        if (!in) throw std::runtime_error("cannot read " + seams_file);
+        long u, v;
+        while (in >> u >> v) edges.emplace_back(u, v);
+      } else {
+        edges = seams_of_orbifold_output(seams_obj, seams_csv);
+      }
+      for (const auto& [u, v] : edges) {
         if (u < 0 || v < 0 || u >= tm.num_vertices() || v >= tm.num_vertices()) throw std::runtime_error("bad seam edge");
         seam_pairs.emplace_back(SM_vertex_descriptor(static_cast<SM_vertex_descriptor::size_type>(u)),
                                 SM_vertex_descriptor(static_cast<SM_vertex_descriptor::size_type>(v)));
@@ -296,6 +350,35 @@ int main(int argc, char** argv) {
     out["nonfinite_faces"] = nonfinite;
     out["total"] = out["convert"].get<double>() + out["seams"].get<double>() + out["seam_mesh"].get<double>() +
                    t_param + out["uv_out"].get<double>();
+    if (!obj_file.empty()) {
+      // The seam mesh with UVs as an OBJ: what a CGAL user writes after parameterize() (%.17g round-trips).
+      t0 = Clock::now();
+      std::FILE* f = std::fopen(obj_file.c_str(), "w");
+      if (!f) throw std::runtime_error("cannot write " + obj_file);
+      std::vector<char> buf(1 << 20);
+      std::setvbuf(f, buf.data(), _IOFBF, buf.size());
+      std::vector<vertex_descriptor> by_index(static_cast<size_t>(counter));
+      for (vertex_descriptor vd : vertices(sm_seam)) by_index[static_cast<size_t>(indices.at(vd))] = vd;
+      const auto points = get(CGAL::vertex_point, sm_seam);
+      for (vertex_descriptor vd : by_index) {
+        const Point_3& p = get(points, vd);
+        std::fprintf(f, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+      }
+      for (vertex_descriptor vd : by_index) {
+        const Point_2 q = get(uvmap, vd);
+        std::fprintf(f, "vt %.17g %.17g\n", q.x(), q.y());
+      }
+      for (face_descriptor fd : faces(sm_seam)) {
+        const halfedge_descriptor h = halfedge(fd, sm_seam);
+        const int a = indices.at(target(h, sm_seam)) + 1, b = indices.at(target(next(h, sm_seam), sm_seam)) + 1,
+                  c = indices.at(target(next(next(h, sm_seam), sm_seam), sm_seam)) + 1;
+        std::fprintf(f, "f %d/%d %d/%d %d/%d\n", a, a, b, b, c, c);
+      }
+      const bool ok = std::fflush(f) == 0 && !std::ferror(f);
+      if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error writing " + obj_file);
+      out["write_obj"] = since(t0);
+      out["obj_file"] = obj_file;
+    }
     out["peak_rss_kb"] = orb::process_status_kb("VmHWM");
   } catch (const std::exception& e) {
     out["error"] = e.what();

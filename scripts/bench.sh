@@ -4,7 +4,7 @@
 # Markdown tables go to stdout, the JSON record to results/bench/bench-<date>.json.
 #
 #   scripts/bench.sh [--large] [--quick] [--repeat N] [--no-study] [--no-cgal] [--with-cgal] [--deps]
-#                    [-- extra orbifold_bench arguments]
+#                    [--no-e2e] [--e2e-only] [-- extra orbifold_bench arguments]
 #   --large      also 2.6M vertices (needs several GB of memory; no solver study at that size)
 #   --quick      icospheres 10K and 40K only, no shared meshes (for checking the setup)
 #   --repeat N   run each pipeline N times and keep the fastest (default 1)
@@ -12,6 +12,9 @@
 #   --no-cgal    do not run the CGAL peer even if it was built
 #   --with-cgal  install Debian's libcgal-dev (optional, header-only) so the CGAL peer gets built
 #   --deps       run scripts/install_deps.sh first
+#   --no-e2e     skip the end-to-end table (orbifold_e2e_bench: the whole `orbifold embed` process
+#                against the CGAL peer's process on the same mesh files and cones)
+#   --e2e-only   only the end-to-end table (no stage bench)
 # Environment: BUILD_DIR (default build), JOBS (default 2), GROUP (default 442),
 #              ORB_SHARED_DIR (default <repo>/../shared; meshes are read from its meshes/ folder).
 set -euo pipefail
@@ -22,7 +25,7 @@ JOBS="${JOBS:-2}"
 GROUP="${GROUP:-442}"
 SHARED="${ORB_SHARED_DIR:-$REPO/../shared}"
 
-large=0 quick=0 repeat=1 study=1 cgal=1 with_cgal=0 deps=0
+large=0 quick=0 repeat=1 study=1 cgal=1 with_cgal=0 deps=0 e2e=1 stages=1
 extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -33,8 +36,10 @@ while [ $# -gt 0 ]; do
     --no-cgal) cgal=0 ;;
     --with-cgal) with_cgal=1 ;;
     --deps) deps=1 ;;
+    --no-e2e) e2e=0 ;;
+    --e2e-only) stages=0 ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "bench.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -52,7 +57,7 @@ fi
 gen=()
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ] && command -v ninja >/dev/null 2>&1; then gen=(-G Ninja); fi
 cmake -S . -B "$BUILD_DIR" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DORB_BUILD_BENCH=ON >&2
-cmake --build "$BUILD_DIR" --target orbifold_bench -j "$JOBS" >&2
+cmake --build "$BUILD_DIR" --target orbifold_bench orbifold orbifold_e2e_bench -j "$JOBS" >&2
 if grep -q "orbifold_cgal_peer" "$BUILD_DIR"/CMakeFiles/TargetDirectories.txt 2>/dev/null; then
   cmake --build "$BUILD_DIR" --target orbifold_cgal_peer -j "$JOBS" >&2
 fi
@@ -62,6 +67,8 @@ sizes="10000,40000,160000,650000"
 [ "$quick" = 1 ] && sizes="10000,40000"
 [ "$large" = 1 ] && sizes="$sizes,2600000"
 args=(--sizes "$sizes" --group "$GROUP" --repeat "$repeat")
+e2e_args=(--sizes "$sizes" --group "$GROUP" --repeat "$(( repeat > 3 ? repeat : 3 ))")
+[ "$cgal" = 0 ] && e2e_args+=(--cgal off)
 [ "$study" = 1 ] && args+=(--study)
 [ "$cgal" = 0 ] && args+=(--cgal off)
 
@@ -72,6 +79,7 @@ if [ "$quick" = 0 ] && [ -d "$SHARED/meshes" ]; then
     f="$SHARED/meshes/$m"
     [ -f "$f" ] || continue
     args+=(--mesh "$f")
+    e2e_args+=(--mesh "$f")
     cones=""
     if [ -f "$manifest" ]; then
       note="$(awk -F'\t' -v m="$m" '$1 == m { print $5 }' "$manifest")"
@@ -80,12 +88,21 @@ if [ "$quick" = 0 ] && [ -d "$SHARED/meshes" ]; then
         cones="$(printf '%s\n' $one_based | awk '{printf "%s%d", (NR > 1 ? "," : ""), $1 - 1}')"
       fi
     fi
-    [ -n "$cones" ] && args+=(--cones "$cones")
+    [ -n "$cones" ] && args+=(--cones "$cones") && e2e_args+=(--cones "$cones")
     echo "bench.sh: $m cones: ${cones:-auto}" >&2
   done
 fi
 
 mkdir -p results/bench
 out="results/bench/bench-$(date +%Y%m%d-%H%M%S).json"
-"$BENCH" "${args[@]}" --json "$out" "${extra[@]}"
-echo "bench.sh: JSON in $out" >&2
+stamp="$(date +%Y%m%d-%H%M%S)"
+if [ "$stages" = 1 ]; then
+  "$BENCH" "${args[@]}" --json "$out" "${extra[@]}"
+  echo "bench.sh: JSON in $out" >&2
+fi
+if [ "$e2e" = 1 ]; then
+  e2e_out="results/bench/e2e-$stamp.json"
+  echo "bench.sh: end to end (orbifold embed vs CGAL peer), load: $(uptime)" >&2
+  "$BUILD_DIR/bin/orbifold_e2e_bench" "${e2e_args[@]}" --json "$e2e_out"
+  echo "bench.sh: end-to-end JSON in $e2e_out" >&2
+fi

@@ -1,0 +1,469 @@
+// orbifold_e2e_bench: the whole command as a user runs it. For each mesh (generated noisy icospheres
+// written once to a temporary folder, or given mesh files) it runs, as child processes on the same
+// file with the same cones and cotan weights,
+//   ours:  orbifold embed MESH --group G --cones a,b,c --weights cotan --out TMP/ours --quiet
+//          (its default outputs), process wall, CPU (user+sys of the child) and peak RSS (wait4),
+//          and the library's internal total from that run's summary.json (timings_s.total);
+//   CGAL:  orbifold_cgal_peer --mesh MESH --cones ... --obj TMP/cgal.obj (CGAL's
+//          Orbifold_Tutte_parameterizer_3 writing an OBJ with the UVs), process wall, CPU, peak RSS.
+// Ratios: CGAL wall / ours wall and ours wall / internal total. See bench/README.md
+// ("End to end against CGAL"). Only files this program wrote are removed afterwards.
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "orbifold/apps/process_tuning.h"
+#include "orbifold/core/errors.h"
+#include "orbifold/core/generators.h"
+#include "orbifold/core/io.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/experiments/version.h"
+#include "orbifold/groups/group.h"
+
+using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Case {
+  std::string file;        ///< given mesh file, or empty: generated icosphere
+  int target = 0;          ///< icosphere target vertex count
+  std::vector<int> cones;  ///< 0-based, Conway order; empty: suggest_marks (computed here, given to both)
+};
+
+struct Options {
+  std::vector<Case> cases;
+  std::string group = "442";
+  std::string orbifold = "auto";  ///< the orbifold executable (auto: beside this one)
+  std::string cgal = "auto";      ///< the CGAL peer (auto: beside this one if built; off)
+  int cgal_max_vertices = 700000;
+  int repeat = 3;                 ///< runs of ours per case (fastest wall reported); CGAL runs once
+  std::string json_out;
+  double noise = 0.2;
+  std::uint64_t seed = 1;
+  std::vector<std::string> extra;  ///< extra arguments for orbifold embed
+};
+
+[[noreturn]] void usage(const std::string& err) {
+  if (!err.empty()) std::fprintf(stderr, "orbifold_e2e_bench: %s\n\n", err.c_str());
+  std::fprintf(stderr,
+               "usage: orbifold_e2e_bench [--sizes 10000,40000,160000,650000] [--mesh FILE [--cones a,b,c]]...\n"
+               "                          [--group 442] [--repeat 3] [--orbifold auto|PATH] [--cgal auto|off|PATH]\n"
+               "                          [--cgal-max-vertices 700000] [--json OUT] [-- extra embed arguments]\n"
+               "  runs `orbifold embed` and the CGAL peer as child processes on the same mesh file and cones;\n"
+               "  icospheres (make_icosphere_near, noise 0.2) are written once to a temporary folder\n");
+  std::exit(err.empty() ? 0 : 2);
+}
+
+std::vector<int> parse_int_list(const std::string& s, const char* what) {
+  std::vector<int> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (*end != 0 || v < 0 || v > std::numeric_limits<int>::max()) usage(std::string("bad ") + what + " entry '" + item + "'");
+    out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
+Options parse_args(int argc, char** argv) {
+  Options o;
+  std::vector<int> sizes;
+  bool sizes_given = false;
+  std::vector<Case> meshes;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) usage("missing value after " + a);
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") usage("");
+    else if (a == "--sizes") { sizes = parse_int_list(next(), "--sizes"); sizes_given = true; }
+    else if (a == "--mesh") { Case c; c.file = next(); meshes.push_back(c); }
+    else if (a == "--cones") {
+      if (meshes.empty()) usage("--cones must follow a --mesh");
+      meshes.back().cones = parse_int_list(next(), "--cones");
+    }
+    else if (a == "--group") o.group = next();
+    else if (a == "--repeat") { o.repeat = std::atoi(next().c_str()); if (o.repeat < 1) usage("--repeat must be >= 1"); }
+    else if (a == "--orbifold") o.orbifold = next();
+    else if (a == "--cgal") o.cgal = next();
+    else if (a == "--cgal-max-vertices") o.cgal_max_vertices = std::atoi(next().c_str());
+    else if (a == "--json") o.json_out = next();
+    else if (a == "--noise") o.noise = std::atof(next().c_str());
+    else if (a == "--seed") o.seed = std::strtoull(next().c_str(), nullptr, 10);
+    else if (a == "--") { o.extra.assign(argv + i + 1, argv + argc); break; }
+    else usage("unknown argument '" + a + "'");
+  }
+  if (!sizes_given && meshes.empty()) sizes = {10000, 40000, 160000, 650000};
+  for (int n : sizes) {
+    if (n < 1) usage("sizes must be positive");
+    Case c;
+    c.target = n;
+    o.cases.push_back(c);
+  }
+  for (auto& m : meshes) o.cases.push_back(m);
+  return o;
+}
+
+struct ChildRun {
+  int rc = -1;
+  double wall = 0, cpu = 0;
+  long maxrss_kb = 0;
+};
+
+/// Runs args as a child process (stdout/stderr to `log`), waits with wait4 for its resource usage.
+ChildRun spawn(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> cargv;
+  for (const auto& a : args) cargv.push_back(const_cast<char*>(a.c_str()));
+  cargv.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  ChildRun r;
+  const auto t0 = Clock::now();
+  const pid_t pid = fork();
+  if (pid < 0) return r;
+  if (pid == 0) {
+    if (!log.empty()) {
+      if (std::FILE* f = std::fopen(log.c_str(), "w")) {
+        dup2(fileno(f), 1);
+        dup2(fileno(f), 2);
+      }
+    }
+    execv(cargv[0], cargv.data());
+    std::fprintf(stderr, "orbifold_e2e_bench: cannot exec %s: %s\n", cargv[0], std::strerror(errno));
+    _exit(127);
+  }
+  int status = 0;
+  struct rusage ru {};
+  if (wait4(pid, &status, 0, &ru) < 0) return r;
+  r.wall = since(t0);
+  r.cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+          1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  r.maxrss_kb = ru.ru_maxrss;
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return r;
+}
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    json j;
+    in >> j;
+    return j;
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+std::string read_text(const std::string& path, size_t max_bytes = 4000) {
+  std::ifstream in(path);
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (s.size() > max_bytes) s = s.substr(s.size() - max_bytes);
+  return s;
+}
+
+double file_mb(const std::string& path) {
+  struct stat sb {};
+  return stat(path.c_str(), &sb) == 0 ? static_cast<double>(sb.st_size) / 1e6 : -1;
+}
+
+std::string self_dir() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "";
+  buf[n] = 0;
+  std::string s = buf;
+  return s.substr(0, s.find_last_of('/') + 1);
+}
+
+std::string make_tmpdir() {
+  const char* base = std::getenv("TMPDIR");
+  std::string tmpl = std::string(base && *base ? base : "/tmp") + "/orbifold_e2e.XXXXXX";
+  std::vector<char> b(tmpl.begin(), tmpl.end());
+  b.push_back(0);
+  if (!mkdtemp(b.data())) throw orb::IOError("cannot create a temporary folder from " + tmpl);
+  return b.data();
+}
+
+std::string loadavg() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+/// Removes an `orbifold embed` output folder: only the files its manifest lists, the manifest, then
+/// the (then empty) folder. Anything else in it stays (rmdir fails and it is reported).
+void remove_orbifold_output(const std::string& dir) {
+  const json m = read_json_file(dir + "/.orbifold-manifest.json");
+  if (m.is_object() && m.contains("files"))
+    for (const auto& f : m["files"]) std::remove((dir + "/" + f.get<std::string>()).c_str());
+  std::remove((dir + "/.orbifold-manifest.json").c_str());
+  if (rmdir(dir.c_str()) != 0 && errno != ENOENT)
+    std::fprintf(stderr, "orbifold_e2e_bench: left %s (holds files orbifold did not list)\n", dir.c_str());
+}
+
+std::string join(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) s += (s.empty() ? "" : ",") + std::to_string(x);
+  return s;
+}
+
+std::string cgal_type_for(const std::string& conway) {
+  if (conway == "442") return "square";
+  if (conway == "333") return "diamond";
+  if (conway == "632") return "triangle";
+  if (conway == "2222") return "parallelogram";
+  return "";
+}
+
+std::string fmt(double v, int prec = 3) {
+  if (!std::isfinite(v)) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+double num(const json& j, const char* k) {
+  return j.is_object() && j.contains(k) && j[k].is_number() ? j[k].get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+void print_row(const std::vector<std::string>& cells) {
+  std::string s = "|";
+  for (const auto& c : cells) s += " " + c + " |";
+  std::printf("%s\n", s.c_str());
+}
+
+void print_table(const json& cases) {
+  std::printf("\n### End to end: `orbifold embed` (default outputs) against the CGAL peer (process wall, s)\n\n");
+  const std::vector<std::string> head = {"case", "V", "ours wall", "ours CPU", "internal total", "wall/internal",
+                                         "ours peak MB", "solver", "CGAL wall", "CGAL CPU", "CGAL peak MB",
+                                         "CGAL/ours (wall)", "CGAL/ours (CPU)", "load"};
+  print_row(head);
+  std::string sep = "|---|";
+  for (size_t i = 1; i < head.size(); ++i) sep += "---:|";
+  std::printf("%s\n", sep.c_str());
+  for (const auto& c : cases) {
+    const json& o = c["ours"];
+    const json& g = c.contains("cgal") ? c["cgal"] : json();
+    std::string cw = "-", cc = "-", cm = "-", rw = "-", rc = "-";
+    if (g.is_object() && g.contains("wall")) {
+      cw = fmt(num(g, "wall"), 2);
+      cc = fmt(num(g, "cpu"), 2);
+      cm = fmt(num(g, "peak_rss_kb") / 1024, 0);
+      rw = fmt(num(g, "wall") / num(o, "wall"), 1);
+      rc = fmt(num(g, "cpu") / num(o, "cpu"), 1);
+    } else if (g.is_object() && g.contains("skipped")) {
+      cw = "skip";
+    } else if (g.is_object() && g.contains("error")) {
+      cw = "failed";
+    }
+    print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), fmt(num(o, "wall")), fmt(num(o, "cpu")),
+               fmt(num(o, "internal_total")), fmt(num(o, "wall") / num(o, "internal_total"), 2),
+               fmt(num(o, "peak_rss_kb") / 1024, 0), o.value("solver", std::string("?")), cw, cc, cm, rw, rc,
+               c.value("load", std::string("?"))});
+  }
+  std::fflush(stdout);
+}
+
+int run(const Options& o) {
+  const std::string dir = self_dir();
+  const std::string orbifold = o.orbifold == "auto" ? dir + "orbifold" : o.orbifold;
+  if (access(orbifold.c_str(), X_OK) != 0) throw orb::InputError("orbifold executable '" + orbifold + "' not found");
+  const orb::WallpaperGroup& group = orb::find_group(o.group);
+  std::string cgal;
+  if (o.cgal != "off") {
+    cgal = o.cgal == "auto" ? dir + "orbifold_cgal_peer" : o.cgal;
+    if (access(cgal.c_str(), X_OK) != 0) {
+      if (o.cgal != "auto") throw orb::InputError("CGAL peer '" + cgal + "' not executable");
+      std::fprintf(stderr, "orbifold_e2e_bench: no CGAL peer (built only when CMake finds CGAL: scripts/bench.sh --with-cgal)\n");
+      cgal.clear();
+    }
+    if (!cgal.empty() && cgal_type_for(group.conway).empty()) {
+      std::fprintf(stderr, "orbifold_e2e_bench: CGAL has no orbifold type for %s; peer not run\n", group.conway.c_str());
+      cgal.clear();
+    }
+  }
+  const std::string tmp = make_tmpdir();
+  json meta = {{"git", orb::git_revision()}, {"group", group.conway}, {"weights", "cotan"},
+               {"loadavg_start", loadavg()}, {"repeat", o.repeat}, {"orbifold", orbifold}, {"cgal", cgal}};
+  json cases = json::array();
+  for (size_t k = 0; k < o.cases.size(); ++k) {
+    const Case& mc = o.cases[k];
+    json c;
+    std::string mesh_file = mc.file;
+    bool wrote_mesh = false;
+    int V = 0;
+    std::vector<int> cones = mc.cones;
+    {
+      // The mesh file both commands read (written once here for the icospheres), and the cones:
+      // in a forked child, so that this process stays small (a child's ru_maxrss starts from the
+      // resident set of the process that forked it).
+      const std::string prep = tmp + "/prepare.json";
+      std::fflush(stdout);
+      std::fflush(stderr);
+      const pid_t pid = fork();
+      if (pid < 0) throw orb::IOError("fork failed");
+      if (pid == 0) {
+        int rc = 0;
+        try {
+          const orb::TriMesh m = mc.file.empty() ? orb::make_icosphere_near(mc.target, o.noise, o.seed) : orb::read_mesh(mc.file);
+          json j = {{"vertices", m.num_vertices()}};
+          if (mc.file.empty()) {
+            j["mesh_file"] = tmp + "/icosphere_" + std::to_string(m.num_vertices()) + ".obj";
+            orb::write_obj(j["mesh_file"].get<std::string>(), m);
+          }
+          j["cones"] = cones.empty() ? orb::suggest_marks(m, group) : cones;
+          orb::write_text_file_atomic(prep, j.dump() + "\n");
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "orbifold_e2e_bench: %s\n", e.what());
+          rc = 1;
+        }
+        std::fflush(stderr);
+        _exit(rc);
+      }
+      int status = 0;
+      waitpid(pid, &status, 0);
+      const json j = read_json_file(prep);
+      std::remove(prep.c_str());
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !j.is_object())
+        throw orb::IOError("could not prepare " + (mc.file.empty() ? "icosphere " + std::to_string(mc.target) : mc.file));
+      V = j["vertices"].get<int>();
+      cones = j["cones"].get<std::vector<int>>();
+      if (j.contains("mesh_file")) {
+        mesh_file = j["mesh_file"].get<std::string>();
+        wrote_mesh = true;
+      }
+    }
+    c["label"] = mc.file.empty() ? "icosphere" : mc.file.substr(mc.file.find_last_of('/') + 1);
+    c["vertices"] = V;
+    c["mesh_mb"] = file_mb(mesh_file);
+    c["cones"] = cones;
+    c["cones_source"] = mc.cones.empty() ? "suggest_marks" : "given";
+    std::fprintf(stderr, "orbifold_e2e_bench: [%zu/%zu] %s (%d vertices), cones %s\n", k + 1, o.cases.size(),
+                 c["label"].get<std::string>().c_str(), V, join(cones).c_str());
+
+    // Ours: fastest wall of --repeat runs (each a fresh process into a fresh folder).
+    json best;
+    json runs = json::array();
+    const std::string seam_obj = tmp + "/orbifold_cut.obj", seam_csv = tmp + "/orbifold_cut.csv";
+    for (int rep = 0; rep < o.repeat; ++rep) {
+      const std::string out = tmp + "/ours";
+      const std::string log = tmp + "/ours.log";
+      std::vector<std::string> args = {orbifold, "embed", mesh_file, "--group", group.conway, "--cones", join(cones),
+                                       "--weights", "cotan", "--out", out, "--quiet"};
+      args.insert(args.end(), o.extra.begin(), o.extra.end());
+      const std::string load = loadavg();
+      const ChildRun r = spawn(args, log);
+      json run = {{"wall", r.wall}, {"cpu", r.cpu}, {"peak_rss_kb", r.maxrss_kb}, {"exit", r.rc}, {"load", load}};
+      const json s = read_json_file(out + "/summary.json");
+      if (s.is_object()) {
+        run["internal_total"] = s["timings_s"].value("total", 0.0);
+        run["timings_s"] = s["timings_s"];
+        run["status"] = s.value("status", std::string("?"));
+        std::string solver = s.contains("solver") && s["solver"].is_string() ? s["solver"].get<std::string>() : "?";
+        run["solver_full"] = solver;
+        run["solver"] = solver.substr(0, solver.find_first_of(",("));  // "CHOLMOD supernodal Cholesky", ...
+        if (s.contains("solver_iterations") && s["solver_iterations"].is_number() && s["solver_iterations"].get<int>() > 0)
+          run["solver"] = run["solver"].get<std::string>() + " [" + std::to_string(s["solver_iterations"].get<int>()) + " it]";
+        run["obj_mb"] = file_mb(out + "/embedding.obj");
+        run["written"] = s["outputs"]["written"];
+      }
+      if (r.rc != 0 || !s.is_object()) {
+        run["error"] = "orbifold embed exited with " + std::to_string(r.rc) + ": " + read_text(log, 600);
+      }
+      if (rep == 0 && !cgal.empty() && V <= o.cgal_max_vertices) {
+        // orbifold's cut, for the CGAL peer when its own shortest paths overlap (--seams-from)
+        std::rename((out + "/embedding.obj").c_str(), seam_obj.c_str());
+        std::rename((out + "/cut_vertices.csv").c_str(), seam_csv.c_str());
+      }
+      remove_orbifold_output(out);
+      std::remove(log.c_str());
+      runs.push_back(run);
+      if (!run.contains("error") && (best.is_null() || r.wall < best["wall"].get<double>())) best = run;
+    }
+    c["ours_runs"] = runs;
+    c["ours"] = best.is_null() ? runs.back() : best;
+    c["load"] = c["ours"].value("load", std::string("?"));
+
+    if (!cgal.empty()) {
+      if (V > o.cgal_max_vertices) {
+        c["cgal"] = {{"skipped", "more than --cgal-max-vertices " + std::to_string(o.cgal_max_vertices)}};
+      } else {
+        std::vector<int> path;  // the cones in the order the group's cut visits them (CGAL's order)
+        for (const auto& role : group.cut.path) {
+          const orb::Role& r = group.role(role);
+          if (r.mark_index >= 0) path.push_back(cones[r.mark_index]);
+        }
+        const std::string js = tmp + "/cgal.json", obj = tmp + "/cgal.obj", log = tmp + "/cgal.log";
+        std::fprintf(stderr, "orbifold_e2e_bench: [%zu/%zu] CGAL peer ...\n", k + 1, o.cases.size());
+        const std::string load = loadavg();
+        const ChildRun r = spawn({cgal, "--type", cgal_type_for(group.conway), "--cones", join(path), "--mesh", mesh_file,
+                                  "--weights", "cotan", "--seams-from", seam_obj, seam_csv, "--obj", obj, "--out", js},
+                                 log);
+        json g = read_json_file(js);
+        if (!g.is_object()) g = json::object();
+        g["wall"] = r.wall;
+        g["cpu"] = r.cpu;
+        if (g.contains("peak_rss_kb")) g["vmhwm_before_exit_kb"] = g["peak_rss_kb"];  // the peer's own VmHWM
+        g["peak_rss_kb"] = r.maxrss_kb;
+        g["exit"] = r.rc;
+        g["load"] = load;
+        g["obj_mb"] = file_mb(obj);
+        if (r.rc != 0 && !g.contains("error")) g["error"] = "peer exited with " + std::to_string(r.rc) + ": " + read_text(log, 600);
+        if (g.contains("error")) g.erase("wall");
+        std::remove(js.c_str());
+        std::remove(obj.c_str());
+        std::remove(log.c_str());
+        c["cgal"] = g;
+      }
+    }
+    std::remove(seam_obj.c_str());
+    std::remove(seam_csv.c_str());
+    if (wrote_mesh) std::remove(mesh_file.c_str());
+    cases.push_back(c);
+  }
+  if (rmdir(tmp.c_str()) != 0) std::fprintf(stderr, "orbifold_e2e_bench: could not remove %s\n", tmp.c_str());
+  meta["loadavg_end"] = loadavg();
+  print_table(cases);
+  std::printf("\nload average (1, 5, 15 min) at start %s, at end %s\n", meta["loadavg_start"].get<std::string>().c_str(),
+              meta["loadavg_end"].get<std::string>().c_str());
+  if (!o.json_out.empty()) orb::write_text_file_atomic(o.json_out, json({{"meta", meta}, {"cases", cases}}).dump(1) + "\n");
+  int failures = 0;
+  for (const auto& c : cases) failures += c["ours"].contains("error") ? 1 : 0;
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  orb::tune_allocator(argv);  // re-executes once with allocator tunables (process_tuning.h)
+  const Options o = parse_args(argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orbifold_e2e_bench: %s\n", e.what());
+    return 2;
+  }
+}
