@@ -22,6 +22,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -165,6 +166,26 @@ ChildRun spawn(const std::vector<std::string>& args, const std::string& log) {
   return r;
 }
 
+/// The stage lines `orbifold embed` prints on stderr (ORB_PROGRESS_DELAY=0: every stage, one line
+/// each when stderr is not a terminal): "orbifold: NAME S s (elapsed E s)" and the final
+/// "orbifold: total S s wall (...)". Returns {"stages": {name: seconds, ...}, "in_process": S}.
+json parse_progress(const std::string& log) {
+  json out = {{"stages", json::object()}};
+  static const std::regex stage_re(R"(^orbifold: (.+) ([0-9.]+) s \(elapsed [0-9.]+ s\)$)");
+  static const std::regex total_re(R"(^orbifold: total ([0-9.]+) s wall)");
+  std::istringstream in(log);
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_search(line, m, total_re)) out["in_process"] = std::stod(m[1].str());
+    else if (std::regex_match(line, m, stage_re)) {
+      const std::string name = m[1].str();
+      out["stages"][name] = out["stages"].value(name, 0.0) + std::stod(m[2].str());
+    }
+  }
+  return out;
+}
+
 json read_json_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) return nullptr;
@@ -287,6 +308,49 @@ void print_table(const json& cases) {
   std::fflush(stdout);
 }
 
+/// Groups of `orbifold embed`'s stages (seconds): input (read, check mesh, cones), embedding (the
+/// library's stages: check..measure), pictures (draw *), writing (write obj: the wait for the
+/// writer thread; write summary; commit), untracked (in-process total - all stages), start+exit
+/// (process wall - in-process total: exec, allocator re-exec, loading, destructors, teardown).
+json stage_groups(const json& run) {
+  json g = {{"input", 0.0}, {"embedding", 0.0}, {"pictures", 0.0}, {"writing", 0.0}};
+  double sum = 0;
+  if (run.contains("stages"))
+    for (auto it = run["stages"].begin(); it != run["stages"].end(); ++it) {
+      const std::string& k = it.key();
+      const double v = it.value().get<double>();
+      sum += v;
+      const char* grp = k == "read" || k == "check mesh" || k == "cones" ? "input"
+                        : k.rfind("draw", 0) == 0                            ? "pictures"
+                        : k.rfind("write", 0) == 0 || k == "commit"          ? "writing"
+                                                                             : "embedding";
+      g[grp] = g[grp].get<double>() + v;
+    }
+  g["untracked"] = num(run, "in_process") - sum;
+  g["start_exit"] = num(run, "outside_process");
+  return g;
+}
+
+void print_breakdown(const json& cases) {
+  std::printf("\n### Where `orbifold embed`'s wall goes (s; its stage lines, ORB_PROGRESS_DELAY=0)\n\n");
+  const std::vector<std::string> head = {"case", "V", "wall", "input (read, check mesh)", "embedding stages",
+                                         "internal total", "pictures", "writing (obj wait, summary, commit)",
+                                         "untracked", "start + exit", "embedding.obj MB"};
+  print_row(head);
+  std::string sep = "|---|";
+  for (size_t i = 1; i < head.size(); ++i) sep += "---:|";
+  std::printf("%s\n", sep.c_str());
+  for (const auto& c : cases) {
+    const json& o = c["ours"];
+    const json g = stage_groups(o);
+    print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), fmt(num(o, "wall")), fmt(num(g, "input"), 2),
+               fmt(num(g, "embedding"), 2), fmt(num(o, "internal_total")), fmt(num(g, "pictures"), 2),
+               fmt(num(g, "writing"), 2), fmt(num(g, "untracked"), 2), fmt(num(g, "start_exit"), 2),
+               fmt(num(o, "obj_mb"), 1)});
+  }
+  std::fflush(stdout);
+}
+
 int run(const Options& o) {
   const std::string dir = self_dir();
   const std::string orbifold = o.orbifold == "auto" ? dir + "orbifold" : o.orbifold;
@@ -305,6 +369,7 @@ int run(const Options& o) {
       cgal.clear();
     }
   }
+  setenv("ORB_PROGRESS_DELAY", "0", 1);  // orbifold embed prints every stage (parse_progress)
   const std::string tmp = make_tmpdir();
   json meta = {{"git", orb::git_revision()}, {"group", group.conway}, {"weights", "cotan"},
                {"loadavg_start", loadavg()}, {"repeat", o.repeat}, {"orbifold", orbifold}, {"cgal", cgal}};
@@ -372,7 +437,7 @@ int run(const Options& o) {
       const std::string out = tmp + "/ours";
       const std::string log = tmp + "/ours.log";
       std::vector<std::string> args = {orbifold, "embed", mesh_file, "--group", group.conway, "--cones", join(cones),
-                                       "--weights", "cotan", "--out", out, "--quiet"};
+                                       "--weights", "cotan", "--out", out};
       args.insert(args.end(), o.extra.begin(), o.extra.end());
       const std::string load = loadavg();
       const ChildRun r = spawn(args, log);
@@ -390,6 +455,12 @@ int run(const Options& o) {
         run["obj_mb"] = file_mb(out + "/embedding.obj");
         run["written"] = s["outputs"]["written"];
       }
+      const json prog = parse_progress(read_text(log, 1 << 20));
+      run["stages"] = prog["stages"];
+      if (prog.contains("in_process")) {
+        run["in_process"] = prog["in_process"];
+        run["outside_process"] = r.wall - prog["in_process"].get<double>();  // start-up, exit
+      }
       if (r.rc != 0 || !s.is_object()) {
         run["error"] = "orbifold embed exited with " + std::to_string(r.rc) + ": " + read_text(log, 600);
       }
@@ -403,6 +474,7 @@ int run(const Options& o) {
       runs.push_back(run);
       if (!run.contains("error") && (best.is_null() || r.wall < best["wall"].get<double>())) best = run;
     }
+    for (auto& r : runs) r["stage_groups"] = stage_groups(r);
     c["ours_runs"] = runs;
     c["ours"] = best.is_null() ? runs.back() : best;
     c["load"] = c["ours"].value("load", std::string("?"));
@@ -447,6 +519,7 @@ int run(const Options& o) {
   if (rmdir(tmp.c_str()) != 0) std::fprintf(stderr, "orbifold_e2e_bench: could not remove %s\n", tmp.c_str());
   meta["loadavg_end"] = loadavg();
   print_table(cases);
+  print_breakdown(cases);
   std::printf("\nload average (1, 5, 15 min) at start %s, at end %s\n", meta["loadavg_start"].get<std::string>().c_str(),
               meta["loadavg_end"].get<std::string>().c_str());
   if (!o.json_out.empty()) orb::write_text_file_atomic(o.json_out, json({{"meta", meta}, {"cases", cases}}).dump(1) + "\n");
