@@ -1,17 +1,15 @@
-// Applications: orbifold.compare (analysis/comparison_methods.h: the methods of `orbifold compare`
-// on the orbifold run's cut disk, the compare.csv table as arrays), orbifold.quads
+// Applications: orbifold.compare (analysis/method_comparison.h, as the compare kind: the methods of
+// `orbifold compare` on the orbifold run's cut disk, the compare.csv table as arrays), orbifold.quads
 // (analysis/quad_mesh.h, as `orbifold quads`) and orbifold.pattern (analysis/symmetric_pattern.h,
 // as `orbifold pattern`). Keyword names are the JSON keys of the kinds compare, quads and pattern;
 // the rest are embed()'s run options.
-#include <chrono>
+#include <algorithm>
 #include <set>
 #include <pybind11/stl.h>
 #include "arrays.h"
 #include "bindings.h"
 #include "json_convert.h"
-#include "orbifold/analysis/comparison_methods.h"
-#include "orbifold/analysis/geodesic_mask.h"
-#include "orbifold/analysis/map_statistics.h"
+#include "orbifold/analysis/method_comparison.h"
 #include "orbifold/analysis/quad_mesh.h"
 #include "orbifold/analysis/symmetric_pattern.h"
 #include "orbifold/core/errors.h"
@@ -25,9 +23,6 @@ using nlohmann::json;
 namespace orbpy {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 py::array points2(const std::vector<Eigen::Vector2d>& p) {
   orb::RowMat2d m(static_cast<Eigen::Index>(p.size()), 2);
@@ -66,15 +61,6 @@ std::vector<std::string> method_list(py::handle methods) {
   return out;
 }
 
-struct MethodRun {
-  std::string name;
-  orb::ParameterizationResult result;
-  orb::MapStatistics stats;
-  std::vector<Eigen::Vector2d> outline;
-  orb::Histogram histogram;
-  double seconds = 0;
-};
-
 }  // namespace
 
 void bind_applications(py::module_& m) {
@@ -83,45 +69,24 @@ void bind_applications(py::module_& m) {
       [](py::handle V, py::handle F, py::handle group, py::handle cones, py::handle methods, double away_radius,
          py::handle histogram, py::kwargs kw) {
         const std::vector<std::string> names = method_list(methods);
-        if (!(away_radius >= 0))
-          throw orb::InputError("away_radius: expected a number >= 0 (a fraction of the bounding-box diagonal), found " +
-                                std::to_string(away_radius));
         const orb::HistogramSettings hs =
             histogram.is_none() ? orb::HistogramSettings{} : orb::parse_histogram_settings(from_python(histogram, "histogram"), "histogram");
         EmbedArgs a = embed_args(V, F, group, cones, kw);
-        orb::EmbedResult orb_result;
-        orb::TriMesh cut;
-        std::vector<MethodRun> runs;
-        double radius = 0, orbifold_seconds = 0, k_max = 0;
-        int away_faces = 0;
+        orb::ComparisonSetup setup;
+        std::vector<orb::ComparedMethod> runs;
+        std::vector<orb::Histogram> hists;
+        double k_max = 0;
         {
           py::gil_scoped_release nogil;
           fill_marks(a);
           // As the compare kind: the orbifold run first; every method maps its cut disk.
-          const auto t0 = Clock::now();
-          orb_result = orb::embed(*a.mesh, a.group, a.marks, a.options);
-          orbifold_seconds = seconds_since(t0);
-          const orb::TriMesh& surface = orb_result.mesh(*a.mesh);
-          cut = orb::cut_disk_mesh(*a.mesh, orb_result);
-          radius = away_radius * orb::bounding_box_diagonal(surface);
-          const std::vector<char> away = orb::faces_away_from(surface, a.marks, radius);
-          for (char c : away) away_faces += c;
-          const orb::MethodInput in{*a.mesh, a.group, a.marks, a.options, orb_result, cut};
-          for (const std::string& name : names) {
-            const orb::ComparisonMethod& method = orb::find_comparison_method(name);
-            MethodRun r;
-            r.name = name;
-            const auto t = Clock::now();
-            r.result = method.run(in);
-            r.seconds = seconds_since(t) + (name == "orbifold" ? orbifold_seconds : 0);
-            r.stats = orb::map_statistics(cut.V, cut.F, r.result, away);
-            if (method.outline) r.outline = method.outline(in, r.result);
-            runs.push_back(std::move(r));
-          }
+          setup = orb::comparison_setup(*a.mesh, a.group, a.marks, a.options, away_radius);
+          for (const std::string& name : names)
+            runs.push_back(orb::run_compared_method(name, *a.mesh, a.group, a.marks, a.options, setup));
           std::vector<const orb::MapStatistics*> stats;
-          for (const MethodRun& r : runs) stats.push_back(&r.stats);
+          for (const orb::ComparedMethod& r : runs) stats.push_back(&r.stats);
           k_max = orb::histogram_k_max(hs, stats);
-          for (MethodRun& r : runs) r.histogram = orb::conformal_histogram(r.stats, hs.bins, k_max);
+          for (const orb::ComparedMethod& r : runs) hists.push_back(orb::conformal_histogram(r.stats, hs.bins, k_max));
         }
         // The compare.csv columns, one entry per method.
         const py::ssize_t n = static_cast<py::ssize_t>(runs.size());
@@ -130,7 +95,7 @@ void bind_applications(py::module_& m) {
         std::vector<int> flips(runs.size());
         py::dict per_method;
         for (py::ssize_t i = 0; i < n; ++i) {
-          MethodRun& r = runs[static_cast<size_t>(i)];
+          orb::ComparedMethod& r = runs[static_cast<size_t>(i)];
           const orb::MeasureStats& K = r.stats.K;
           col_method.append(r.name);
           col_status.append(orb::to_string(r.result.status));
@@ -146,8 +111,8 @@ void bind_applications(py::module_& m) {
                                            {"conformal_away", r.stats.K_away.to_json()},
                                            {"area_distortion_mean", r.stats.area_distortion_mean},
                                            {"flipped_faces", r.stats.flipped_faces}});
-          d["record"] = to_python(r.name == "orbifold" ? orb_result.to_json() : r.result.to_json());
-          d["histogram"] = to_python(r.histogram.to_json());
+          d["record"] = to_python(r.name == "orbifold" ? setup.orbifold.to_json() : r.result.to_json());
+          d["histogram"] = to_python(hists[static_cast<size_t>(i)].to_json());
           d["outline"] = points2(r.outline);
           const py::ssize_t nu = r.result.uv.rows(), nf = r.result.uv_faces.rows();
           d["uv"] = owning(std::move(r.result.uv), {nu, 2});
@@ -171,12 +136,12 @@ void bind_applications(py::module_& m) {
         out["methods"] = per_method;
         out["group"] = a.group.conway;
         out["marks"] = a.marks;
-        out["away_radius_mesh_units"] = radius;
-        out["away_faces"] = away_faces;
+        out["away_radius_mesh_units"] = setup.away_radius;
+        out["away_faces"] = static_cast<int>(std::count(setup.away.begin(), setup.away.end(), 1));
         out["histogram"] = to_python(json{{"bins", hs.bins}, {"k_lo", 1.0}, {"k_max", k_max}});
-        const py::ssize_t cv = cut.V.rows(), cf = cut.F.rows();
-        out["cut_mesh"] = py::make_tuple(owning(std::move(cut.V), {cv, 3}), owning(std::move(cut.F), {cf, 3}));
-        out["orbifold"] = make_result(std::move(orb_result), a.mesh, a.group, a.options, a.marks, orbifold_seconds);
+        const py::ssize_t cv = setup.cut.V.rows(), cf = setup.cut.F.rows();
+        out["cut_mesh"] = py::make_tuple(owning(std::move(setup.cut.V), {cv, 3}), owning(std::move(setup.cut.F), {cf, 3}));
+        out["orbifold"] = make_result(std::move(setup.orbifold), a.mesh, a.group, a.options, a.marks, setup.orbifold_seconds);
         return out;
       },
       py::arg("V"), py::arg("F"), py::arg("group") = "442", py::arg("cones") = py::none(),

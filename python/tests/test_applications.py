@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import orbifold
+from conftest import run_cli
 
 
 def boundary_vertices(F):
@@ -57,6 +58,21 @@ def test_compare_table_rows_are_the_methods_maps(meshes):
         assert sum(d["histogram"]["counts"]) + d["histogram"]["above"] == pytest.approx(len(CF))
     # The fixed boundaries distort more than the orbifold map (Fig. 8).
     assert t["mean_K"][0] < t["mean_K"][1] and t["mean_K"][0] < t["mean_K"][2]
+
+
+def test_compare_table_equals_the_clis_compare_csv(cli, meshes, tmp_path):
+    m = meshes["blob"]
+    code, _, err = run_cli(cli, "compare", m.path, "--group", "442", "--weights", "mvc", "--out", tmp_path / "c",
+                           "--no-png", "--methods", "orbifold,fixed-circle,orbifold-affine-fix")
+    assert code == 0, err
+    rows = [line.split(",") for line in open(tmp_path / "c" / "compare.csv").read().split()]
+    head, rows = rows[0], rows[1:]
+    t = orbifold.compare(m.V, m.F, group="442", weights="mvc",
+                         methods=["orbifold", "fixed-circle", "orbifold-affine-fix"])["table"]
+    assert [r[0] for r in rows] == t["method"] and [r[1] for r in rows] == t["status"]
+    for col in ("mean_K", "median_K", "p95_K", "max_K", "area_distortion_mean"):
+        assert np.allclose([float(r[head.index(col)]) for r in rows], t[col], rtol=1e-8, atol=0), col
+    assert [int(r[head.index("flips")]) for r in rows] == list(t["flips"])
 
 
 def test_compare_cetm_keeps_the_length_cross_ratios(meshes):

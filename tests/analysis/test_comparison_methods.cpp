@@ -6,6 +6,7 @@
 #include "orbifold/analysis/affine_fix.h"
 #include "orbifold/analysis/comparison_methods.h"
 #include "orbifold/analysis/map_statistics.h"
+#include "orbifold/analysis/method_comparison.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/embeddings/auto_marks.h"
@@ -82,6 +83,43 @@ TEST(ComparisonMethods, OrbifoldMethodIsTheOrbifoldResult) {
   EXPECT_EQ(o.method, "orbifold-tutte");
   EXPECT_EQ((o.uv - r.orb.uv).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(o.uv_faces, r.cut.F);
+}
+
+// comparison_setup / run_compared_method (what the compare kind and orbifold.compare run): the
+// setup is the orbifold run on its cut disk with the faces away from the marks; a method's
+// statistics are those of its own map over the setup's faces and mask.
+TEST(MethodComparison, SetupAndMethodsMeasureTheirOwnMapsOnTheCutDisk) {
+  const TriMesh m = make_bumpy_blob(3, 0.3, 2);
+  const WallpaperGroup& g = find_group("442");
+  const std::vector<int> marks = suggest_marks(m, g);
+  EmbedOptions o;
+  o.weights = WeightType::MeanValue;
+  const ComparisonSetup s = comparison_setup(m, g, marks, o, 0.1);
+  ASSERT_TRUE(s.orbifold.usable()) << s.orbifold.message;
+  EXPECT_EQ(s.cut.F, s.orbifold.cut.cut.F);
+  ASSERT_EQ(s.away.size(), static_cast<size_t>(m.num_faces()));
+  double diag = (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm();
+  EXPECT_NEAR(s.away_radius, 0.1 * diag, 1e-12 * diag);
+  int away = 0, near_mark = 0;
+  for (int f = 0; f < m.num_faces(); ++f) {
+    away += s.away[static_cast<size_t>(f)];
+    for (int k = 0; k < 3; ++k)
+      for (int v : marks)
+        if (m.F(f, k) == v) near_mark += s.away[static_cast<size_t>(f)];
+  }
+  EXPECT_GT(away, 0);
+  EXPECT_LT(away, m.num_faces());
+  EXPECT_EQ(near_mark, 0) << "a face at a mark is not away from it";
+  const ComparedMethod orb = run_compared_method("orbifold", m, g, marks, o, s);
+  EXPECT_NEAR(orb.stats.K.weighted_mean, s.orbifold.distortion_mean, 1e-12 * s.orbifold.distortion_mean);
+  EXPECT_GE(orb.seconds, s.orbifold_seconds);
+  EXPECT_EQ(orb.stats.K_away.count, away);
+  const ComparedMethod sq = run_compared_method("fixed-square", m, g, marks, o, s);
+  EXPECT_EQ(sq.outline.size(), 4u);
+  EXPECT_DOUBLE_EQ(sq.stats.K.weighted_mean, map_statistics(s.cut.V, s.cut.F, sq.result).K.weighted_mean);
+  EXPECT_GT(sq.stats.K.weighted_mean, orb.stats.K.weighted_mean);
+  EXPECT_THROW(run_compared_method("fixed-hexagon", m, g, marks, o, s), InputError);
+  EXPECT_THROW(comparison_setup(m, g, marks, o, -0.5), InputError);
 }
 
 TEST(AffineFix, LowersTheLscmEnergyOfAnUnfixedType4MapToItsMinimum) {

@@ -6,14 +6,13 @@
 // Writes compare.csv (one row per method), histograms.png / .csv (every method's K histogram
 // overlaid, same bins), summary.json and one folder per method (map_outputs.h).
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <set>
 #include "../json_checks.h"
 #include "../kind_parsing.h"
 #include "../study_config.h"
 #include "orbifold/analysis/comparison_methods.h"
-#include "orbifold/analysis/geodesic_mask.h"
+#include "orbifold/analysis/method_comparison.h"
 #include "orbifold/analysis/histogram_plot.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
@@ -76,7 +75,6 @@ public:
   }
 
   std::vector<RunRecord> run(const std::string& dir, json& meta, const ProgressFn& progress) override {
-    using Clock = std::chrono::steady_clock;
     const detail::StudyConfig& sc = c_.study;
     const TriMesh mesh = load_mesh_source(sc.mesh, sc.source_dir);
     const WallpaperGroup g = detail::study_group(sc);
@@ -84,14 +82,11 @@ public:
     resolved_marks_ = marks;
     meta["mesh"] = {{"vertices", mesh.num_vertices()}, {"faces", mesh.num_faces()}};
     // Every method maps the orbifold run's cut disk: the orbifold embedding comes first.
-    auto t0 = Clock::now();
-    const EmbedResult orb = embed(mesh, g, marks, sc.run.embed);
-    const double orbifold_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    const TriMesh& surface = orb.mesh(mesh);
-    const TriMesh cut = cut_disk_mesh(mesh, orb);
-    const double radius = sc.away_radius * bounding_box_diagonal(surface);
-    const std::vector<char> away = faces_away_from(surface, marks, radius);
-    const MethodInput in{mesh, g, marks, sc.run.embed, orb, cut};
+    const ComparisonSetup setup = comparison_setup(mesh, g, marks, sc.run.embed, sc.away_radius);
+    const EmbedResult& orb = setup.orbifold;
+    const TriMesh& cut = setup.cut;
+    const double radius = setup.away_radius;
+    const std::vector<char>& away = setup.away;
 
     struct Done {
       std::string name;
@@ -107,12 +102,11 @@ public:
       Done d;
       d.name = name;
       d.rec = run_guarded(name, [&] {
-        const ComparisonMethod& m = find_comparison_method(name);
-        const auto t = Clock::now();
-        d.result = m.run(in);
-        d.seconds = std::chrono::duration<double>(Clock::now() - t).count() + (name == "orbifold" ? orbifold_seconds : 0);
-        d.stats = map_statistics(cut.V, cut.F, d.result, away);
-        if (m.outline) d.outline = m.outline(in, d.result);
+        ComparedMethod c = run_compared_method(name, mesh, g, marks, sc.run.embed, setup);
+        d.result = std::move(c.result);
+        d.seconds = c.seconds;
+        d.stats = std::move(c.stats);
+        d.outline = std::move(c.outline);
         d.ok = true;
         RunRecord r;
         r.status = to_string(d.result.status);
