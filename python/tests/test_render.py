@@ -83,7 +83,7 @@ def test_draw_tile_equals_the_clis_tile_png(cli, meshes, tmp_path):
     cli_img = read_png(tmp_path / "cli" / "tile.png")
     assert img.shape == cli_img.shape and img.shape[1] == 300
     assert np.array_equal(img, read_png(tmp_path / "tile.png"))
-    assert np.mean(np.any(img != cli_img, axis=2)) <= 1e-3  # UVs agree to 1e-12: the same pixels
+    assert np.array_equal(img, cli_img)  # the same picture function on the same UVs
 
 
 def test_draw_tile_colours_faces_where_they_lie(meshes):
