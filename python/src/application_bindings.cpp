@@ -9,6 +9,7 @@
 #include "arrays.h"
 #include "bindings.h"
 #include "json_convert.h"
+#include "orbifold/analysis/application_renders.h"
 #include "orbifold/analysis/method_comparison.h"
 #include "orbifold/analysis/quad_mesh.h"
 #include "orbifold/analysis/symmetric_pattern.h"
@@ -41,6 +42,15 @@ py::array matrix_copy(const M& m) {
 py::array image_array(orb::Image img) {
   const py::ssize_t h = img.height, w = img.width;
   return owning(std::move(img.rgb), {h, w, 3});
+}
+
+/// The "outputs" dict of a kind (None: the defaults). Throws ConfigError naming a bad key.
+orb::OutputOptions outputs_arg(py::handle outputs) {
+  if (outputs.is_none()) return {};
+  if (!py::isinstance<py::dict>(outputs))
+    throw orb::ConfigError("outputs: expected a dict of output options, found " +
+                           py::str(outputs.get_type().attr("__name__")).cast<std::string>());
+  return output_options_from(outputs.cast<py::dict>());
 }
 
 /// The methods list of the compare kind: names of comparison_methods(), each once.
@@ -168,7 +178,9 @@ Raises InputError (unknown or repeated method, away_radius < 0, bad arrays, mark
 
   m.def(
       "quads",
-      [](py::handle V, py::handle F, py::handle group, py::handle cones, int resolution, py::kwargs kw) {
+      [](py::handle V, py::handle F, py::handle group, py::handle cones, int resolution, bool picture,
+         py::handle outputs, py::kwargs kw) {
+        const orb::OutputOptions oo = outputs_arg(outputs);
         orb::QuadMeshOptions qo;
         qo.resolution = resolution;
         std::string why;
@@ -176,6 +188,7 @@ Raises InputError (unknown or repeated method, away_radius < 0, bad arrays, mark
         EmbedArgs a = embed_args(V, F, group, cones, kw);
         auto s = std::make_shared<orb::MappedSurface>();
         orb::QuadMeshResult q;
+        orb::Image img;
         std::string status, message;
         {
           py::gil_scoped_release nogil;
@@ -186,6 +199,8 @@ Raises InputError (unknown or repeated method, away_radius < 0, bad arrays, mark
           const int chi = a.mesh->num_vertices() - orb::EdgeTopology(*a.mesh).num_edges() + a.mesh->num_faces();
           status = s->embedding.usable() ? orb::quad_status(q, chi, &message) : orb::to_string(s->embedding.status);
           if (!s->embedding.usable()) message = s->embedding.message;
+          // quads.png as the quads kind draws it.
+          if (picture) img = orb::render_quads(q, *s, orb::application_view(oo, 2 * static_cast<long long>(q.quads.size()), oo.image_width));
         }
         const py::ssize_t nq = static_cast<py::ssize_t>(q.quads.size()), nv = q.V.rows();
         std::vector<int> quads(q.quads.size() * 4), face(q.vertex_point.size()), valence(q.valence.begin(), q.valence.end());
@@ -208,13 +223,14 @@ Raises InputError (unknown or repeated method, away_radius < 0, bad arrays, mark
         out["vertex_face"] = owning(std::move(face), {nv});
         out["vertex_bary"] = owning(std::move(bary), {nv, 3});
         out["valence"] = owning(std::move(valence), {nv});
+        if (picture) out["picture"] = image_array(std::move(img));
         auto refined = std::shared_ptr<const orb::TriMesh>(s, &s->refined);
         out["embedding"] = make_result(std::move(s->embedding), refined, a.group, a.options, a.marks);
         return out;
       },
       py::arg("V"), py::arg("F"), py::arg("group") = "2222", py::arg("cones") = py::none(),
-      py::arg("resolution") = orb::QuadMeshOptions{}.resolution,
-      R"(quads(V, F, group="2222", cones=None, resolution=8, **options) -> dict
+      py::arg("resolution") = orb::QuadMeshOptions{}.resolution, py::arg("picture") = false, py::arg("outputs") = py::none(),
+      R"(quads(V, F, group="2222", cones=None, resolution=8, picture=False, outputs=None, **options) -> dict
 
 The quad mesh of `orbifold quads` (kind "quads", analysis/quad_mesh.h): V (#V, 3) / F (#F, 3)
 embedded onto 2222 or 442 without the shape fix (its cones on integer points of the tile), the
@@ -225,13 +241,17 @@ into quads. Returns "V" (#Q, 3) float64 quad vertices on the surface, "quads" (#
 the mesh as given, "valence" (#Q,) int32, "mark_vertex" (the quad vertex at each mark),
 "euler_characteristic", "checks" (as summary.json), "status" ("ok", else "not-a-quad-mesh" or
 the embedding's status) with "message", and "embedding" (the Result; its mesh is the one
-embedded). Raises InputError (another group, a tile shape, resolution outside 1..4096, bad
-arrays, marks), ConfigError (options), MeshError, SolverError.)");
+embedded). picture=True: also "picture", quads.png as (h, w, 3) uint8 (the quad mesh in 3D, its
+edges as tubes, the cones as spheres), drawn with outputs (the kind's "outputs" keys:
+image_width, render_up, render_auto_view, render_azimuth, render_elevation).
+Raises InputError (another group, a tile shape, resolution outside 1..4096, bad arrays, marks,
+no quads to draw), ConfigError (options, outputs), MeshError, SolverError.)");
 
   m.def(
       "pattern",
       [](py::handle V, py::handle F, py::handle group, py::handle cones, const std::string& pattern, int scale,
-         py::handle image, int texture_size, py::kwargs kw) {
+         py::handle image, int texture_size, bool picture, py::handle outputs, py::kwargs kw) {
+        const orb::OutputOptions oo = outputs_arg(outputs);
         orb::PatternOptions po;
         po.kind = orb::pattern_kind_from_string(pattern);
         po.scale = scale;
@@ -247,6 +267,7 @@ arrays, marks), ConfigError (options), MeshError, SolverError.)");
         orb::Image texture;
         orb::PatternInvariance inv;
         orb::GroupFrame frame;
+        orb::Image img;
         {
           py::gil_scoped_release nogil;
           fill_marks(a);
@@ -264,6 +285,10 @@ arrays, marks), ConfigError (options), MeshError, SolverError.)");
             const orb::Rgb col = p.colour(x);
             rgb.row(c) << col.r, col.g, col.b;
           }
+          // render.png as the pattern kind draws it.
+          if (picture)
+            img = orb::render_pattern(res.mesh(*a.mesh), res, p, texture,
+                                      orb::application_view(oo, res.mesh(*a.mesh).num_faces(), oo.image_width));
         }
         const py::ssize_t nc = tc.rows();
         const py::ssize_t k = static_cast<py::ssize_t>(frame.cosets.size());
@@ -283,14 +308,15 @@ arrays, marks), ConfigError (options), MeshError, SolverError.)");
         out["origin"] = owning(Eigen::VectorXd(frame.origin), {2});
         out["cosets"] = py::make_tuple(owning(std::move(A), {k, 2, 2}), owning(std::move(t), {k, 2}));
         out["invariance"] = to_python(inv.to_json());
+        if (picture) out["picture"] = image_array(std::move(img));
         out["status"] = orb::to_string(res.status);
         out["embedding"] = make_result(std::move(res), a.mesh, a.group, a.options, a.marks);
         return out;
       },
       py::arg("V"), py::arg("F"), py::arg("group") = "442", py::arg("cones") = py::none(),
       py::arg("pattern") = "squares", py::arg("scale") = orb::PatternOptions{}.scale, py::arg("image") = py::none(),
-      py::arg("texture_size") = 1024,
-      R"(pattern(V, F, group="442", cones=None, pattern="squares", scale=2, image=None, texture_size=1024, **options) -> dict
+      py::arg("texture_size") = 1024, py::arg("picture") = false, py::arg("outputs") = py::none(),
+      R"(pattern(V, F, group="442", cones=None, pattern="squares", scale=2, image=None, texture_size=1024, picture=False, outputs=None, **options) -> dict
 
 The group-invariant pattern of `orbifold pattern` (kind "pattern", analysis/symmetric_pattern.h)
 pulled back through the embedding of V (#V, 3) / F (#F, 3) onto `group`: pattern "stripes",
@@ -301,9 +327,12 @@ its uv), "texture_coordinates" (#Vc, 2) lattice coordinates L^-1 (uv - origin) a
 the pattern is seamless); "texture" (texture_size, texture_size, 3) uint8: one lattice cell
 (as texture.png; v up); "lattice" (2, 2) (columns: the translations), "origin" (2,), "cosets"
 (A (k, 2, 2), t (k, 2)): one group element per coset of the translations; "invariance" (as
-summary.json); "status" and "embedding" (the Result).
+summary.json); "status" and "embedding" (the Result). picture=True: also "picture", render.png
+as (h, w, 3) uint8 (the mesh in 3D textured with the pattern), drawn with outputs (the kind's
+"outputs" keys: image_width, render_up, ...).
 Raises InputError (unknown pattern, scale < 1, texture_size outside 8..8192, bad arrays,
-marks), IOError (an image that cannot be read), ConfigError (options), MeshError, SolverError.)");
+marks), IOError (an image that cannot be read), ConfigError (options, outputs), MeshError,
+SolverError.)");
 }
 
 }  // namespace orbpy

@@ -31,6 +31,7 @@ orb::WallpaperGroup group_arg(pybind11::handle g);
 #include <vector>
 #include "orbifold/analysis/distortion_measures.h"
 #include "orbifold/embeddings/embed.h"
+#include "orbifold/experiments/outputs.h"
 
 namespace orbpy {
 
@@ -52,6 +53,11 @@ EmbedArgs embed_args(pybind11::handle V, pybind11::handle F, pybind11::handle gr
                      pybind11::dict kw);
 /// Automatic marks, as the CLI chooses them (check_topology + suggest_marks; call without the GIL).
 void fill_marks(EmbedArgs& a);
+
+/// Keyword options -> OutputOptions through the output option table (the "outputs" keys of the
+/// experiment JSON: image_width, render_up, ...; render_bindings.cpp). Throws orb::ConfigError as
+/// embed_options_from does.
+orb::OutputOptions output_options_from(const pybind11::dict& kw);
 
 /// Per-face (#F,) float64 arrays of every measure (conformal, area_log, ...) plus area3d, moved out of fm.
 pybind11::dict measures_dict(orb::FaceMeasures& fm);

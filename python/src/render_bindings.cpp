@@ -25,9 +25,6 @@ using nlohmann::json;
 
 namespace orbpy {
 
-namespace {
-
-/// Output options from the keyword arguments (the output option table's JSON keys).
 orb::OutputOptions output_options_from(const py::dict& kw) {
   json obj = json::object();
   for (auto kv : kw) {
@@ -43,6 +40,8 @@ orb::OutputOptions output_options_from(const py::dict& kw) {
   if (!o.valid(&why)) throw orb::ConfigError("outputs: " + why);
   return o;
 }
+
+namespace {
 
 Eigen::VectorXd values_or_empty(py::handle obj, const char* name, Eigen::Index n, const char* what) {
   if (obj.is_none()) return Eigen::VectorXd();

@@ -161,6 +161,28 @@ def test_quad_vertices_are_integer_points_of_the_map(meshes):
     assert set(map(tuple, D)) == set(map(tuple, D[:, ::-1]))
 
 
+def test_quads_and_pattern_pictures_are_the_clis(cli, meshes, tmp_path):
+    """picture=True draws quads.png / the pattern's render.png with the kinds' own function."""
+    from conftest import read_png
+    m = meshes["blob"]
+    code, _, err = run_cli(cli, "quads", m.path, "--group", "2222", "--resolution", "5", "--width", "240",
+                           "--out", tmp_path / "q")
+    assert code == 0, err
+    q = orbifold.quads(m.V, m.F, group="2222", resolution=5, picture=True, outputs={"image_width": 240})
+    assert q["picture"].shape == (180, 240, 3)
+    assert np.array_equal(q["picture"], read_png(tmp_path / "q" / "quads.png"))
+    code, _, err = run_cli(cli, "pattern", m.path, "--group", "442", "--pattern", "checker", "--scale", "3",
+                           "--texture-size", "64", "--width", "240", "--out", tmp_path / "p")
+    assert code == 0, err
+    p = orbifold.pattern(m.V, m.F, group="442", pattern="checker", scale=3, texture_size=64, picture=True,
+                         outputs={"image_width": 240})
+    assert np.array_equal(p["picture"], read_png(tmp_path / "p" / "render.png"))
+    assert np.array_equal(p["texture"], read_png(tmp_path / "p" / "texture.png"))
+    assert "picture" not in orbifold.quads(m.V, m.F, resolution=5)
+    with pytest.raises(orbifold.ConfigError, match="^image_widht: unknown key"):
+        orbifold.quads(m.V, m.F, picture=True, outputs={"image_widht": 240})
+
+
 def test_quads_errors(meshes):
     m = meshes["blob"]
     with pytest.raises(orbifold.InputError, match="333 is not supported"):
