@@ -57,7 +57,9 @@ orb::OutputOptions outputs_arg(py::handle outputs) {
 std::vector<std::string> method_list(py::handle methods) {
   std::vector<std::string> out;
   if (methods.is_none()) return {"orbifold", "fixed-square", "fixed-circle"};
-  if (py::isinstance<py::str>(methods)) throw orb::InputError("methods: expected a list of method names, found a string");
+  if (py::isinstance<py::str>(methods) || !py::hasattr(methods, "__iter__"))
+    throw orb::InputError("methods: expected a list of method names, found " +
+                          py::str(methods.get_type().attr("__name__")).cast<std::string>());
   std::set<std::string> seen;
   for (py::handle m : methods) {
     if (!py::isinstance<py::str>(m))

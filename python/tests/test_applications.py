@@ -111,6 +111,10 @@ def test_compare_errors(meshes):
     m = meshes["blob"]
     with pytest.raises(orbifold.InputError, match="unknown.*fixed-square"):
         orbifold.compare(m.V, m.F, methods=["orbifold", "fixed-triangle"])
+    with pytest.raises(orbifold.InputError, match="methods: expected a list of method names, found (str|int)"):
+        orbifold.compare(m.V, m.F, methods="orbifold")
+    with pytest.raises(orbifold.InputError, match="methods: expected a list of method names, found int"):
+        orbifold.compare(m.V, m.F, methods=3)
     with pytest.raises(orbifold.InputError, match="listed twice"):
         orbifold.compare(m.V, m.F, methods=["orbifold", "orbifold"])
     with pytest.raises(orbifold.InputError, match="away_radius"):
