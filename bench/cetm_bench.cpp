@@ -65,6 +65,8 @@ struct Row {
   double seconds = 0, solve_seconds = 0, mean_k = 0, max_k = 0, angle_error = 0;
   int iterations = 0;
   int violated = 0;  // faces breaking the triangle inequality (CETM)
+  double factor_seconds = 0;  // Newton: analysis + factorization over all steps
+  int symbolic_reused = 0;    // Newton: factorizations on the first step's analysis
 };
 
 template <class Fn>
@@ -92,16 +94,28 @@ int main(int argc, char** argv) {
       return Row{"orbifold-tutte", orb::to_string(r.status), r.solver, r.times.total,
                  r.times.analyze + r.times.factorize + r.times.solve, r.distortion_mean, r.distortion_max, 0, 1};
     }));
-    std::vector<orb::CetmMinimizer> ms = {orb::CetmMinimizer::Newton};
-    if (a.ceres) ms.push_back(orb::CetmMinimizer::Ceres);
-    for (orb::CetmMinimizer m : ms)
+    // Newton twice: reusing the first step's symbolic analysis (the default) and a fresh
+    // analysis per step, for the ratio in the same run.
+    struct Variant {
+      orb::CetmMinimizer m;
+      bool reuse;
+      const char* name;
+    };
+    std::vector<Variant> vs = {{orb::CetmMinimizer::Newton, true, "cetm-newton"},
+                               {orb::CetmMinimizer::Newton, false, "cetm-newton-no-reuse"}};
+    if (a.ceres) vs.push_back({orb::CetmMinimizer::Ceres, true, "cetm-ceres"});
+    for (const Variant& v : vs)
       rows.push_back(fastest(a.repeat, [&] {
         orb::CetmOptions o;
-        o.minimizer = m;
+        o.minimizer = v.m;
+        o.reuse_symbolic = v.reuse;
         const orb::CetmResult r = orb::cetm(mesh, g, marks, o);
-        return Row{std::string("cetm-") + orb::to_string(m), orb::to_string(r.status), r.solver, r.times.total,
-                   r.times.solve, r.distortion_mean, r.distortion_max, r.max_angle_error, r.iterations,
-                   static_cast<int>(r.violated_faces.size())};
+        Row row{v.name, orb::to_string(r.status), r.solver, r.times.total,
+                r.times.solve, r.distortion_mean, r.distortion_max, r.max_angle_error, r.iterations,
+                static_cast<int>(r.violated_faces.size())};
+        row.factor_seconds = r.factor_seconds;
+        row.symbolic_reused = r.symbolic_reused;
+        return row;
       }));
     const double base = rows[0].seconds;
     std::printf("mesh: %s, %d vertices, group %s, marks", a.mesh.empty() ? "icosphere_near" : a.mesh.c_str(),
@@ -121,8 +135,18 @@ int main(int argc, char** argv) {
       out["rows"].push_back({{"method", r.method},       {"status", r.status},   {"solver", r.solver},
                              {"iterations", r.iterations}, {"seconds", r.seconds}, {"solve_seconds", r.solve_seconds},
                              {"ratio_to_orbifold", r.seconds / base}, {"mean_K", r.mean_k}, {"max_K", r.max_k},
-                             {"max_angle_error", r.angle_error}, {"violated_faces", r.violated}});
+                             {"max_angle_error", r.angle_error}, {"violated_faces", r.violated},
+                             {"factor_seconds", r.factor_seconds}, {"symbolic_reused", r.symbolic_reused}});
     }
+    // The symbolic reuse's gain: Newton with / without it, same run.
+    const Row &reuse = rows[1], &fresh = rows[2];
+    std::printf("\nNewton symbolic reuse (%d of %d factorizations reused): analysis + factorization %.3f s vs %.3f s "
+                "(ratio %.2f), Newton total %.3f s vs %.3f s (ratio %.2f)\n",
+                reuse.symbolic_reused, reuse.iterations, reuse.factor_seconds, fresh.factor_seconds,
+                fresh.factor_seconds > 0 ? reuse.factor_seconds / fresh.factor_seconds : 0.0, reuse.solve_seconds,
+                fresh.solve_seconds, fresh.solve_seconds > 0 ? reuse.solve_seconds / fresh.solve_seconds : 0.0);
+    out["symbolic_reuse"] = {{"factor_seconds_ratio", fresh.factor_seconds > 0 ? reuse.factor_seconds / fresh.factor_seconds : 0.0},
+                             {"newton_seconds_ratio", fresh.solve_seconds > 0 ? reuse.solve_seconds / fresh.solve_seconds : 0.0}};
     if (!a.json.empty()) {
       std::ofstream f(a.json);
       if (!f) throw orb::IOError(a.json + ": cannot write");

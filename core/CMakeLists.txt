@@ -4,6 +4,9 @@ add_library(orb_core STATIC ${ORB_CORE_SRC})
 target_include_directories(orb_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(orb_core PUBLIC Eigen3::Eigen suitesparse Threads::Threads)
+# Spectra (header-only Lanczos): extreme eigenvalues of a solved system (system_spectrum.cpp).
+find_package(spectra CONFIG REQUIRED)
+target_link_libraries(orb_core PRIVATE $<BUILD_INTERFACE:Spectra::Spectra>)  # header-only: nothing to export
 if(OpenMP_CXX_FOUND)
   target_link_libraries(orb_core PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -63,6 +63,8 @@ void solve_on_cut(const TriMesh& mesh, const WallpaperGroup& group, const CetmOp
   r.iterations = m.iterations;
   r.halvings = m.halvings;
   r.regularized = m.regularized;
+  r.symbolic_reused = m.symbolic_reused;
+  r.factor_seconds = m.factor_seconds;
   r.max_angle_error = m.max_angle_error;
   r.energy = m.energy;
   r.error_history = m.error_history;
@@ -181,6 +183,8 @@ nlohmann::json CetmResult::to_json() const {
                {"iterations", iterations},
                {"line_search_halvings", halvings},
                {"regularized_steps", regularized},
+               {"symbolic_reused", symbolic_reused},
+               {"factor_seconds", factor_seconds},
                {"max_angle_error", max_angle_error},
                {"energy", energy},
                {"error_history", error_history},

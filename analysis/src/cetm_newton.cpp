@@ -44,6 +44,10 @@ CetmMinimization cetm_newton(const CetmProblem& p, const CetmOptions& o, int gau
   r.u = Eigen::VectorXd::Zero(nv);
   LinearSystemSolverOptions lo = linear_solver_options_of(o, true);
   CetmEvaluation ev = cetm_evaluate(p, r.u, true);
+  // One solver for every step: the Hessian's pattern (the edges) does not change, so after the
+  // first step only the numeric factorization runs (o.reuse_symbolic).
+  LinearSystemSolver solver;
+  bool set_up = false;
   r.max_angle_error = max_abs(ev.gradient);
   r.error_history.push_back(r.max_angle_error);
   while (r.max_angle_error > o.angle_tolerance) {
@@ -61,14 +65,18 @@ CetmMinimization cetm_newton(const CetmProblem& p, const CetmOptions& o, int gau
     Eigen::VectorXd df;
     for (double delta = 0;;) {
       try {
-        LinearSystemSolver solver;
         SpMat K = Hf;
         if (delta > 0) {
           SpMat I(K.rows(), K.cols());
           I.setIdentity();
           K += (delta * Hf.diagonal().cwiseAbs().mean()) * I;
         }
-        solver.setup(std::move(K), lo);
+        if (set_up && o.reuse_symbolic) {
+          r.symbolic_reused += solver.refactor(std::move(K), lo, &r.factor_seconds, &r.factor_seconds);
+        } else {
+          solver.setup(std::move(K), lo, &r.factor_seconds, &r.factor_seconds);
+        }
+        set_up = true;
         df = solver.solve(-gf);
         r.solver = solver.description();
         break;

@@ -43,7 +43,8 @@ nlohmann::json to_json(const CetmOptions& o) {
           {"ordering", to_string(o.ordering)},
           {"memory_budget_mb", o.memory_budget_mb},
           {"max_layout_residual", o.max_layout_residual},
-          {"split_boundary_chords", o.split_boundary_chords}};
+          {"split_boundary_chords", o.split_boundary_chords},
+          {"reuse_symbolic", o.reuse_symbolic}};
 }
 
 }  // namespace orb

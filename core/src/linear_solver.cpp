@@ -101,6 +101,25 @@ struct LinearSystemSolver::Impl {
     }
   }
 
+  /// Re-factors whole_ on its analysis when K has the analyzed pattern (see the header).
+  bool refactor_same_pattern(SpMat& K, double* t_factor) {
+    const bool direct = kind_ == LinearSolver::Cholmod || kind_ == LinearSolver::EigenLDLT ||
+                        kind_ == LinearSolver::UmfpackLU || kind_ == LinearSolver::EigenLU;
+    if (sys_.form != LinearSystem::Form::Whole || !whole_ || !direct || auto_amg_ || !K.isCompressed() ||
+        K.rows() != pattern_rows_ || K.cols() != pattern_rows_ ||
+        K.nonZeros() != static_cast<Eigen::Index>(pattern_inner_.size()) ||
+        !std::equal(pattern_outer_.begin(), pattern_outer_.end(), K.outerIndexPtr()) ||
+        !std::equal(pattern_inner_.begin(), pattern_inner_.end(), K.innerIndexPtr()))
+      return false;
+    // The solvers other than CHOLMOD point at the matrix: it stays in sys_ (CHOLMOD copies it).
+    sys_.K = std::move(K);
+    const auto t0 = Clock::now();
+    whole_->factorize(sys_.K);
+    *t_factor += seconds_since(t0);
+    if (kind_ == LinearSolver::Cholmod) sys_.K = SpMat();
+    return true;
+  }
+
   /// guess: a starting point for the iterative paths (ignored by the direct ones), or null.
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs, const Eigen::VectorXd* guess = nullptr) {
     try {
@@ -169,7 +188,13 @@ struct LinearSystemSolver::Impl {
       *t_factor += seconds_since(t0);
     };
     switch (sys_.form) {
-      case LinearSystem::Form::Whole: run(whole_, sys_.K); break;
+      case LinearSystem::Form::Whole:
+        run(whole_, sys_.K);
+        // The pattern analyzed, for refactor() (only a compressed matrix's arrays are compared).
+        pattern_rows_ = sys_.K.isCompressed() ? sys_.K.rows() : -1;
+        pattern_outer_.assign(sys_.K.outerIndexPtr(), sys_.K.outerIndexPtr() + (sys_.K.isCompressed() ? sys_.K.outerSize() + 1 : 0));
+        pattern_inner_.assign(sys_.K.innerIndexPtr(), sys_.K.innerIndexPtr() + (sys_.K.isCompressed() ? sys_.K.nonZeros() : 0));
+        break;
       case LinearSystem::Form::Split:
         if (sys_.identical && kind_ == LinearSolver::AmgCG) {
           // One hierarchy, and x + iy as one complex right-hand side: CG then solves both
@@ -338,6 +363,8 @@ struct LinearSystemSolver::Impl {
   std::unique_ptr<ZChol> zchol_;
   std::unique_ptr<AmgSolver<std::complex<double>>> zamg_;
   std::unique_ptr<SparseSolve> whole_, sx_, sy_;
+  Eigen::Index pattern_rows_ = -1;              // Whole: the analyzed pattern (refactor)
+  std::vector<int> pattern_outer_, pattern_inner_;
 };
 
 
@@ -369,6 +396,16 @@ void LinearSystemSolver::setup(SpMat K, const LinearSystemSolverOptions& o, doub
   s.form = LinearSystem::Form::Whole;
   s.K = std::move(K);
   setup(std::move(s), o, t_analyze, t_factor);
+}
+
+bool LinearSystemSolver::refactor(SpMat K, const LinearSystemSolverOptions& o, double* t_analyze, double* t_factor) {
+  double tf = 0;
+  if (impl_->refactor_same_pattern(K, &tf)) {
+    if (t_factor) *t_factor += tf;
+    return true;
+  }
+  setup(std::move(K), o, t_analyze, t_factor);
+  return false;
 }
 
 Eigen::VectorXd LinearSystemSolver::solve(const Eigen::VectorXd& rhs, const Eigen::VectorXd* guess) {

@@ -93,6 +93,7 @@ struct OrbifoldSolver::Impl {
   Eigen::Matrix2d frames_D = Eigen::Matrix2d::Constant(std::numeric_limits<double>::quiet_NaN());
   LinearSystem sys;             // assembled, until handed to the solver
   LinearSystemSolver solver;
+  SystemSpectrum spectrum;      // opt.conditioning: of the system last factored
   // The last solve's reference positions and shape (warm start of the next solve).
   std::vector<Eigen::Vector2d> last_uref;
   Eigen::Matrix2d last_D = Eigen::Matrix2d::Identity();
@@ -164,8 +165,16 @@ struct OrbifoldSolver::Impl {
   void factor() {
     progress_stage("factor");
     setup.analyze = setup.factorize = 0;
+    // The conditioning estimate needs the matrices, which the solver may release once factored.
+    LinearSystem kept;
+    if (opt.conditioning) kept = sys;
     solver.setup(std::move(sys), opt.linear_solver_options(symmetric), &setup.analyze, &setup.factorize);
     sys = LinearSystem();
+    if (opt.conditioning) {
+      spectrum = SystemSpectrum();
+      if (symmetric) spectrum = system_spectrum(kept, solver);
+      else spectrum.message = "not computed: the system is not symmetric (mean-value weights)";
+    }
   }
 
   void build_frames(const Eigen::Matrix2d& D) {
@@ -338,6 +347,7 @@ struct OrbifoldSolver::Impl {
       last_uref.clear();
       solve_and_measure(r, D, rhs, allow_fix, t_frames);
     }
+    r.conditioning = spectrum;
     r.times.total = r.times.validate + r.times.cut + r.times.weights + r.times.assemble + r.times.analyze +
                     r.times.factorize + r.times.solve + r.times.shape_fix + r.times.measure;
     const double twin_tol = 1e-9 * std::sqrt(r.tile.area());

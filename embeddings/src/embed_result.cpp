@@ -52,6 +52,19 @@ nlohmann::json EmbedResult::to_json() const {
   j["fell_back_to_mvc"] = weight_stats.fell_back_to_mvc;
   j["weights_symmetrized"] = weights_symmetrized;
   j["predicted_factor_mb"] = predicted_factor_mb;
+  if (conditioning.computed || !conditioning.message.empty())
+    j["conditioning"] = {{"computed", conditioning.computed},
+                         {"converged", conditioning.converged},
+                         {"lambda_min", conditioning.lambda_min},
+                         {"lambda_max", conditioning.lambda_max},
+                         {"condition_number", std::isfinite(conditioning.condition) ? nlohmann::json(conditioning.condition)
+                                                                                     : nlohmann::json(nullptr)},
+                         {"products", conditioning.products},
+                         {"solves", conditioning.solves},
+                         {"seconds", conditioning.seconds},
+                         {"message", conditioning.message},
+                         {"what", "extreme eigenvalues of the glued system solved (Spectra Lanczos; lambda_min "
+                                  "through the factor's solves), in the normalized mesh (bounding-box diagonal 1)"}};
   j["added_vertices"] = added_vertices;
   j["cut_vertices"] = cut.cut.num_vertices();
   int seam_pairs = 0;

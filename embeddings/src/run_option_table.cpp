@@ -95,6 +95,9 @@ const std::vector<OptionSpec<EmbedOptions>>& run_option_table() {
                        [](O& o) -> auto& { return o.memory_budget_mb; }),
       integer_option<O>("cut_seed", "--cut-seed", "!= 0: a different (perturbed shortest-path) cut through the same marks",
                         [](O& o) -> auto& { return o.cut_seed; }, 0),
+      bool_option<O>("conditioning", "--conditioning",
+                     "estimate the extreme eigenvalues of the system solved (summary.json conditioning)",
+                     [](O& o) -> auto& { return o.conditioning; }),
   };
   return table;
 }

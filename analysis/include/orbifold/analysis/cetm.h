@@ -28,6 +28,8 @@ struct CetmResult : ParameterizationResult {
   int iterations = 0;
   int halvings = 0;                ///< Newton line-search halvings
   int regularized = 0;             ///< Newton steps solved with H + delta I (H singular)
+  int symbolic_reused = 0;         ///< Newton factorizations on the first step's symbolic analysis
+  double factor_seconds = 0;       ///< Newton: analysis + factorization seconds over all steps
   double max_angle_error = 0;      ///< max_i |Theta_i - target_i| (radians)
   double energy = 0;
   std::vector<double> error_history;

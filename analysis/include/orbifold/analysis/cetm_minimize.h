@@ -16,6 +16,8 @@ struct CetmMinimization {
   int iterations = 0;             ///< Newton steps / Ceres iterations taken
   int halvings = 0;               ///< Newton: line-search step halvings in total
   int regularized = 0;            ///< Newton: factorizations retried as H + delta I (H singular)
+  int symbolic_reused = 0;        ///< Newton: factorizations on the first step's symbolic analysis
+  double factor_seconds = 0;      ///< Newton: analysis + factorization seconds over all steps
   double max_angle_error = 0;     ///< max_i |Theta_i - target_i| at u (radians)
   double energy = 0;              ///< E(u)
   std::vector<double> error_history;  ///< max angle error at the start and after every iteration

@@ -40,6 +40,9 @@ struct CetmOptions {
   /// Split interior edges joining two boundary vertices first, as the orbifold embedding does
   /// (mirror groups: such an edge would flatten its triangles on the straight boundary).
   bool split_boundary_chords = true;
+  /// Newton: one symbolic analysis for every step (the Hessian's pattern, the mesh's edges, is
+  /// the same at every step; LinearSystemSolver::refactor). false: a fresh setup per step.
+  bool reuse_symbolic = true;
   bool valid(std::string* why) const;
 };
 

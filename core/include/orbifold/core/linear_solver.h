@@ -85,6 +85,13 @@ public:
   /// Convenience: a real n by n system (form Whole).
   void setup(SpMat K, const LinearSystemSolverOptions& options, double* t_analyze = nullptr,
              double* t_factor = nullptr);
+  /// New values for the system set up, e.g. a Newton step's Hessian. A Whole system on a direct
+  /// path whose K has the pattern of the one analyzed (same sizes and compressed index arrays)
+  /// re-factors on the kept symbolic analysis and returns true; anything else (another pattern,
+  /// an iterative path, another form, nothing set up) is a fresh setup(K, options) and returns
+  /// false. Throws as setup() (a failed re-factorization keeps the analysis for the next call).
+  bool refactor(SpMat K, const LinearSystemSolverOptions& options, double* t_analyze = nullptr,
+                double* t_factor = nullptr);
   /// rhs: length n. guess (length n, or null): a starting point for the iterative paths.
   /// Throws SolverError; auto's AMG-CG falls back to CHOLMOD once if it does not converge.
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs, const Eigen::VectorXd* guess = nullptr);

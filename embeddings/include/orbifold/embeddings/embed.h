@@ -12,6 +12,7 @@
 #include "orbifold/core/linear_solver.h"
 #include "orbifold/core/report.h"
 #include "orbifold/core/sparse_solve.h"
+#include "orbifold/core/system_spectrum.h"
 #include "orbifold/core/weights.h"
 #include "orbifold/embeddings/measure.h"
 #include "orbifold/embeddings/orbifold_cut.h"
@@ -58,6 +59,10 @@ struct EmbedOptions {
   /// analysis to need more than this many MB; 0 = no limit.
   double memory_budget_mb = 0;
   unsigned cut_seed = 0;        ///< != 0: a different (perturbed shortest-path) cut through the same marks
+  /// Also estimate the extreme eigenvalues of the glued system solved (core/system_spectrum.h;
+  /// symmetric systems only): EmbedResult::conditioning, summary.json "conditioning". Costs
+  /// Lanczos products and solves on the factor (README "Conditioning estimate").
+  bool conditioning = false;
   /// Tile shape for groups with moduli: the reference tile is mapped by this linear map (det > 0;
   /// it must commute with the group's point group: any map for o and 2222, diag(s1, s2) for the
   /// rectangular groups, a similarity otherwise). The shape fix, if on, is applied after it.
@@ -100,6 +105,7 @@ struct EmbedResult : ParameterizationResult {
   /// The mesh the result refers to: the refined mesh if any vertices were added, else `input`.
   const TriMesh& mesh(const TriMesh& input) const { return added_vertices > 0 ? refined_mesh : input; }
   double predicted_factor_mb = 0; ///< factor memory predicted by the symbolic analysis
+  SystemSpectrum conditioning;    ///< options.conditioning: extreme eigenvalues of the system solved
   std::string brief_report() const override;
   /// The summary.json record: the common keys plus group, tile, roles, weights, residuals of every
   /// equation family, shape fix, seams.
