@@ -99,6 +99,7 @@ TEST(OptionTable, WritesEveryEmbedOptionsField) {
       [](EmbedOptions& o) { o.ordering = Ordering::AMD; },
       [](EmbedOptions& o) { o.memory_budget_mb = 10; },
       [](EmbedOptions& o) { o.cut_seed = 7; },
+      [](EmbedOptions& o) { o.conditioning = true; },
       [](EmbedOptions& o) { o.tile_shape(1, 1) = 2; },
   };
   EXPECT_EQ(changes.size(), run_option_table().size()) << "a new option needs its line here and in the table";
