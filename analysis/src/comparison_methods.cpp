@@ -40,6 +40,9 @@ TutteOptions tutte_options_like(const EmbedOptions& o, BoundaryShape b) {
 
 namespace {
 
+template <class R>
+MethodResult owned(R r) { return std::make_shared<const R>(std::move(r)); }
+
 /// The fixed-boundary map of the orbifold cut disk: the square with the tile's 4 corners at its
 /// corners when the tile has 4 vertices (else by arc length), or the circle.
 ParameterizationResult fixed_boundary(const MethodInput& in, BoundaryShape b) {
@@ -98,10 +101,10 @@ Eigen::Matrix2d affine_fix_of(const ParameterizationResult& r) {
 }
 
 /// CETM on the orbifold result's cut (analysis/cetm.h) with the given minimizer.
-ParameterizationResult cetm_method(const MethodInput& in, CetmMinimizer m) {
+MethodResult cetm_method(const MethodInput& in, CetmMinimizer m) {
   CetmOptions o;
   o.minimizer = m;
-  return cetm_on_cut(in.orbifold.mesh(in.mesh), in.group, in.orbifold.cut, o);
+  return owned(cetm_on_cut(in.orbifold.mesh(in.mesh), in.group, in.orbifold.cut, o));
 }
 
 /// The tile as laid out by a method that places the tile's vertices itself (CETM's own shape).
@@ -116,16 +119,16 @@ std::vector<Eigen::Vector2d> corner_outline(const MethodInput& in, const Paramet
 const std::vector<ComparisonMethod>& comparison_methods() {
   static const std::vector<ComparisonMethod> methods = {
       {"orbifold", "the orbifold Tutte embedding (the run's group, marks and options)",
-       [](const MethodInput& in) { return static_cast<ParameterizationResult>(in.orbifold); },
+       [](const MethodInput& in) { return MethodResult(MethodResult(), &in.orbifold); },
        [](const MethodInput& in, const ParameterizationResult&) { return tile_outline(in, Eigen::Matrix2d::Identity()); }},
       {"fixed-square",
        "Tutte map of the same cut disk, boundary fixed to a square by arc length (the tile's 4 corners at its corners)",
-       [](const MethodInput& in) { return fixed_boundary(in, BoundaryShape::Square); }, square_outline},
+       [](const MethodInput& in) { return owned(fixed_boundary(in, BoundaryShape::Square)); }, square_outline},
       {"fixed-circle", "Tutte map of the same cut disk, boundary fixed to a circle by arc length",
-       [](const MethodInput& in) { return fixed_boundary(in, BoundaryShape::Circle); }, circle_outline},
+       [](const MethodInput& in) { return owned(fixed_boundary(in, BoundaryShape::Circle)); }, circle_outline},
       {"orbifold-affine-fix",
        "the orbifold result after the type (iv) LSCM affine fix (analysis/affine_fix.h); with shape_fix false: Fig 11",
-       orbifold_affine_fix,
+       [](const MethodInput& in) { return owned(orbifold_affine_fix(in)); },
        [](const MethodInput& in, const ParameterizationResult& r) { return tile_outline(in, affine_fix_of(r)); }},
       {"cetm", "CETM (Springborn et al. 2008, analysis/cetm.h) on the same cut, Newton; Fig 12",
        [](const MethodInput& in) { return cetm_method(in, CetmMinimizer::Newton); }, corner_outline},

@@ -35,9 +35,10 @@ ComparedMethod run_compared_method(const std::string& name, const TriMesh& mesh,
   c.name = name;
   const auto t0 = Clock::now();
   c.result = m.run(in);
+  ORB_ASSERT(c.result != nullptr, "comparison method " + name + " returned no result");
   c.seconds = seconds_since(t0) + (name == "orbifold" ? setup.orbifold_seconds : 0);
-  c.stats = map_statistics(setup.cut.V, setup.cut.F, c.result, setup.away);
-  if (m.outline) c.outline = m.outline(in, c.result);
+  c.stats = map_statistics(setup.cut.V, setup.cut.F, *c.result, setup.away);
+  if (m.outline) c.outline = m.outline(in, *c.result);
   return c;
 }
 

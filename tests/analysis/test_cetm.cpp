@@ -267,9 +267,15 @@ TEST(Cetm, ComparisonMethodsMapTheOrbifoldCutDisk) {
   for (const char* name : {"cetm", "cetm-ceres"}) {
     SCOPED_TRACE(name);
     const ComparisonMethod& m = find_comparison_method(name);
-    const ParameterizationResult r = m.run(in);
+    const MethodResult run = m.run(in);
+    const ParameterizationResult& r = *run;
     ASSERT_TRUE(r.usable()) << r.message;
     EXPECT_EQ(r.method, "cetm");
+    // The result keeps its own type: the record has CETM's block, not only the common keys.
+    const nlohmann::json rec = r.to_json();
+    ASSERT_TRUE(rec.contains("cetm"));
+    EXPECT_TRUE(rec["cetm"]["converged"].get<bool>());
+    EXPECT_EQ(rec["cetm"]["minimizer"], std::string(name) == "cetm" ? "newton" : "ceres");
     EXPECT_EQ(r.uv_faces, e.uv_faces);
     EXPECT_LE(r.harmonic_residual, 1e-10);  // the max angle error
     // The outline is where the layout put the tile's vertices: the tile mapped by CETM's own shape.

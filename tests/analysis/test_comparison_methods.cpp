@@ -50,7 +50,8 @@ TEST(ComparisonMethods, FixedSquarePutsTheTileCornersOnTheSquareCornersAndDistor
     const MethodRun r = run_on(make_bumpy_blob(3, 0.3, seed), "442");
     ASSERT_TRUE(r.orb.usable()) << r.orb.message;
     const MethodInput in{r.mesh, *r.g, r.marks, r.opt, r.orb, r.cut};
-    const ParameterizationResult sq = find_comparison_method("fixed-square").run(in);
+    const MethodResult sq_run = find_comparison_method("fixed-square").run(in);
+    const ParameterizationResult& sq = *sq_run;
     ASSERT_TRUE(sq.usable()) << sq.message;
     ASSERT_EQ(sq.uv.rows(), r.cut.num_vertices());
     // 442's tile: c1, c3, c2, c3 (the order-2 cone twice on the cut disk) on the square's corners.
@@ -69,7 +70,8 @@ TEST(ComparisonMethods, FixedSquarePutsTheTileCornersOnTheSquareCornersAndDistor
     const MapStatistics so = map_statistics(r.cut.V, r.cut.F, r.orb), ss = map_statistics(r.cut.V, r.cut.F, sq);
     EXPECT_GT(ss.K.weighted_mean, so.K.weighted_mean + 0.1) << "seed " << seed;
     EXPECT_GT(ss.K.p95, so.K.p95);
-    const ParameterizationResult ci = find_comparison_method("fixed-circle").run(in);
+    const MethodResult ci_run = find_comparison_method("fixed-circle").run(in);
+    const ParameterizationResult& ci = *ci_run;
     ASSERT_TRUE(ci.usable()) << ci.message;
     for (int c : r.orb.cut.cut.boundary_loops.front()) EXPECT_NEAR(Eigen::Vector2d(ci.uv.row(c)).norm(), 1.0, 1e-14);
     EXPECT_GT(map_statistics(r.cut.V, r.cut.F, ci).K.weighted_mean, so.K.weighted_mean);
@@ -79,7 +81,8 @@ TEST(ComparisonMethods, FixedSquarePutsTheTileCornersOnTheSquareCornersAndDistor
 TEST(ComparisonMethods, OrbifoldMethodIsTheOrbifoldResult) {
   const MethodRun r = run_on(make_bumpy_blob(2, 0.3, 4), "333");
   const MethodInput in{r.mesh, *r.g, r.marks, r.opt, r.orb, r.cut};
-  const ParameterizationResult o = find_comparison_method("orbifold").run(in);
+  const MethodResult o_run = find_comparison_method("orbifold").run(in);
+  const ParameterizationResult& o = *o_run;
   EXPECT_EQ(o.method, "orbifold-tutte");
   EXPECT_EQ((o.uv - r.orb.uv).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(o.uv_faces, r.cut.F);
@@ -154,7 +157,8 @@ TEST(AffineFix, LowersTheLscmEnergyOfAnUnfixedType4MapToItsMinimum) {
             measure_stats(fix.before.of("conformal"), fix.before.area3d).weighted_mean);
   // The method of the table applies the same map.
   const MethodInput in{r.mesh, *r.g, r.marks, r.opt, r.orb, r.cut};
-  const ParameterizationResult m = find_comparison_method("orbifold-affine-fix").run(in);
+  const MethodResult m_run = find_comparison_method("orbifold-affine-fix").run(in);
+  const ParameterizationResult& m = *m_run;
   EXPECT_LT((m.uv - fix.uv).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_NEAR(m.distortion_mean, measure_stats(fix.after.of("conformal"), fix.after.area3d).weighted_mean, 1e-12);
 }

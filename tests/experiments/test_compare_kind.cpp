@@ -95,6 +95,29 @@ TEST(CompareKind, CsvColumnsRowsAndMethodFolders) {
   EXPECT_EQ(resolved["methods"], compare_config()["methods"]);
 }
 
+// A method's own record survives the comparison: CETM's folder says how its Newton iteration
+// ended (converged, angle error, iterations), not only the generic keys every method has.
+TEST(CompareKind, CetmFolderKeepsItsOwnRecord) {
+  test::TempDir dir("orb_compare_cetm");
+  json j = compare_config();
+  j["methods"] = {"orbifold", "cetm"};
+  j["outputs"] = {{"png", false}};
+  const auto e = parse_experiment(j, {"cmp.json", ""});
+  RunExperimentOptions ro;
+  ro.progress = false;
+  const ExperimentSummary s = run_experiment(*e, dir / "out", ro);
+  ASSERT_EQ(s.runs.size(), 2u);
+  const json sj = read_json(dir / "out/cetm/summary.json");
+  ASSERT_TRUE(sj.contains("cetm")) << sj.dump(1).substr(0, 2000);
+  EXPECT_EQ(sj["cetm"]["minimizer"], "newton");
+  EXPECT_TRUE(sj["cetm"]["converged"].get<bool>());
+  EXPECT_LE(sj["cetm"]["max_angle_error"].get<double>(), 1e-10);
+  EXPECT_GT(sj["cetm"]["iterations"].get<int>(), 0);
+  EXPECT_TRUE(sj.contains("layout"));
+  EXPECT_EQ(sj["group"], "442");
+  EXPECT_EQ(sj["compare_method"], "cetm");
+}
+
 TEST(CompareKind, BadMethodListsNameTheKey) {
   json j = compare_config();
   j["methods"] = {"orbifold", "bff"};

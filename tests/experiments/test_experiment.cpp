@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include "orbifold/core/errors.h"
 #include "orbifold/experiments/embed_experiment.h"
 #include "orbifold/experiments/version.h"
@@ -114,6 +115,35 @@ TEST(Experiment, Fig15RunsStarTwoOnThePapersSquare) {
   }
   EXPECT_EQ(square, 1) << j.dump();
   EXPECT_EQ(rectangle, 1) << j.dump();
+}
+
+// Every figure file of the paper folder loads and carries a paper block for the results page: the
+// figure it reproduces and per number what the paper states and where ours is read ("file:key.path").
+TEST(Experiment, EveryPaperFigureFileLoadsAndSaysWhatThePaperStates) {
+  const fs::path dir = fs::path(ORB_SOURCE_DIR) / "experiments/paper";
+  const std::regex name("fig0*([0-9]+)_.*\\.json");
+  int figures = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string file = entry.path().filename().string();
+    if (!std::regex_match(file, m, name)) continue;
+    SCOPED_TRACE(file);
+    ++figures;
+    EXPECT_NO_THROW(load_experiment(entry.path().string()));
+    std::ifstream in(entry.path());
+    const json j = json::parse(in);
+    ASSERT_TRUE(j.contains("paper") && j["paper"].is_object());
+    EXPECT_EQ(j["paper"].value("figure", ""), "Fig. " + m[1].str());
+    ASSERT_TRUE(j["paper"].contains("numbers"));
+    ASSERT_GT(j["paper"]["numbers"].size(), 0u);
+    for (const json& n : j["paper"]["numbers"]) {
+      EXPECT_TRUE(n.contains("what") && n.contains("paper")) << n.dump();
+      ASSERT_TRUE(n.contains("ours")) << n.dump();
+      const std::string ours = n["ours"].get<std::string>();
+      EXPECT_NE(ours.find(".json:"), std::string::npos) << ours;
+    }
+  }
+  EXPECT_EQ(figures, 15);  // Figs 1-15
 }
 
 }  // namespace

@@ -3,6 +3,10 @@
 #include <cstdlib>
 #include <sstream>
 #include <unistd.h>
+#include "orbifold/core/io.h"
+#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/embed.h"
+#include "orbifold/analysis/render3d.h"
 
 namespace orb::cli {
 
@@ -80,6 +84,43 @@ std::string problems_line(const std::string& path, const MeshReport& r, bool rep
   if (!repaired_already && fixable)
     msg += std::string(" (try --repair") + (r.components > 1 ? " --keep-largest-component" : "") + ")";
   return msg;
+}
+
+TriMesh read_clean_mesh(const std::string& path) {
+  const PolyMesh p = read_poly_mesh(path);
+  const MeshReport rep = make_report(p);
+  if (!rep.clean()) throw MeshError(problems_line(path, rep, false));
+  return to_trimesh(p);
+}
+
+std::vector<int> marks_or_suggested(const std::string& cones, const TriMesh& m, const WallpaperGroup& g) {
+  std::vector<int> marks = parse_marks(cones);
+  if (marks.empty() && !g.marks().empty()) {
+    check_topology(m, g);
+    marks = suggest_marks(m, g);
+  }
+  return marks;
+}
+
+void PictureFlags::add_to(CLI::App* c, const std::string& pictures, const std::string& sized) {
+  c->add_flag("--no-png", no_png, "no " + pictures);
+  c->add_option("--width", width, sized + " width in pixels");
+  c->add_option("--render-up", render_up, "the mesh's up axis in " + sized + ": y, z, x, -y, -z, -x");
+}
+
+OutputOptions PictureFlags::outputs() const {
+  OutputOptions o;
+  o.png = !no_png;
+  o.image_width = width;
+  o.render_up = up_axis_from_string(render_up);
+  std::string why;
+  if (!o.valid(&why)) throw InputError("--width: " + why + ", found " + std::to_string(width));
+  return o;
+}
+
+void commit_with_notice(OutputFolder& folder) {
+  if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
+  folder.commit();
 }
 
 }  // namespace orb::cli

@@ -9,6 +9,9 @@
 #include "orbifold/core/repair.h"
 #include "orbifold/core/report.h"
 #include "orbifold/embeddings/option_table.h"
+#include "orbifold/experiments/output_folder.h"
+#include "orbifold/experiments/outputs.h"
+#include "orbifold/groups/group.h"
 
 namespace orb::cli {
 
@@ -24,6 +27,28 @@ std::vector<int> marks_after_repair(const std::vector<int>& marks, const RepairL
 
 /// One line naming every problem of the report, with a hint when --repair may help.
 std::string problems_line(const std::string& path, const MeshReport& r, bool repaired_already);
+
+/// A mesh file read and checked, not repaired. Throws IOError (unreadable, malformed) or MeshError
+/// naming every problem found (with the --repair hint where the verb has it).
+TriMesh read_clean_mesh(const std::string& path);
+
+/// The ids of --cones, or for "auto" / "" marks chosen by suggest_marks after the mesh's topology
+/// is checked for the group (MeshError naming both). A group without marks gets {}.
+std::vector<int> marks_or_suggested(const std::string& cones, const TriMesh& m, const WallpaperGroup& g);
+
+/// --no-png, --width and --render-up of the application verbs (map, pattern, quads).
+struct PictureFlags {
+  bool no_png = false;
+  int width = 1200;
+  std::string render_up = "y";
+  /// `pictures`: what --no-png leaves out; `sized`: the picture whose width --width sets.
+  void add_to(CLI::App* command, const std::string& pictures, const std::string& sized);
+  /// As output options; throws InputError naming the flag for a width out of range or a bad axis.
+  OutputOptions outputs() const;
+};
+
+/// The output folder's notice (if any) on stderr, then the folder committed.
+void commit_with_notice(OutputFolder& folder);
 
 /// `--quiet,-q`: no progress lines on stderr (errors and warnings still go there).
 CLI::Option* add_quiet_flag(CLI::App* command, bool& quiet);

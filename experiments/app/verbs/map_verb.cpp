@@ -13,19 +13,12 @@ namespace orb::cli {
 namespace {
 
 struct MapArgs {
-  std::string a, b, group = "2222", group_file, cones_a = "auto", cones_b = "auto", out, render_up = "y";
+  std::string a, b, group = "2222", group_file, cones_a = "auto", cones_b = "auto", out;
   double locate_tolerance = SurfaceMapOptions{}.locate_tolerance;
-  bool no_png = false, force = false, quiet = false;
-  int width = 1600;
+  bool force = false, quiet = false;
+  PictureFlags pictures{false, 1600};
   TableFlags<EmbedOptions> run_flags;
 };
-
-TriMesh read_clean(const std::string& path) {
-  const PolyMesh p = read_poly_mesh(path);
-  const MeshReport rep = make_report(p);
-  if (!rep.clean()) throw MeshError(problems_line(path, rep, false));
-  return to_trimesh(p);
-}
 
 int cmd_map(const MapArgs& a) {
   ProgressReporter progress(progress_options(a.quiet));  // stages of the embeddings inside
@@ -35,14 +28,10 @@ int cmd_map(const MapArgs& a) {
   so.locate_tolerance = a.locate_tolerance;
   std::string why;
   if (!so.valid(&why)) throw InputError(why);
-  if (a.width < 200 || a.width > 16384) throw InputError("--width: expected 200..16384 pixels, found " + std::to_string(a.width));
-  OutputOptions outputs;
-  outputs.png = !a.no_png;
-  outputs.image_width = a.width;
-  outputs.render_up = up_axis_from_string(a.render_up);
+  const OutputOptions outputs = a.pictures.outputs();
   OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
-  const TriMesh A = read_clean(a.a), B = read_clean(a.b);
+  const TriMesh A = read_clean_mesh(a.a), B = read_clean_mesh(a.b);
   std::vector<int> ma = parse_marks(a.cones_a), mb = parse_marks(a.cones_b);
   const bool automatic = ma.empty() || mb.empty();
   if (ma.empty()) ma = suggest_marks(A, g);
@@ -50,8 +39,7 @@ int cmd_map(const MapArgs& a) {
   const SurfaceMapResult r = compute_surface_map(A, B, g, ma, mb, so);
   write_map_outputs(folder.path(), r, outputs,
                     {{"a", a.a}, {"b", a.b}, {"marks_a", ma}, {"marks_b", mb}, {"marks_chosen_automatically", automatic}});
-  if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
-  folder.commit();
+  commit_with_notice(folder);
   progress.finish("wall");
   std::printf("%s -> %s via %s -> %s: %s; located %d/%d and %d/%d vertices exactly once; round trip a-b-a median %.3g max %.3g "
               "(of the diagonal); conformal distortion of A -> B area-weighted mean %.4g; %.2f s\n",
@@ -80,9 +68,7 @@ Verb map_verb(CLI::App& app) {
   c->add_option("--cones-a", a->cones_a, "marks on A (0-based, Conway order), or auto");
   c->add_option("--cones-b", a->cones_b, "the corresponding marks on B, or auto");
   c->add_option("--locate-tolerance", a->locate_tolerance, "barycentric slack of point location");
-  c->add_flag("--no-png", a->no_png, "no transfer.png");
-  c->add_option("--width", a->width, "transfer.png width in pixels");
-  c->add_option("--render-up", a->render_up, "the meshes' up axis in transfer.png: y, z, x, -y, -z, -x");
+  a->pictures.add_to(c, "transfer.png", "transfer.png");
   a->run_flags.add_to(c, run_option_table());
   c->add_option("--out,-o", a->out, "output folder")->required();
   add_force_flag(c, a->force);

@@ -14,9 +14,10 @@ namespace orb::cli {
 namespace {
 
 struct PatternArgs {
-  std::string mesh, group = "442", group_file, cones = "auto", pattern = "squares", out, render_up = "y";
-  int scale = 4, texture_size = 1024, width = 1200;
-  bool no_png = false, force = false, quiet = false;
+  std::string mesh, group = "442", group_file, cones = "auto", pattern = "squares", out;
+  int scale = 4, texture_size = 1024;
+  PictureFlags pictures;
+  bool force = false, quiet = false;
   TableFlags<EmbedOptions> run_flags;
 };
 
@@ -36,28 +37,16 @@ int cmd_pattern(const PatternArgs& a) {
   if (!po.valid(&why)) throw InputError("--pattern/--scale: " + why);
   if (a.texture_size < 8 || a.texture_size > 8192)
     throw InputError("--texture-size: expected 8..8192 pixels, found " + std::to_string(a.texture_size));
-  if (a.width < 100 || a.width > 16384) throw InputError("--width: expected 100..16384 pixels, found " + std::to_string(a.width));
-  OutputOptions outputs;
-  outputs.png = !a.no_png;
-  outputs.image_width = a.width;
-  outputs.render_up = up_axis_from_string(a.render_up);
+  const OutputOptions outputs = a.pictures.outputs();
   OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
-  const PolyMesh p = read_poly_mesh(a.mesh);
-  const MeshReport rep = make_report(p);
-  if (!rep.clean()) throw MeshError(problems_line(a.mesh, rep, false));
-  const TriMesh m = to_trimesh(p);
-  std::vector<int> marks = parse_marks(a.cones);
-  if (marks.empty() && !g.marks().empty()) {
-    check_topology(m, g);
-    marks = suggest_marks(m, g);
-  }
+  const TriMesh m = read_clean_mesh(a.mesh);
+  const std::vector<int> marks = marks_or_suggested(a.cones, m, g);
   const EmbedResult r = embed(m, g, marks, eo);
   const SymmetricPattern pat(group_frame(g, r.tile), po);
   write_pattern_outputs(folder.path(), r.mesh(m), r, pat, po, a.texture_size, outputs,
                         {{"mesh", a.mesh}, {"marks", marks}});
-  if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
-  folder.commit();
+  commit_with_notice(folder);
   progress.finish("wall");
   std::printf("%s -> %s: %s pattern (scale %d) on %s; %s\n", a.mesh.c_str(), a.out.c_str(), to_string(po.kind), po.scale,
               g.conway.c_str(), r.brief_report().c_str());
@@ -80,9 +69,7 @@ Verb pattern_verb(CLI::App& app) {
   c->add_option("--pattern,-p", a->pattern, "stripes, squares, triangles, hexagons, checker, or IMAGE.png (symmetrized over the point group)");
   c->add_option("--scale,-s", a->scale, "motif repeats per lattice period (integer >= 1)");
   c->add_option("--texture-size", a->texture_size, "texture.png side in pixels");
-  c->add_flag("--no-png", a->no_png, "no render.png, pattern_plane.png");
-  c->add_option("--width", a->width, "render.png width in pixels");
-  c->add_option("--render-up", a->render_up, "the mesh's up axis in render.png: y, z, x, -y, -z, -x");
+  a->pictures.add_to(c, "render.png, pattern_plane.png", "render.png");
   a->run_flags.add_to(c, run_option_table());
   c->add_option("--out,-o", a->out, "output folder")->required();
   add_force_flag(c, a->force);

@@ -12,9 +12,10 @@ namespace orb::cli {
 namespace {
 
 struct QuadArgs {
-  std::string mesh, group = "2222", cones = "auto", out, render_up = "y";
-  int resolution = 8, width = 1200;
-  bool force = false, no_png = false, quiet = false;
+  std::string mesh, group = "2222", cones = "auto", out;
+  int resolution = 8;
+  PictureFlags pictures;
+  bool force = false, quiet = false;
   TableFlags<EmbedOptions> run_flags;
 };
 
@@ -30,26 +31,14 @@ int cmd_quads(const QuadArgs& a) {
   if (!qo.valid(&why)) throw InputError("--resolution: " + why);
   const WallpaperGroup& g = find_group(a.group);
   if (g.conway != "2222" && g.conway != "442") throw InputError("--group: quads need 2222 or 442, found " + a.group);
-  OutputOptions outputs;
-  outputs.png = !a.no_png;
-  outputs.image_width = a.width;
-  outputs.render_up = up_axis_from_string(a.render_up);
-  if (!outputs.valid(&why)) throw InputError("--width: " + why);
+  const OutputOptions outputs = a.pictures.outputs();
   OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
-  const PolyMesh p = read_poly_mesh(a.mesh);
-  const MeshReport rep = make_report(p);
-  if (!rep.clean()) throw MeshError(problems_line(a.mesh, rep, false));
-  const TriMesh m = to_trimesh(p);
-  std::vector<int> marks = parse_marks(a.cones);
-  if (marks.empty()) {
-    check_topology(m, g);
-    marks = suggest_marks(m, g);
-  }
+  const TriMesh m = read_clean_mesh(a.mesh);
+  const std::vector<int> marks = marks_or_suggested(a.cones, m, g);
   const MappedSurface s = embed_for_map(m, g, marks, eo);
   const QuadMeshResult q = extract_quads(s, g, qo);
   write_quad_outputs(folder.path(), s, q, qo, outputs, {{"mesh", a.mesh}, {"marks", marks}});
-  if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
-  folder.commit();
+  commit_with_notice(folder);
   progress.finish("wall");
   const int chi = m.num_vertices() - EdgeTopology(m).num_edges() + m.num_faces();
   const std::string st = quad_status(q, chi, &why);
@@ -73,9 +62,7 @@ Verb quads_verb(CLI::App& app) {
   c->add_option("--group,-g", a->group, "2222 or 442");
   c->add_option("--cones,--marks,-c", a->cones, "marked vertex ids (0-based, Conway order), or auto");
   c->add_option("--resolution,-n", a->resolution, "grid cells per tile unit");
-  c->add_flag("--no-png", a->no_png, "no quads.png, quads_plane.png");
-  c->add_option("--width", a->width, "quads.png width in pixels");
-  c->add_option("--render-up", a->render_up, "the mesh's up axis in quads.png: y, z, x, -y, -z, -x");
+  a->pictures.add_to(c, "quads.png, quads_plane.png", "quads.png");
   a->run_flags.add_to(c, run_option_table());
   c->add_option("--out,-o", a->out, "output folder")->required();
   add_force_flag(c, a->force);

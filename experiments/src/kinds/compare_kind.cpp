@@ -91,7 +91,7 @@ public:
     struct Done {
       std::string name;
       RunRecord rec;
-      ParameterizationResult result;
+      MethodResult result;
       MapStatistics stats;
       double seconds = 0;
       bool ok = false;
@@ -109,9 +109,9 @@ public:
         d.outline = std::move(c.outline);
         d.ok = true;
         RunRecord r;
-        r.status = to_string(d.result.status);
-        r.message = d.result.message;
-        r.exit_code = d.result.usable() ? 0 : 4;
+        r.status = to_string(d.result->status);
+        r.message = d.result->message;
+        r.exit_code = d.result->usable() ? 0 : 4;
         return r;
       });
       done.push_back(std::move(d));
@@ -136,9 +136,9 @@ public:
           StudyPicture pic;
           pic.title = d.name + " (" + g.conway + "), mean K " + num(d.stats.K.weighted_mean).substr(0, 6);
           pic.outline = d.outline;
-          pic.marks = detail::mark_points(g, orb, d.result.uv, marks);
-          json record = d.name == "orbifold" ? orb.to_json() : d.result.to_json();
-          write_study_outputs(mdir, cut, d.result, d.stats, pic, h, sc.histogram.log_counts, sc.outputs, record,
+          pic.marks = detail::mark_points(g, orb, d.result->uv, marks);
+          json record = d.result->to_json();
+          write_study_outputs(mdir, cut, *d.result, d.stats, pic, h, sc.histogram.log_counts, sc.outputs, record,
                             {{"compare_method", d.name}, {"seconds", d.seconds}, {"marks", marks},
                              {"away_radius", sc.away_radius}});
           return RunRecord{};

@@ -4,6 +4,7 @@
 // same cut disk (the orbifold run's cut through the marks), so their per-face measures refer to
 // the same faces. Adding a method: one entry in comparison_methods() (src/comparison_methods.cpp).
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 #include "orbifold/embeddings/embed.h"
@@ -22,11 +23,16 @@ struct MethodInput {
   const TriMesh& cut_mesh;  ///< the orbifold cut as a disk mesh (cut vertex c at its mesh vertex's position)
 };
 
+/// A method's result as its own type (EmbedResult, CetmResult, ...), so that its to_json() keeps
+/// the method's own record (CETM: converged, angle error, iterations). The "orbifold" method's
+/// points at MethodInput::orbifold and is valid while that object lives.
+using MethodResult = std::shared_ptr<const ParameterizationResult>;
+
 struct ComparisonMethod {
   std::string name;         ///< "orbifold", "fixed-square", ...
   std::string description;  ///< one line
   /// uv / uv_faces of the result index the cut mesh's faces (row f = face f of cut_mesh).
-  std::function<ParameterizationResult(const MethodInput&)> run;
+  std::function<MethodResult(const MethodInput&)> run;
   /// The domain's outline in the UV plane for pictures (the tile, the square, ...); may be empty.
   std::function<std::vector<Eigen::Vector2d>(const MethodInput&, const ParameterizationResult&)> outline;
 };

@@ -27,7 +27,7 @@ ComparisonSetup comparison_setup(const TriMesh& mesh, const WallpaperGroup& grou
 /// One method's map of the setup's cut disk.
 struct ComparedMethod {
   std::string name;
-  ParameterizationResult result;        ///< uv / uv_faces index setup.cut
+  MethodResult result;                  ///< never null; uv / uv_faces index setup.cut ("orbifold": points at setup.orbifold)
   MapStatistics stats;                  ///< map_statistics on setup.cut with setup.away
   std::vector<Eigen::Vector2d> outline; ///< the method's domain outline (may be empty)
   double seconds = 0;                   ///< the method's own time; "orbifold": the whole embed
