@@ -74,7 +74,7 @@ SweepConfig parse_sweep_experiment(const json& j, const ExperimentSource& src) {
   SweepConfig c;
   c.source_dir = src.dir;
   c.name = fs::path(src.file).stem().string();
-  try {
+  with_file_name(src, [&] {
     expect_object(j, "");
     std::vector<std::string> top = sweep_keys();
     for (const auto& k : run_config_keys()) top.push_back(k);
@@ -143,11 +143,7 @@ SweepConfig parse_sweep_experiment(const json& j, const ExperimentSource& src) {
     }
     std::string why;
     if (!c.valid(&why)) throw ConfigError(why);
-  } catch (const ConfigError& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  } catch (const json::exception& e) {
-    throw ConfigError(src.file + ": " + e.what());
-  }
+  });
   return c;
 }
 

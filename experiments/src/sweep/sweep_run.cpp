@@ -281,6 +281,19 @@ SweepReport run_sweep(const SweepConfig& c, const std::string& dir, const Progre
     ++row_no;
     table.push_back(std::move(r));
   };
+  // The error row of a run of task t that left no row of its own.
+  auto accept_missing = [&](const Task& t, int id, const std::string& error, int exit_code, Clock::time_point start) {
+    SweepRow r;
+    r.mesh = t.mesh;
+    r.run = c.runs[static_cast<size_t>(id)].name;
+    r.run_index = id;
+    r.options_hash = options_hash[static_cast<size_t>(id)];
+    r.status = "error";
+    r.error = error;
+    r.exit_code = exit_code;
+    r.seconds = since(start);
+    accept(std::move(r), t);
+  };
 
   // A forked worker inherits this process's OpenMP thread pool without its threads and would wait
   // for them forever in its first factorization (core/fork_safety.h): after one, run here.
@@ -307,19 +320,8 @@ SweepReport run_sweep(const SweepConfig& c, const std::string& dir, const Progre
       received.insert(r.run_index);
       accept(std::move(r), t);
     }
-    for (int id : t.runs) {
-      if (received.count(id)) continue;
-      SweepRow r;
-      r.mesh = t.mesh;
-      r.run = c.runs[static_cast<size_t>(id)].name;
-      r.run_index = id;
-      r.options_hash = options_hash[static_cast<size_t>(id)];
-      r.status = "error";
-      r.error = failure.empty() ? "the mesh's run ended without its row" : failure;
-      r.exit_code = 5;
-      r.seconds = since(start);
-      accept(std::move(r), t);
-    }
+    for (int id : t.runs)
+      if (!received.count(id)) accept_missing(t, id, failure.empty() ? "the mesh's run ended without its row" : failure, 5, start);
     ++rep.processed;
   }
 
@@ -397,16 +399,10 @@ SweepReport run_sweep(const SweepConfig& c, const std::string& dir, const Progre
       if (!clean_exit || w.received.size() < t.runs.size()) ++rep.crashed;
       for (int id : t.runs) {
         if (w.received.count(id)) continue;
-        SweepRow r;
-        r.mesh = t.mesh;
-        r.run = c.runs[static_cast<size_t>(id)].name;
-        r.run_index = id;
-        r.options_hash = options_hash[static_cast<size_t>(id)];
-        r.status = "error";
-        r.error = clean_exit ? "the worker process for this mesh ended without its row" : death_message(status, &r.exit_code);
-        if (clean_exit) r.exit_code = 5;
-        r.seconds = since(w.start);
-        accept(std::move(r), t);
+        int code = 5;
+        const std::string error =
+            clean_exit ? "the worker process for this mesh ended without its row" : death_message(status, &code);
+        accept_missing(t, id, error, code, w.start);
       }
       ++rep.processed;
       active.erase(active.begin() + static_cast<long>(i));
