@@ -110,26 +110,26 @@ void bind_applications(py::module_& m) {
           orb::ComparedMethod& r = runs[static_cast<size_t>(i)];
           const orb::MeasureStats& K = r.stats.K;
           col_method.append(r.name);
-          col_status.append(orb::to_string(r.result.status));
+          col_status.append(orb::to_string(r.result->status));
           sec[i] = r.seconds, mean[i] = K.weighted_mean, median[i] = K.median, p95[i] = K.p95, kmax[i] = K.max;
           area[i] = r.stats.area_distortion_mean;
           flips[static_cast<size_t>(i)] = r.stats.flipped_faces;
           py::dict d;
-          d["status"] = orb::to_string(r.result.status);
-          d["usable"] = r.result.usable();
-          d["message"] = r.result.message;
+          d["status"] = orb::to_string(r.result->status);
+          d["usable"] = r.result->usable();
+          d["message"] = r.result->message;
           d["seconds"] = r.seconds;
           d["statistics"] = to_python(json{{"conformal", K.to_json()},
                                            {"conformal_away", r.stats.K_away.to_json()},
                                            {"area_distortion_mean", r.stats.area_distortion_mean},
                                            {"flipped_faces", r.stats.flipped_faces}});
-          d["record"] = to_python(r.name == "orbifold" ? setup.orbifold.to_json() : r.result.to_json());
+          d["record"] = to_python(r.result->to_json());  // the method's own record (CETM: its cetm block)
           d["histogram"] = to_python(hists[static_cast<size_t>(i)].to_json());
           d["outline"] = points2(r.outline);
-          const py::ssize_t nu = r.result.uv.rows(), nf = r.result.uv_faces.rows();
-          d["uv"] = owning(std::move(r.result.uv), {nu, 2});
-          d["uv_faces"] = owning(std::move(r.result.uv_faces), {nf, 3});
-          d["distortion"] = owning(std::move(r.result.distortion), {nf});
+          const py::ssize_t nu = r.result->uv.rows(), nf = r.result->uv_faces.rows();
+          d["uv"] = owning(orb::RowMat2d(r.result->uv), {nu, 2});
+          d["uv_faces"] = owning(orb::RowMat3i(r.result->uv_faces), {nf, 3});
+          d["distortion"] = owning(Eigen::VectorXd(r.result->distortion), {nf});
           d["measures"] = measures_dict(r.stats.faces);
           per_method[py::str(r.name)] = d;
         }

@@ -105,6 +105,10 @@ def test_compare_cetm_keeps_the_length_cross_ratios(meshes):
     corb = cross_ratios(uv3(out["methods"]["orbifold"]["uv"]), CF)
     assert np.max(np.abs(np.log(ccetm / c3d))) <= 1e-6
     assert np.max(np.abs(np.log(corb / c3d))) > 1e-3  # the orbifold map is not discrete conformal
+    # The method's own record: how CETM's Newton iteration ended, as in the CLI's cetm/summary.json.
+    rec = cetm["record"]["cetm"]
+    assert rec["converged"] and rec["minimizer"] == "newton"
+    assert rec["max_angle_error"] <= 1e-10
 
 
 def test_compare_errors(meshes):

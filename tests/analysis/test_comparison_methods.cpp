@@ -114,12 +114,13 @@ TEST(MethodComparison, SetupAndMethodsMeasureTheirOwnMapsOnTheCutDisk) {
   EXPECT_LT(away, m.num_faces());
   EXPECT_EQ(near_mark, 0) << "a face at a mark is not away from it";
   const ComparedMethod orb = run_compared_method("orbifold", m, g, marks, o, s);
+  EXPECT_EQ(orb.result.get(), &s.orbifold);  // the orbifold row is the setup's run itself, not a copy
   EXPECT_NEAR(orb.stats.K.weighted_mean, s.orbifold.distortion_mean, 1e-12 * s.orbifold.distortion_mean);
   EXPECT_GE(orb.seconds, s.orbifold_seconds);
   EXPECT_EQ(orb.stats.K_away.count, away);
   const ComparedMethod sq = run_compared_method("fixed-square", m, g, marks, o, s);
   EXPECT_EQ(sq.outline.size(), 4u);
-  EXPECT_DOUBLE_EQ(sq.stats.K.weighted_mean, map_statistics(s.cut.V, s.cut.F, sq.result).K.weighted_mean);
+  EXPECT_DOUBLE_EQ(sq.stats.K.weighted_mean, map_statistics(s.cut.V, s.cut.F, *sq.result).K.weighted_mean);
   EXPECT_GT(sq.stats.K.weighted_mean, orb.stats.K.weighted_mean);
   EXPECT_THROW(run_compared_method("fixed-hexagon", m, g, marks, o, s), InputError);
   EXPECT_THROW(comparison_setup(m, g, marks, o, -0.5), InputError);
