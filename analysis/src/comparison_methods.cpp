@@ -138,6 +138,11 @@ const std::vector<ComparisonMethod>& comparison_methods() {
   return methods;
 }
 
+const std::vector<std::string>& default_comparison_methods() {
+  static const std::vector<std::string> names = {"orbifold", "fixed-square", "fixed-circle"};
+  return names;
+}
+
 const ComparisonMethod& find_comparison_method(const std::string& name) {
   std::string names;
   for (const auto& m : comparison_methods()) {

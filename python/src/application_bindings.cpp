@@ -56,7 +56,7 @@ orb::OutputOptions outputs_arg(py::handle outputs) {
 /// The methods list of the compare kind: names of comparison_methods(), each once.
 std::vector<std::string> method_list(py::handle methods) {
   std::vector<std::string> out;
-  if (methods.is_none()) return {"orbifold", "fixed-square", "fixed-circle"};
+  if (methods.is_none()) return orb::default_comparison_methods();
   if (py::isinstance<py::str>(methods) || !py::hasattr(methods, "__iter__"))
     throw orb::InputError("methods: expected a list of method names, found " +
                           py::str(methods.get_type().attr("__name__")).cast<std::string>());

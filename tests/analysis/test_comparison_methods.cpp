@@ -43,6 +43,9 @@ TEST(ComparisonMethods, TableNamesAreUniqueAndFound) {
   }
   const std::string msg = test::message_of<InputError>([] { find_comparison_method("lscm"); });
   EXPECT_NE(msg.find("orbifold, fixed-square, fixed-circle"), std::string::npos) << msg;
+  // The default list (kind, verb, Python) is Fig 8's three methods of the table, each once.
+  EXPECT_EQ(default_comparison_methods(), (std::vector<std::string>{"orbifold", "fixed-square", "fixed-circle"}));
+  for (const std::string& d : default_comparison_methods()) EXPECT_EQ(find_comparison_method(d).name, d);
 }
 
 TEST(ComparisonMethods, FixedSquarePutsTheTileCornersOnTheSquareCornersAndDistortsMoreThanOrbifold) {

@@ -10,15 +10,16 @@ namespace orb::cli {
 Verb compare_verb(CLI::App& app) {
   struct Args {
     StudyFlags study;
-    std::string methods = "orbifold,fixed-square,fixed-circle";
+    std::string methods;
   };
   auto a = std::make_shared<Args>();
+  for (const std::string& m : default_comparison_methods()) a->methods += (a->methods.empty() ? "" : ",") + m;
   std::string names;
   for (const auto& m : comparison_methods()) names += (names.empty() ? "" : ", ") + m.name;
   auto* c = app.add_subcommand(
       "compare", "Compare parameterization methods on the same cut disk: compare.csv, overlaid histograms, a folder per method");
   a->study.add_to(c);
-  c->add_option("--methods", a->methods, "comma-separated methods (" + names + ") [default orbifold,fixed-square,fixed-circle]");
+  c->add_option("--methods", a->methods, "comma-separated methods (" + names + ") [default " + a->methods + "]");
   return {c, [a] {
             nlohmann::json j = a->study.experiment_json("compare");
             j["methods"] = nlohmann::json::array();

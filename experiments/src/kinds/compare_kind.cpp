@@ -26,7 +26,7 @@ namespace {
 
 struct CompareConfig {
   detail::StudyConfig study;
-  std::vector<std::string> methods = {"orbifold", "fixed-square", "fixed-circle"};
+  std::vector<std::string> methods = default_comparison_methods();
 };
 
 CompareConfig parse_compare_experiment(const json& j, const ExperimentSource& src) {

@@ -39,6 +39,8 @@ struct ComparisonMethod {
 
 /// Every method, in table order.
 const std::vector<ComparisonMethod>& comparison_methods();
+/// The methods compared when none are named (kind "compare", orbifold.compare): Fig 8's three.
+const std::vector<std::string>& default_comparison_methods();
 /// Throws InputError listing the names.
 const ComparisonMethod& find_comparison_method(const std::string& name);
 
