@@ -28,7 +28,6 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "orbifold/apps/process_tuning.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
@@ -54,6 +53,7 @@ struct Options {
   std::string group = "442";
   std::string orbifold = "auto";  ///< the orbifold executable (auto: beside this one)
   std::string cgal = "auto";      ///< the CGAL peer (auto: beside this one if built; off)
+  std::string reference;          ///< another orbifold executable, run alternately with ours
   int cgal_max_vertices = 700000;
   int repeat = 3;                 ///< runs of ours per case (fastest wall reported); CGAL runs once
   std::string json_out;
@@ -67,9 +67,11 @@ struct Options {
   std::fprintf(stderr,
                "usage: orbifold_e2e_bench [--sizes 10000,40000,160000,650000] [--mesh FILE [--cones a,b,c]]...\n"
                "                          [--group 442] [--repeat 3] [--orbifold auto|PATH] [--cgal auto|off|PATH]\n"
-               "                          [--cgal-max-vertices 700000] [--json OUT] [-- extra embed arguments]\n"
+               "                          [--cgal-max-vertices 700000] [--reference OTHER_ORBIFOLD] [--json OUT]\n"
+               "                          [-- extra embed arguments]\n"
                "  runs `orbifold embed` and the CGAL peer as child processes on the same mesh file and cones;\n"
-               "  icospheres (make_icosphere_near, noise 0.2) are written once to a temporary folder\n");
+               "  icospheres (make_icosphere_near, noise 0.2) are written once to a temporary folder;\n"
+               "  --reference: another orbifold build run alternately with ours (before/after table)\n");
   std::exit(err.empty() ? 0 : 2);
 }
 
@@ -108,6 +110,7 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--group") o.group = next();
     else if (a == "--repeat") { o.repeat = std::atoi(next().c_str()); if (o.repeat < 1) usage("--repeat must be >= 1"); }
     else if (a == "--orbifold") o.orbifold = next();
+    else if (a == "--reference") o.reference = next();
     else if (a == "--cgal") o.cgal = next();
     else if (a == "--cgal-max-vertices") o.cgal_max_vertices = std::atoi(next().c_str());
     else if (a == "--json") o.json_out = next();
@@ -351,6 +354,27 @@ void print_breakdown(const json& cases) {
   std::fflush(stdout);
 }
 
+void print_reference(const json& cases) {
+  std::printf("\n### Against the reference build (alternating runs; ours / ref per round, median [min..max])\n\n");
+  const std::vector<std::string> head = {"case", "V", "ours wall", "ref wall", "ours CPU", "ref CPU", "wall ours/ref",
+                                         "CPU ours/ref", "ours pictures", "ref pictures", "ours start+exit", "ref start+exit"};
+  print_row(head);
+  std::string sep = "|---|";
+  for (size_t i = 1; i < head.size(); ++i) sep += "---:|";
+  std::printf("%s\n", sep.c_str());
+  for (const auto& c : cases) {
+    if (!c.contains("vs_ref")) continue;
+    const json &o = c["ours"], &r = c["ref"], &q = c["vs_ref"];
+    const json go = stage_groups(o), gr = stage_groups(r);
+    print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), fmt(num(o, "wall")), fmt(num(r, "wall")),
+               fmt(num(o, "cpu")), fmt(num(r, "cpu")),
+               fmt(num(q, "wall_ratio_median"), 2) + " [" + fmt(num(q, "wall_ratio_min"), 2) + ".." + fmt(num(q, "wall_ratio_max"), 2) + "]",
+               fmt(num(q, "cpu_ratio_median"), 2) + " [" + fmt(num(q, "cpu_ratio_min"), 2) + ".." + fmt(num(q, "cpu_ratio_max"), 2) + "]",
+               fmt(num(go, "pictures"), 2), fmt(num(gr, "pictures"), 2), fmt(num(go, "start_exit"), 2), fmt(num(gr, "start_exit"), 2)});
+  }
+  std::fflush(stdout);
+}
+
 int run(const Options& o) {
   const std::string dir = self_dir();
   const std::string orbifold = o.orbifold == "auto" ? dir + "orbifold" : o.orbifold;
@@ -373,6 +397,14 @@ int run(const Options& o) {
   const std::string tmp = make_tmpdir();
   json meta = {{"git", orb::git_revision()}, {"group", group.conway}, {"weights", "cotan"},
                {"loadavg_start", loadavg()}, {"repeat", o.repeat}, {"orbifold", orbifold}, {"cgal", cgal}};
+  {
+    // Process start floor: `orbifold --version` (exec, allocator re-exec, shared libraries), median of 5.
+    std::vector<double> w;
+    for (int i = 0; i < 5; ++i) w.push_back(spawn({orbifold, "--version"}, tmp + "/version.log").wall);
+    std::remove((tmp + "/version.log").c_str());
+    std::sort(w.begin(), w.end());
+    meta["start_floor_s"] = w[w.size() / 2];
+  }
   json cases = json::array();
   for (size_t k = 0; k < o.cases.size(); ++k) {
     const Case& mc = o.cases[k];
@@ -429,14 +461,17 @@ int run(const Options& o) {
     std::fprintf(stderr, "orbifold_e2e_bench: [%zu/%zu] %s (%d vertices), cones %s\n", k + 1, o.cases.size(),
                  c["label"].get<std::string>().c_str(), V, join(cones).c_str());
 
-    // Ours: fastest wall of --repeat runs (each a fresh process into a fresh folder).
-    json best;
-    json runs = json::array();
+    // Ours (and the --reference build, alternating with it): fastest wall of --repeat runs, each a
+    // fresh process into a fresh folder.
     const std::string seam_obj = tmp + "/orbifold_cut.obj", seam_csv = tmp + "/orbifold_cut.csv";
-    for (int rep = 0; rep < o.repeat; ++rep) {
+    std::vector<std::pair<std::string, std::string>> variants = {{"ours", orbifold}};
+    if (!o.reference.empty()) variants.push_back({"ref", o.reference});
+    std::vector<json> best(variants.size()), runs(variants.size(), json::array());
+    for (int rep = 0; rep < o.repeat; ++rep)
+      for (size_t vi = 0; vi < variants.size(); ++vi) {
       const std::string out = tmp + "/ours";
       const std::string log = tmp + "/ours.log";
-      std::vector<std::string> args = {orbifold, "embed", mesh_file, "--group", group.conway, "--cones", join(cones),
+      std::vector<std::string> args = {variants[vi].second, "embed", mesh_file, "--group", group.conway, "--cones", join(cones),
                                        "--weights", "cotan", "--out", out};
       args.insert(args.end(), o.extra.begin(), o.extra.end());
       const std::string load = loadavg();
@@ -464,19 +499,34 @@ int run(const Options& o) {
       if (r.rc != 0 || !s.is_object()) {
         run["error"] = "orbifold embed exited with " + std::to_string(r.rc) + ": " + read_text(log, 600);
       }
-      if (rep == 0 && !cgal.empty() && V <= o.cgal_max_vertices) {
+      if (rep == 0 && vi == 0 && !cgal.empty() && V <= o.cgal_max_vertices) {
         // orbifold's cut, for the CGAL peer when its own shortest paths overlap (--seams-from)
         std::rename((out + "/embedding.obj").c_str(), seam_obj.c_str());
         std::rename((out + "/cut_vertices.csv").c_str(), seam_csv.c_str());
       }
       remove_orbifold_output(out);
       std::remove(log.c_str());
-      runs.push_back(run);
-      if (!run.contains("error") && (best.is_null() || r.wall < best["wall"].get<double>())) best = run;
+      run["stage_groups"] = stage_groups(run);
+      runs[vi].push_back(run);
+      if (!run.contains("error") && (best[vi].is_null() || r.wall < best[vi]["wall"].get<double>())) best[vi] = run;
     }
-    for (auto& r : runs) r["stage_groups"] = stage_groups(r);
-    c["ours_runs"] = runs;
-    c["ours"] = best.is_null() ? runs.back() : best;
+    for (size_t vi = 0; vi < variants.size(); ++vi) {
+      const std::string& name = variants[vi].first;
+      c[name + "_runs"] = runs[vi];
+      c[name] = best[vi].is_null() ? runs[vi].back() : best[vi];
+    }
+    if (!o.reference.empty()) {
+      // Per round (ours and ref back to back): ours / ref of wall and CPU; median over the rounds.
+      std::vector<double> rw, rc;
+      for (int rep = 0; rep < o.repeat; ++rep) {
+        rw.push_back(runs[0][rep]["wall"].get<double>() / runs[1][rep]["wall"].get<double>());
+        rc.push_back(runs[0][rep]["cpu"].get<double>() / runs[1][rep]["cpu"].get<double>());
+      }
+      std::sort(rw.begin(), rw.end());
+      std::sort(rc.begin(), rc.end());
+      c["vs_ref"] = {{"wall_ratio_median", rw[rw.size() / 2]}, {"wall_ratio_min", rw.front()}, {"wall_ratio_max", rw.back()},
+                     {"cpu_ratio_median", rc[rc.size() / 2]}, {"cpu_ratio_min", rc.front()}, {"cpu_ratio_max", rc.back()}};
+    }
     c["load"] = c["ours"].value("load", std::string("?"));
 
     if (!cgal.empty()) {
@@ -520,18 +570,22 @@ int run(const Options& o) {
   meta["loadavg_end"] = loadavg();
   print_table(cases);
   print_breakdown(cases);
-  std::printf("\nload average (1, 5, 15 min) at start %s, at end %s\n", meta["loadavg_start"].get<std::string>().c_str(),
+  if (!o.reference.empty()) print_reference(cases);
+  std::printf("\nprocess start floor (`orbifold --version`, median of 5): %.3f s\n", meta["start_floor_s"].get<double>());
+  std::printf("load average (1, 5, 15 min) at start %s, at end %s\n", meta["loadavg_start"].get<std::string>().c_str(),
               meta["loadavg_end"].get<std::string>().c_str());
   if (!o.json_out.empty()) orb::write_text_file_atomic(o.json_out, json({{"meta", meta}, {"cases", cases}}).dump(1) + "\n");
   int failures = 0;
   for (const auto& c : cases) failures += c["ours"].contains("error") ? 1 : 0;
+  // (a failing reference run is reported in the JSON, not counted)
   return failures == 0 ? 0 : 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  orb::tune_allocator(argv);  // re-executes once with allocator tunables (process_tuning.h)
+  // No tune_allocator here: the children must start from the user's environment and tune
+  // themselves (re-exec included), as they do when a user runs them.
   const Options o = parse_args(argc, argv);
   try {
     return run(o);

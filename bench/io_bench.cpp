@@ -2,7 +2,9 @@
 // and binary PLY, OFF, the per-face measures as faces.csv and faces.ply) on noisy icospheres, each
 // as MB/s and as a ratio to the raw write of a buffer of the same size in the same run (the disk
 // and page-cache floor). Also reads every file back and checks that the numbers are bit-equal.
-// Prints a markdown table: median of --reps writes after one warm-up, wall and CPU seconds.
+// Prints a markdown table: median of --reps writes after one warm-up, wall and CPU seconds; then
+// the readers (read_mesh of OBJ, OFF, binary PLY; read_uv_obj of embedding.obj) as MB/s against a
+// raw read of the same file into memory in the same run.
 // Usage: orbifold_io_bench [--sizes 40000,160000,655362] [--reps 3] [--dir /tmp]
 #include <algorithm>
 #include <chrono>
@@ -11,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <random>
 #include <sstream>
@@ -132,6 +135,53 @@ int main(int argc, char** argv) {
       const Timing raw = median_of(reps, [&] { orb::write_binary_file_atomic(path, bytes); });
       std::printf("| %d | %s | %.1f | %.3f | %.3f | %.0f | %.0f | %.0f | %.2f | %s |\n", m.num_vertices(), c.name.c_str(), mb,
                   t.wall, t.cpu, mb / t.wall, mb / std::max(t.cpu, 1e-9), mb / raw.wall, raw.wall / t.wall, exact.c_str());
+      std::fflush(stdout);
+    }
+  }
+  // Readers: the mesh formats `orbifold embed` reads, and embedding.obj (read_uv_obj).
+  std::printf("\n| vertices | reader | MB | wall s | CPU s | MB/s (wall) | MB/s (CPU) | raw read MB/s (wall) | / raw | exact |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int n : sizes) {
+    const orb::TriMesh m = orb::make_icosphere_near(n, 0.2, 1);
+    orb::RowMat2d uv(m.num_vertices(), 2);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Eigen::Index i = 0; i < uv.rows(); ++i) uv.row(i) << u(rng), u(rng);
+    struct Reader {
+      std::string name, file;
+      std::function<void(const std::string&)> write;
+      std::function<bool(const std::string&)> read_exact;
+    };
+    auto mesh_read = [&m](const std::string& p) {
+      const orb::TriMesh b = orb::read_mesh(p);
+      return same_bits(b.V, m.V) && b.F == m.F;
+    };
+    const std::vector<Reader> readers = {
+        {"read_mesh OBJ (v, f)", "in.obj", [&](const std::string& p) { orb::write_obj(p, m); }, mesh_read},
+        {"read_mesh OFF", "in.off", [&](const std::string& p) { orb::write_off(p, m); }, mesh_read},
+        {"read_mesh PLY (binary)", "in.ply", [&](const std::string& p) { orb::write_ply(p, m, true); }, mesh_read},
+        {"read_uv_obj embedding.obj", "emb.obj", [&](const std::string& p) { orb::write_obj(p, m, &uv, &m.F); },
+         [&](const std::string& p) {
+           const orb::UvObj o = orb::read_uv_obj(p);
+           return same_bits(o.V, m.V) && same_bits(o.uv, uv) && o.F == m.F;
+         }},
+    };
+    for (const Reader& rd : readers) {
+      const std::string path = dir + "/" + rd.file;
+      rd.write(path);
+      const double mb = std::filesystem::file_size(path) / 1e6;
+      bool exact = true;
+      const Timing t = median_of(reps, [&] { exact = rd.read_exact(path) && exact; });
+      // The floor: the same file read into memory in one piece.
+      const Timing raw = median_of(reps, [&] {
+        std::ifstream in(path, std::ios::binary);
+        std::string bytes(static_cast<size_t>(mb * 1e6) + 1, '\0');
+        in.read(&bytes[0], static_cast<std::streamsize>(bytes.size()));
+        if (in.gcount() <= 0) std::abort();
+      });
+      std::printf("| %d | %s | %.1f | %.3f | %.3f | %.0f | %.0f | %.0f | %.2f | %s |\n", m.num_vertices(), rd.name.c_str(), mb,
+                  t.wall, t.cpu, mb / t.wall, mb / std::max(t.cpu, 1e-9), mb / raw.wall, raw.wall / t.wall,
+                  exact ? "bit-equal" : "DIFFERS");
       std::fflush(stdout);
     }
   }

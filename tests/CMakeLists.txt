@@ -13,6 +13,7 @@ foreach(layer core groups embeddings analysis experiments)
       ORB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ORB_CLI="$<TARGET_FILE:orbifold>")
     if(layer STREQUAL "experiments")
       add_dependencies(test_${layer} orbifold)  # CLI tests run the binary
+      target_link_libraries(test_${layer} PRIVATE orb_process)  # test_process_tuning.cpp
     endif()
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()

@@ -9,20 +9,31 @@
 
 namespace orb {
 
+std::vector<EnvSetting> tuned_environment(const char* glibc_tunables, const char* omp_wait_policy) {
+  const std::string cur = glibc_tunables ? glibc_tunables : "";
+  if (cur.find("glibc.malloc.hugetlb") != std::string::npos) return {};  // already tuned (or the user chose)
+  const std::string ours =
+      "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=68719476736";
+  std::vector<EnvSetting> out = {{"GLIBC_TUNABLES", cur.empty() ? ours : cur + ":" + ours}};
+  if (!omp_wait_policy) out.push_back({"OMP_WAIT_POLICY", "passive"});
+  return out;
+}
+
 void tune_allocator(char** argv) {
 #if defined(__linux__) && defined(__GLIBC__)
   if (std::getenv("ORB_NO_ALLOCATOR_TUNING")) return;
-  const char* old = std::getenv("GLIBC_TUNABLES");
-  const std::string cur = old ? old : "";
-  if (cur.find("glibc.malloc.hugetlb") != std::string::npos) return;  // already tuned (or the user chose)
-  const std::string ours =
-      "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=68719476736";
-  const std::string next = cur.empty() ? ours : cur + ":" + ours;
-  if (::setenv("GLIBC_TUNABLES", next.c_str(), 1) != 0) return;
+  const char* old_tunables = std::getenv("GLIBC_TUNABLES");
+  const std::string old = old_tunables ? old_tunables : "";
+  const std::vector<EnvSetting> set = tuned_environment(old_tunables, std::getenv("OMP_WAIT_POLICY"));
+  if (set.empty()) return;
+  for (const EnvSetting& e : set)
+    if (::setenv(e.name.c_str(), e.value.c_str(), 1) != 0) return;
   ::execv("/proc/self/exe", argv);
   // exec failed: carry on untuned, and do not let children try again.
-  if (old) ::setenv("GLIBC_TUNABLES", old, 1);
+  if (old_tunables) ::setenv("GLIBC_TUNABLES", old.c_str(), 1);
   else ::unsetenv("GLIBC_TUNABLES");
+  for (const EnvSetting& e : set)
+    if (e.name == "OMP_WAIT_POLICY") ::unsetenv("OMP_WAIT_POLICY");
   ::setenv("ORB_NO_ALLOCATOR_TUNING", "1", 1);
 #else
   (void)argv;

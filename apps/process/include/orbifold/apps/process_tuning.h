@@ -11,7 +11,24 @@
 // those settings, when ORB_NO_ALLOCATOR_TUNING is set, or off Linux; if the re-exec fails the
 // program simply goes on with the defaults. Under valgrind, set ORB_NO_ALLOCATOR_TUNING=1 (or use
 // --trace-children=yes): the re-executed program would otherwise run outside the tool.
+// The same re-exec sets OMP_WAIT_POLICY=passive unless it is set: libgomp's default spin-waiting at
+// barriers burns the CPU a descheduled partner thread needs on a shared machine (measured at 164K
+// vertices, AMG-CG path, load 8 on 2 cores: 1.7x the process wall; bench/README.md "End to end").
+// libgomp reads it only at start-up too. A value the user set is kept.
+#include <string>
+#include <vector>
+
 namespace orb {
+
+/// One environment variable tune_allocator sets before it re-executes.
+struct EnvSetting {
+  std::string name, value;
+};
+
+/// What tune_allocator sets, given the current GLIBC_TUNABLES and OMP_WAIT_POLICY (null = unset):
+/// GLIBC_TUNABLES extended by the allocator settings, and OMP_WAIT_POLICY=passive when unset.
+/// Empty when GLIBC_TUNABLES already holds the settings (the re-executed process: nothing to do).
+std::vector<EnvSetting> tuned_environment(const char* glibc_tunables, const char* omp_wait_policy);
 
 /// argv as main() got it. Returns only if no re-exec happened (or it failed).
 void tune_allocator(char** argv);
