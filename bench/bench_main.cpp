@@ -29,6 +29,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
+#include "bench_common.h"
 #include "orbifold/apps/process_tuning.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
@@ -111,21 +112,6 @@ struct Options {
   std::exit(err.empty() ? 0 : 2);
 }
 
-std::vector<int> parse_int_list(const std::string& s, const char* what) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    char* end = nullptr;
-    const long v = std::strtol(item.c_str(), &end, 10);
-    if (*end != 0 || v < 0 || v > std::numeric_limits<int>::max())
-      usage(std::string("bad ") + what + " entry '" + item + "'");
-    out.push_back(static_cast<int>(v));
-  }
-  return out;
-}
-
 Options parse_args(int argc, char** argv) {
   Options o;
   bool sizes_given = false;
@@ -138,14 +124,14 @@ Options parse_args(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "-h" || a == "--help") usage("");
-    else if (a == "--sizes") { sizes = parse_int_list(next(), "--sizes"); sizes_given = true; }
+    else if (a == "--sizes") { sizes = orb::bench::parse_int_list(next(), "--sizes", usage); sizes_given = true; }
     else if (a == "--group") o.group = next();
     else if (a == "--weights") o.weights = orb::weight_type_from_string(next());
     else if (a == "--solver") o.solver = orb::linear_solver_from_string(next());
     else if (a == "--mesh") { MeshCase c; c.file = next(); meshes.push_back(c); }
     else if (a == "--cones") {
       if (meshes.empty()) usage("--cones must follow a --mesh");
-      meshes.back().cones = parse_int_list(next(), "--cones");
+      meshes.back().cones = orb::bench::parse_int_list(next(), "--cones", usage);
     }
     else if (a == "--repeat") { o.repeat = std::atoi(next().c_str()); if (o.repeat < 1) usage("--repeat must be >= 1"); }
     else if (a == "--json") o.json_out = next();
@@ -606,18 +592,6 @@ int spawn(const std::vector<std::string>& args, long* maxrss_kb, double* wall) {
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  try {
-    json j;
-    in >> j;
-    return j;
-  } catch (const std::exception&) {
-    return nullptr;
-  }
-}
-
 std::string fmt(double v, int prec = 3) {
   if (!std::isfinite(v)) return "-";
   char b[64];
@@ -634,13 +608,8 @@ double num(const json& j, const char* k, double dflt = std::numeric_limits<doubl
   return j[k].get<double>();
 }
 
-void print_row(const std::vector<std::string>& cells) {
-  std::string s = "|";
-  for (const auto& c : cells) s += " " + c + " |";
-  std::printf("%s\n", s.c_str());
-}
 void print_header(const std::vector<std::string>& cells) {
-  print_row(cells);
+  orb::bench::print_row(cells);
   std::string s = "|";
   for (size_t i = 0; i < cells.size(); ++i) s += i == 0 ? "---|" : "---:|";
   std::printf("%s\n", s.c_str());
@@ -651,9 +620,9 @@ void print_tables(const json& cases) {
   print_header({"case", "V", "unknowns", "load", "marks", "validate", "cut", "weights", "assemble", "analyze",
                 "factorize", "solve", "shape_fix", "measure", "untimed", "write", "total", "end-to-end"});
   for (const auto& c : cases) {
-    if (!c.contains("stages")) { print_row({c.value("label", "?"), "failed: " + c.value("error", std::string("?"))}); continue; }
+    if (!c.contains("stages")) { orb::bench::print_row({c.value("label", "?"), "failed: " + c.value("error", std::string("?"))}); continue; }
     const json& s = sub(c, "stages");
-    print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), std::to_string(c.value("unknowns", 0)),
+    orb::bench::print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), std::to_string(c.value("unknowns", 0)),
                fmt(num(s, "load")), fmt(num(s, "marks")), fmt(num(s, "validate")), fmt(num(s, "cut")),
                fmt(num(s, "weights")), fmt(num(s, "assemble")), fmt(num(s, "analyze")), fmt(num(s, "factorize")),
                fmt(num(s, "solve")), fmt(num(s, "shape_fix")), fmt(num(s, "measure")), fmt(num(s, "untimed")),
@@ -683,7 +652,7 @@ void print_tables(const json& cases) {
     } else if (c.contains("cgal") && c["cgal"].is_object() && c["cgal"].contains("error")) {
       cg = "failed";
     }
-    print_row({c.value("label", "?"), fmt(V, 0), fmt(floor_t),
+    orb::bench::print_row({c.value("label", "?"), fmt(V, 0), fmt(floor_t),
                fmt(num(f, "analyze")) + "/" + fmt(num(f, "factorize")) + "/" + fmt(num(f, "solve")),
                fmt(num(s, "total") / floor_t, 2), fmt(afs / floor_t, 2), fmt(num(s, "cpu") / num(f, "cpu"), 2),
                c.value("solver", "?") +
@@ -709,7 +678,7 @@ void print_tables(const json& cases) {
       const double fl = num(fa["floor/default"], "total");
       for (auto it = fa.begin(); it != fa.end(); ++it) {
         const json& v = it.value();
-        print_row({c.value("label", "?"), it.key(), v.value("ordering", "?"), fmt(num(v, "analyze")),
+        orb::bench::print_row({c.value("label", "?"), it.key(), v.value("ordering", "?"), fmt(num(v, "analyze")),
                    fmt(num(v, "factorize")), fmt(num(v, "solve")), fmt(num(v, "total")), fmt(num(v, "lnz") / 1e6, 2),
                    fmt(num(v, "flops") / 1e9, 2), fmt(num(v, "total") / fl, 2)});
       }
@@ -737,7 +706,7 @@ void print_tables(const json& cases) {
     for (const auto& c : cases) {
       if (!c.contains("cgal") || !c["cgal"].contains("total")) continue;
       const json& g = c["cgal"];
-      print_row({c.value("label", "?"), g.value("type", "?"), g.value("solver_option", "?"), fmt(num(g, "convert")),
+      orb::bench::print_row({c.value("label", "?"), g.value("type", "?"), g.value("solver_option", "?"), fmt(num(g, "convert")),
                  fmt(num(g, "seams")), fmt(num(g, "seam_mesh")), fmt(num(g, "assemble")), fmt(num(g, "solve")),
                  fmt(num(g, "uv_out")), fmt(num(g, "total")), fmt(num(g, "flipped_faces"), 0),
                  fmt(num(g, "peak_rss_kb") / 1024, 1), fmt(num(sub(c, "stages"), "total")),
@@ -749,23 +718,6 @@ void print_tables(const json& cases) {
         std::printf("\n%s: CGAL peer failed: %s\n", c.value("label", "?").c_str(), c["cgal"]["error"].get<std::string>().c_str());
   }
   std::fflush(stdout);
-}
-
-std::string cgal_type_for(const std::string& conway) {
-  if (conway == "442") return "square";
-  if (conway == "333") return "diamond";
-  if (conway == "632") return "triangle";
-  if (conway == "2222") return "parallelogram";
-  return "";
-}
-
-std::string make_tmpdir() {
-  const char* base = std::getenv("TMPDIR");
-  std::string tmpl = std::string(base && *base ? base : "/tmp") + "/orbifold_bench.XXXXXX";
-  std::vector<char> b(tmpl.begin(), tmpl.end());
-  b.push_back(0);
-  if (!mkdtemp(b.data())) throw orb::IOError("cannot create a temporary folder from " + tmpl);
-  return b.data();
 }
 
 std::string iso_time() {
@@ -786,9 +738,9 @@ int parent_main(const Options& o, int argc, char** argv) {
       if (o.cgal != "auto") std::fprintf(stderr, "orbifold_bench: CGAL peer '%s' not executable\n", cgal_exe.c_str());
       cgal_exe.clear();
     }
-    if (!cgal_exe.empty() && cgal_type_for(group.conway).empty()) cgal_exe.clear();
+    if (!cgal_exe.empty() && orb::bench::cgal_type_for(group.conway).empty()) cgal_exe.clear();
   }
-  const std::string tmpdir = make_tmpdir();
+  const std::string tmpdir = orb::bench::make_tmpdir("orbifold_bench");
   json meta = {{"date", iso_time()},
                {"git", orb::git_revision()},
                {"version", orb::version_string()},
@@ -819,7 +771,7 @@ int parent_main(const Options& o, int argc, char** argv) {
     long maxrss = 0;
     double wall = 0;
     const int rc = spawn(args, &maxrss, &wall);
-    json c = read_json_file(out_path);
+    json c = orb::bench::read_json_file(out_path);
     std::remove(out_path.c_str());
     if (rc != 0 || !c.is_object()) {
       json f = {{"label", mc.label()}, {"error", "child exited with status " + std::to_string(rc)}};
@@ -836,7 +788,7 @@ int parent_main(const Options& o, int argc, char** argv) {
       fa.insert(fa.end(), {"--child-case", std::to_string(k), "--child-out", out_path, "--child-part", "floor"});
       long frss = 0;
       const int frc = spawn(fa, &frss, nullptr);
-      json f = read_json_file(out_path);
+      json f = orb::bench::read_json_file(out_path);
       std::remove(out_path.c_str());
       if (frc != 0 || !f.is_object() || f.contains("error"))
         c["floor"] = {{"error", f.is_object() && f.contains("error") ? f["error"] : json("floor child failed")}};
@@ -851,7 +803,7 @@ int parent_main(const Options& o, int argc, char** argv) {
         const std::string cg_out = tmpdir + "/cgal" + std::to_string(k) + ".json";
         std::string cones;
         for (int v : c["path_marks"]) cones += (cones.empty() ? "" : ",") + std::to_string(v);
-        std::vector<std::string> a = {cgal_exe, "--type", cgal_type_for(group.conway), "--cones", cones,
+        std::vector<std::string> a = {cgal_exe, "--type", orb::bench::cgal_type_for(group.conway), "--cones", cones,
                                       "--solver", o.cgal_solver, "--out", cg_out};
         if (c.contains("seams_file")) a.insert(a.end(), {"--seams", c["seams_file"].get<std::string>()});
         if (mc.file.empty()) {
@@ -863,7 +815,7 @@ int parent_main(const Options& o, int argc, char** argv) {
         }
         std::fprintf(stderr, "orbifold_bench: [%zu/%zu] %s: CGAL peer ...\n", k + 1, o.cases.size(), mc.label().c_str());
         const int crc = spawn(a, nullptr, nullptr);
-        json g = read_json_file(cg_out);
+        json g = orb::bench::read_json_file(cg_out);
         std::remove(cg_out.c_str());
         if (crc == 0 && g.is_object()) c["cgal"] = g;
         else c["cgal"] = {{"error", g.is_object() && g.contains("error") ? g["error"].get<std::string>()

@@ -28,6 +28,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
+#include "bench_common.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
@@ -75,20 +76,6 @@ struct Options {
   std::exit(err.empty() ? 0 : 2);
 }
 
-std::vector<int> parse_int_list(const std::string& s, const char* what) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    char* end = nullptr;
-    const long v = std::strtol(item.c_str(), &end, 10);
-    if (*end != 0 || v < 0 || v > std::numeric_limits<int>::max()) usage(std::string("bad ") + what + " entry '" + item + "'");
-    out.push_back(static_cast<int>(v));
-  }
-  return out;
-}
-
 Options parse_args(int argc, char** argv) {
   Options o;
   std::vector<int> sizes;
@@ -101,11 +88,11 @@ Options parse_args(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "-h" || a == "--help") usage("");
-    else if (a == "--sizes") { sizes = parse_int_list(next(), "--sizes"); sizes_given = true; }
+    else if (a == "--sizes") { sizes = orb::bench::parse_int_list(next(), "--sizes", usage); sizes_given = true; }
     else if (a == "--mesh") { Case c; c.file = next(); meshes.push_back(c); }
     else if (a == "--cones") {
       if (meshes.empty()) usage("--cones must follow a --mesh");
-      meshes.back().cones = parse_int_list(next(), "--cones");
+      meshes.back().cones = orb::bench::parse_int_list(next(), "--cones", usage);
     }
     else if (a == "--group") o.group = next();
     else if (a == "--repeat") { o.repeat = std::atoi(next().c_str()); if (o.repeat < 1) usage("--repeat must be >= 1"); }
@@ -189,18 +176,6 @@ json parse_progress(const std::string& log) {
   return out;
 }
 
-json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  try {
-    json j;
-    in >> j;
-    return j;
-  } catch (const std::exception&) {
-    return nullptr;
-  }
-}
-
 std::string read_text(const std::string& path, size_t max_bytes = 4000) {
   std::ifstream in(path);
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -222,15 +197,6 @@ std::string self_dir() {
   return s.substr(0, s.find_last_of('/') + 1);
 }
 
-std::string make_tmpdir() {
-  const char* base = std::getenv("TMPDIR");
-  std::string tmpl = std::string(base && *base ? base : "/tmp") + "/orbifold_e2e.XXXXXX";
-  std::vector<char> b(tmpl.begin(), tmpl.end());
-  b.push_back(0);
-  if (!mkdtemp(b.data())) throw orb::IOError("cannot create a temporary folder from " + tmpl);
-  return b.data();
-}
-
 std::string loadavg() {
   std::ifstream in("/proc/loadavg");
   std::string a, b, c;
@@ -241,7 +207,7 @@ std::string loadavg() {
 /// Removes an `orbifold embed` output folder: only the files its manifest lists, the manifest, then
 /// the (then empty) folder. Anything else in it stays (rmdir fails and it is reported).
 void remove_orbifold_output(const std::string& dir) {
-  const json m = read_json_file(dir + "/.orbifold-manifest.json");
+  const json m = orb::bench::read_json_file(dir + "/.orbifold-manifest.json");
   if (m.is_object() && m.contains("files"))
     for (const auto& f : m["files"]) std::remove((dir + "/" + f.get<std::string>()).c_str());
   std::remove((dir + "/.orbifold-manifest.json").c_str());
@@ -255,14 +221,6 @@ std::string join(const std::vector<int>& v) {
   return s;
 }
 
-std::string cgal_type_for(const std::string& conway) {
-  if (conway == "442") return "square";
-  if (conway == "333") return "diamond";
-  if (conway == "632") return "triangle";
-  if (conway == "2222") return "parallelogram";
-  return "";
-}
-
 std::string fmt(double v, int prec = 3) {
   if (!std::isfinite(v)) return "-";
   char b[64];
@@ -273,18 +231,12 @@ double num(const json& j, const char* k) {
   return j.is_object() && j.contains(k) && j[k].is_number() ? j[k].get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
 
-void print_row(const std::vector<std::string>& cells) {
-  std::string s = "|";
-  for (const auto& c : cells) s += " " + c + " |";
-  std::printf("%s\n", s.c_str());
-}
-
 void print_table(const json& cases) {
   std::printf("\n### End to end: `orbifold embed` (default outputs) against the CGAL peer (process wall, s)\n\n");
   const std::vector<std::string> head = {"case", "V", "ours wall", "ours CPU", "internal total", "wall/internal",
                                          "ours peak MB", "solver", "CGAL wall", "CGAL CPU", "CGAL peak MB",
                                          "CGAL/ours (wall)", "CGAL/ours (CPU)", "load"};
-  print_row(head);
+  orb::bench::print_row(head);
   std::string sep = "|---|";
   for (size_t i = 1; i < head.size(); ++i) sep += "---:|";
   std::printf("%s\n", sep.c_str());
@@ -303,7 +255,7 @@ void print_table(const json& cases) {
     } else if (g.is_object() && g.contains("error")) {
       cw = "failed";
     }
-    print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), fmt(num(o, "wall")), fmt(num(o, "cpu")),
+    orb::bench::print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), fmt(num(o, "wall")), fmt(num(o, "cpu")),
                fmt(num(o, "internal_total")), fmt(num(o, "wall") / num(o, "internal_total"), 2),
                fmt(num(o, "peak_rss_kb") / 1024, 0), o.value("solver", std::string("?")), cw, cc, cm, rw, rc,
                c.value("load", std::string("?"))});
@@ -339,14 +291,14 @@ void print_breakdown(const json& cases) {
   const std::vector<std::string> head = {"case", "V", "wall", "input (read, check mesh)", "embedding stages",
                                          "internal total", "pictures", "writing (obj wait, summary, commit)",
                                          "untracked", "start + exit", "embedding.obj MB"};
-  print_row(head);
+  orb::bench::print_row(head);
   std::string sep = "|---|";
   for (size_t i = 1; i < head.size(); ++i) sep += "---:|";
   std::printf("%s\n", sep.c_str());
   for (const auto& c : cases) {
     const json& o = c["ours"];
     const json g = stage_groups(o);
-    print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), fmt(num(o, "wall")), fmt(num(g, "input"), 2),
+    orb::bench::print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), fmt(num(o, "wall")), fmt(num(g, "input"), 2),
                fmt(num(g, "embedding"), 2), fmt(num(o, "internal_total")), fmt(num(g, "pictures"), 2),
                fmt(num(g, "writing"), 2), fmt(num(g, "untracked"), 2), fmt(num(g, "start_exit"), 2),
                fmt(num(o, "obj_mb"), 1)});
@@ -358,7 +310,7 @@ void print_reference(const json& cases) {
   std::printf("\n### Against the reference build (alternating runs; ours / ref per round, median [min..max])\n\n");
   const std::vector<std::string> head = {"case", "V", "ours wall", "ref wall", "ours CPU", "ref CPU", "wall ours/ref",
                                          "CPU ours/ref", "ours pictures", "ref pictures", "ours start+exit", "ref start+exit"};
-  print_row(head);
+  orb::bench::print_row(head);
   std::string sep = "|---|";
   for (size_t i = 1; i < head.size(); ++i) sep += "---:|";
   std::printf("%s\n", sep.c_str());
@@ -366,7 +318,7 @@ void print_reference(const json& cases) {
     if (!c.contains("vs_ref")) continue;
     const json &o = c["ours"], &r = c["ref"], &q = c["vs_ref"];
     const json go = stage_groups(o), gr = stage_groups(r);
-    print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), fmt(num(o, "wall")), fmt(num(r, "wall")),
+    orb::bench::print_row({c.value("label", "?"), std::to_string(c.value("vertices", 0)), fmt(num(o, "wall")), fmt(num(r, "wall")),
                fmt(num(o, "cpu")), fmt(num(r, "cpu")),
                fmt(num(q, "wall_ratio_median"), 2) + " [" + fmt(num(q, "wall_ratio_min"), 2) + ".." + fmt(num(q, "wall_ratio_max"), 2) + "]",
                fmt(num(q, "cpu_ratio_median"), 2) + " [" + fmt(num(q, "cpu_ratio_min"), 2) + ".." + fmt(num(q, "cpu_ratio_max"), 2) + "]",
@@ -388,13 +340,13 @@ int run(const Options& o) {
       std::fprintf(stderr, "orbifold_e2e_bench: no CGAL peer (built only when CMake finds CGAL: scripts/bench.sh --with-cgal)\n");
       cgal.clear();
     }
-    if (!cgal.empty() && cgal_type_for(group.conway).empty()) {
+    if (!cgal.empty() && orb::bench::cgal_type_for(group.conway).empty()) {
       std::fprintf(stderr, "orbifold_e2e_bench: CGAL has no orbifold type for %s; peer not run\n", group.conway.c_str());
       cgal.clear();
     }
   }
   setenv("ORB_PROGRESS_DELAY", "0", 1);  // orbifold embed prints every stage (parse_progress)
-  const std::string tmp = make_tmpdir();
+  const std::string tmp = orb::bench::make_tmpdir("orbifold_e2e");
   json meta = {{"git", orb::git_revision()}, {"group", group.conway}, {"weights", "cotan"},
                {"loadavg_start", loadavg()}, {"repeat", o.repeat}, {"orbifold", orbifold}, {"cgal", cgal}};
   {
@@ -442,7 +394,7 @@ int run(const Options& o) {
       }
       int status = 0;
       waitpid(pid, &status, 0);
-      const json j = read_json_file(prep);
+      const json j = orb::bench::read_json_file(prep);
       std::remove(prep.c_str());
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !j.is_object())
         throw orb::IOError("could not prepare " + (mc.file.empty() ? "icosphere " + std::to_string(mc.target) : mc.file));
@@ -477,7 +429,7 @@ int run(const Options& o) {
       const std::string load = loadavg();
       const ChildRun r = spawn(args, log);
       json run = {{"wall", r.wall}, {"cpu", r.cpu}, {"peak_rss_kb", r.maxrss_kb}, {"exit", r.rc}, {"load", load}};
-      const json s = read_json_file(out + "/summary.json");
+      const json s = orb::bench::read_json_file(out + "/summary.json");
       if (s.is_object()) {
         run["internal_total"] = s["timings_s"].value("total", 0.0);
         run["timings_s"] = s["timings_s"];
@@ -541,10 +493,10 @@ int run(const Options& o) {
         const std::string js = tmp + "/cgal.json", obj = tmp + "/cgal.obj", log = tmp + "/cgal.log";
         std::fprintf(stderr, "orbifold_e2e_bench: [%zu/%zu] CGAL peer ...\n", k + 1, o.cases.size());
         const std::string load = loadavg();
-        const ChildRun r = spawn({cgal, "--type", cgal_type_for(group.conway), "--cones", join(path), "--mesh", mesh_file,
+        const ChildRun r = spawn({cgal, "--type", orb::bench::cgal_type_for(group.conway), "--cones", join(path), "--mesh", mesh_file,
                                   "--weights", "cotan", "--seams-from", seam_obj, seam_csv, "--obj", obj, "--out", js},
                                  log);
-        json g = read_json_file(js);
+        json g = orb::bench::read_json_file(js);
         if (!g.is_object()) g = json::object();
         g["wall"] = r.wall;
         g["cpu"] = r.cpu;
