@@ -59,3 +59,8 @@ set_target_properties(orbifold_solver_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 add_executable(orbifold_e2e_bench e2e_bench.cpp)
 target_link_libraries(orbifold_e2e_bench PRIVATE orb_experiments orb_process nlohmann_json::nlohmann_json)
 set_target_properties(orbifold_e2e_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Plane pictures (tile.png, tiling.png): Cairo path fills against the class raster + stamps
+add_executable(orbifold_picture_bench picture_bench.cpp)
+target_link_libraries(orbifold_picture_bench PRIVATE orb_analysis orb_process)
+set_target_properties(orbifold_picture_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -5,9 +5,11 @@
 // values) | outer margin. The drawing area holds the bounding box of everything drawn (all mesh
 // images, all tile images, the marks), scaled uniformly and centred horizontally.
 //
-// Speed: faces are classified once (colour bin, flipped, degenerate, NaN), counting-sorted by
-// bin, and each bin is filled as one path per group element, so a million faces cost a few
-// hundred path fills rather than a million.
+// Speed: faces are classified once (colour bin, flipped, degenerate, NaN) and counting-sorted by
+// bin. PNG: the faces are rasterized once into a class raster at the picture's resolution
+// (plane_raster.h: pixel-centre sampling, what Cairo's aliased fill does) and every image of the
+// tiling is stamped from it under its isometry, so the cost is one pass over the faces plus the
+// pixels. SVG (and PNG with cairo_fills): each bin is filled as one Cairo path per group element.
 #include "orbifold/analysis/render.h"
 
 #include <cairo-svg.h>
@@ -25,6 +27,7 @@
 #include <system_error>
 
 #include "orbifold/analysis/colour_map.h"
+#include "orbifold/analysis/plane_raster.h"
 #include "orbifold/analysis/view_fit.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/progress.h"
@@ -40,6 +43,8 @@ bool PictureOptions::valid(std::string* why) const {
   if (width < 16 || width > 20000)
     return fail("picture width " + std::to_string(width) + " is outside [16, 20000]");
   if (max_edge_faces < 0) return fail("max_edge_faces must be >= 0");
+  if (!std::isfinite(min_edge_pixels) || min_edge_pixels < 0)
+    return fail("min_edge_pixels must be a finite number >= 0");
   if (!std::isfinite(distortion_cap) || !(distortion_cap > 1.0))
     return fail("distortion_cap must be a finite number > 1");
   if (title.size() > 1000) return fail("title is longer than 1000 characters");
@@ -265,11 +270,32 @@ View make_view(const Picture& pic, const PictureOptions& opt, const std::vector<
     std::vector<char> used(uv.rows(), 0);
     for (Eigen::Index f = 0; f < F.rows(); ++f)
       for (int k = 0; k < 3; ++k) used[F(f, k)] = 1;
-    // Box of the used vertices, then of its images: each image of a box is bounded by the images
-    // of the vertices themselves, so transform the vertices (the box of a rotated box is larger).
-    for (const Isometry& g : elems)
-      for (Eigen::Index i = 0; i < uv.rows(); ++i)
-        if (used[i]) box.add(g(Eigen::Vector2d(uv(i, 0), uv(i, 1))));
+    // The box of an image g(p) = A p + t of the used vertices: x ranges over t.x + [min, max] of
+    // A.row(0) . p (the box of a rotated box would be larger). The extremes depend only on A,
+    // and a group has few linear parts, so they are computed once per distinct A.
+    std::vector<std::pair<Eigen::Matrix2d, Eigen::Vector4d>> extremes;  // A -> min x, max x, min y, max y
+    for (const Isometry& g : elems) {
+      const Eigen::Vector4d* ex = nullptr;
+      for (const auto& [A, e] : extremes)
+        if ((A - g.A).cwiseAbs().maxCoeff() == 0) ex = &e;
+      if (!ex) {
+        const double inf = std::numeric_limits<double>::infinity();
+        Eigen::Vector4d e(inf, -inf, inf, -inf);
+        for (Eigen::Index i = 0; i < uv.rows(); ++i) {
+          if (!used[i]) continue;
+          const Eigen::Vector2d q = g.A * Eigen::Vector2d(uv(i, 0), uv(i, 1));
+          e[0] = std::min(e[0], q.x());
+          e[1] = std::max(e[1], q.x());
+          e[2] = std::min(e[2], q.y());
+          e[3] = std::max(e[3], q.y());
+        }
+        extremes.emplace_back(g.A, e);
+        ex = &extremes.back().second;
+      }
+      if (!((*ex)[0] <= (*ex)[1])) continue;  // no used vertex
+      box.add(Eigen::Vector2d((*ex)[0] + g.t.x(), (*ex)[2] + g.t.y()));
+      box.add(Eigen::Vector2d((*ex)[1] + g.t.x(), (*ex)[3] + g.t.y()));
+    }
   }
   for (const Isometry& g : elems)
     for (const Eigen::Vector2d& p : pic.tile) box.add(g(p));
@@ -329,10 +355,9 @@ void add_triangle(cairo_t* cr, const double* P, int a, int b, int c) {
   cairo_close_path(cr);
 }
 
-void draw_mesh_image(cairo_t* cr, const Scene& sc, const Isometry& g, bool full, bool raster,
-                     std::vector<double>& P) {
+// Device positions of the mesh's vertices under g: 2 doubles per vertex.
+void device_positions(const Scene& sc, const Isometry& g, std::vector<double>& P) {
   const RowMat2d& uv = *sc.pic->uv;
-  const RowMat3i& F = *sc.pic->F;
   const View& v = sc.view;
   const Eigen::Index nv = uv.rows();
   P.resize(2 * static_cast<size_t>(nv));
@@ -341,25 +366,12 @@ void draw_mesh_image(cairo_t* cr, const Scene& sc, const Isometry& g, bool full,
     P[2 * i] = v.dx(q.x());
     P[2 * i + 1] = v.dy(q.y());
   }
-  // Without edge lines, antialiased neighbouring fills would leave light seams (and tiny faces
-  // would wash out), so raster fills are then aliased; lines and text stay antialiased.
-  const bool aliased = raster && sc.edges.empty();
-  cairo_save(cr);
-  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-  if (aliased) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
-  for (int c = 0; c < kNumClasses; ++c) {
-    if (c == kClassDegenerate || sc.cls.count(c) == 0) continue;
-    cairo_new_path(cr);
-    for (int i = sc.cls.start[c]; i < sc.cls.start[c + 1]; ++i) {
-      const int f = sc.cls.order[i];
-      add_triangle(cr, P.data(), F(f, 0), F(f, 1), F(f, 2));
-    }
-    const Rgb col = full ? class_colour(c) : lighter(class_colour(c));
-    set_rgb(cr, col);
-    cairo_fill(cr);
-  }
-  cairo_restore(cr);
+}
 
+// Edge lines and the strokes of zero-area faces of one image (positions P).
+void draw_mesh_lines(cairo_t* cr, const Scene& sc, bool full, const std::vector<double>& P) {
+  const RowMat3i& F = *sc.pic->F;
+  const View& v = sc.view;
   if (!sc.edges.empty()) {
     cairo_new_path(cr);
     for (std::uint64_t e : sc.edges) {
@@ -389,6 +401,125 @@ void draw_mesh_image(cairo_t* cr, const Scene& sc, const Isometry& g, bool full,
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     set_rgb(cr, full ? kDegenerate : lighter(kDegenerate));
     cairo_stroke(cr);
+  }
+}
+
+// The reference path: each colour class filled as one Cairo path per image.
+void draw_mesh_image(cairo_t* cr, const Scene& sc, const Isometry& g, bool full, bool raster,
+                     std::vector<double>& P) {
+  const RowMat3i& F = *sc.pic->F;
+  device_positions(sc, g, P);
+  // Without edge lines, antialiased neighbouring fills would leave light seams (and tiny faces
+  // would wash out), so raster fills are then aliased; lines and text stay antialiased.
+  const bool aliased = raster && sc.edges.empty();
+  cairo_save(cr);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  if (aliased) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+  for (int c = 0; c < kNumClasses; ++c) {
+    if (c == kClassDegenerate || sc.cls.count(c) == 0) continue;
+    cairo_new_path(cr);
+    for (int i = sc.cls.start[c]; i < sc.cls.start[c + 1]; ++i) {
+      const int f = sc.cls.order[i];
+      add_triangle(cr, P.data(), F(f, 0), F(f, 1), F(f, 2));
+    }
+    const Rgb col = full ? class_colour(c) : lighter(class_colour(c));
+    set_rgb(cr, col);
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+  draw_mesh_lines(cr, sc, full, P);
+}
+
+// Cairo's opaque solid fill of colour c on an RGB24 surface: each channel to 16 bits (rounded),
+// then its high byte.
+std::uint32_t cairo_pixel(const Rgb& c) {
+  auto ch = [](double d) {
+    const double x = std::clamp(d, 0.0, 1.0);
+    return static_cast<std::uint32_t>(static_cast<std::uint16_t>(x * 65535.0 + 0.5) >> 8);
+  };
+  return 0xff000000u | ch(c.r) << 16 | ch(c.g) << 8 | ch(c.b);
+}
+
+// Faces of mean device area at least this (pixels) are rasterized in every image of a tiling;
+// smaller ones are rasterized once and the images stamped from that raster. Either way the
+// faces x images drawn stay below the picture's pixels / kDirectFacePixels.
+constexpr double kDirectFacePixels = 4.0;
+
+// The raster of the faces at device positions P, over their bounding box clipped to W x H.
+ClassRaster rasterize_image(const Scene& sc, const std::vector<double>& P, int W, int H) {
+  const RowMat3i& F = *sc.pic->F;
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int i = F(f, k);
+      x0 = std::min(x0, P[2 * i]);
+      x1 = std::max(x1, P[2 * i]);
+      y0 = std::min(y0, P[2 * i + 1]);
+      y1 = std::max(y1, P[2 * i + 1]);
+    }
+  const int rx0 = std::clamp(static_cast<int>(std::floor(x0)), 0, W), ry0 = std::clamp(static_cast<int>(std::floor(y0)), 0, H);
+  const int rx1 = std::clamp(static_cast<int>(std::ceil(x1)) + 1, 0, W), ry1 = std::clamp(static_cast<int>(std::ceil(y1)) + 1, 0, H);
+  ClassRaster raster(rx0, ry0, rx1 - rx0, ry1 - ry0);
+  for (int c = 0; c < kNumClasses; ++c) {
+    if (c == kClassDegenerate || sc.cls.count(c) == 0) continue;
+    rasterize_faces(raster, P.data(), F, sc.cls.order.data() + sc.cls.start[c], sc.cls.count(c),
+                    static_cast<std::uint16_t>(c));
+  }
+  return raster;
+}
+
+// The default PNG path: the faces rasterized at the picture's resolution (pixel-centre samples,
+// the aliased Cairo fill), the identity's raster painted exactly; a tiling's other images are
+// rasterized again when the faces are large on the picture, else stamped from the identity's
+// raster under the isometry conjugated into device coordinates (nearest source pixel). Each
+// image's lines are then drawn by Cairo.
+void draw_meshes_rasterized(cairo_t* cr, const Scene& sc) {
+  const RowMat3i& F = *sc.pic->F;
+  const View& v = sc.view;
+  cairo_surface_t* surf = cairo_get_target(cr);
+  const int W = cairo_image_surface_get_width(surf), H = cairo_image_surface_get_height(surf);
+  std::vector<double> P;
+  device_positions(sc, Isometry::identity(), P);
+  const ClassRaster raster = rasterize_image(sc, P, W, H);
+  double area2 = 0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const double* a = &P[2 * F(f, 0)];
+    const double* b = &P[2 * F(f, 1)];
+    const double* c = &P[2 * F(f, 2)];
+    area2 += std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  }
+  const bool direct = 0.5 * area2 >= kDirectFacePixels * static_cast<double>(F.rows());
+  std::vector<std::uint32_t> full(kNumClasses), light(kNumClasses);
+  for (int c = 0; c < kNumClasses; ++c) {
+    full[c] = cairo_pixel(class_colour(c));
+    light[c] = cairo_pixel(lighter(class_colour(c)));
+  }
+  // Device map of g: q -> D(g(W(q))), W the inverse of the view's world -> device map D.
+  const Eigen::Matrix2d S = Eigen::Vector2d(v.s, -v.s).asDiagonal();
+  const Eigen::Matrix2d Si = Eigen::Vector2d(1 / v.s, -1 / v.s).asDiagonal();
+  const Eigen::Vector2d o(v.ox, v.oy), corner(v.xmin, v.ymax);
+  for (size_t i = 0; i < sc.elems.size(); ++i) {
+    const Isometry& g = sc.elems[i];
+    const bool id = is_identity(g);
+    const bool lines = !sc.edges.empty() || sc.cls.degenerate > 0;
+    if (!id && (direct || lines)) device_positions(sc, g, P);
+    if (id) device_positions(sc, Isometry::identity(), P);
+    cairo_surface_flush(surf);
+    auto* pixels = reinterpret_cast<std::uint32_t*>(cairo_image_surface_get_data(surf));
+    const int stride = cairo_image_surface_get_stride(surf) / 4;
+    if (id) {
+      stamp_raster(raster, DeviceMap{}, full.data(), pixels, stride, W, H);
+    } else if (direct) {
+      stamp_raster(rasterize_image(sc, P, W, H), DeviceMap{}, light.data(), pixels, stride, W, H);
+    } else {
+      DeviceMap m;
+      m.A = S * g.A * Si;
+      m.t = o + S * (g.A * (corner - Si * o) + g.t - corner);
+      stamp_raster(raster, m, light.data(), pixels, stride, W, H, true);
+    }
+    cairo_surface_mark_dirty(surf);
+    if (lines) draw_mesh_lines(cr, sc, id, P);
+    progress_fraction(double(i + 1) / double(sc.elems.size()));
   }
 }
 
@@ -548,10 +679,14 @@ void draw_scene(cairo_t* cr, const Scene& sc, bool raster) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 
   if (sc.pic->F && sc.pic->F->rows() > 0) {
-    std::vector<double> P;
-    for (size_t i = 0; i < sc.elems.size(); ++i) {
-      draw_mesh_image(cr, sc, sc.elems[i], is_identity(sc.elems[i]), raster, P);
-      progress_fraction(double(i + 1) / double(sc.elems.size()));
+    if (raster && !sc.opt->cairo_fills) {
+      draw_meshes_rasterized(cr, sc);
+    } else {
+      std::vector<double> P;
+      for (size_t i = 0; i < sc.elems.size(); ++i) {
+        draw_mesh_image(cr, sc, sc.elems[i], is_identity(sc.elems[i]), raster, P);
+        progress_fraction(double(i + 1) / double(sc.elems.size()));
+      }
     }
   }
   for (const Isometry& g : sc.elems)
@@ -592,7 +727,18 @@ void write_picture(const Picture& pic, const PictureOptions& opt, const std::str
   sc.elems = elements_of(pic);
   sc.cls = classify(pic, opt);
   sc.view = make_view(pic, opt, sc.elems, pic.face_value.size() != 0);
-  if (pic.F && opt.draw_edges && pic.F->rows() > 0 && pic.F->rows() <= opt.max_edge_faces) {
+  // Edges shorter than a few pixels are not drawn one by one (they would only tint the fills
+  // grey): estimated from the first edge of a sample of faces before any edge list is built.
+  auto long_enough = [&] {
+    const RowMat2d& uv = *pic.uv;
+    const RowMat3i& F = *pic.F;
+    const Eigen::Index step = std::max<Eigen::Index>(1, F.rows() / 4096);
+    double len = 0;
+    long n = 0;
+    for (Eigen::Index f = 0; f < F.rows(); f += step, ++n) len += (uv.row(F(f, 0)) - uv.row(F(f, 1))).norm();
+    return sc.view.s * len / std::max(1L, n) >= opt.min_edge_pixels;
+  };
+  if (pic.F && opt.draw_edges && pic.F->rows() > 0 && pic.F->rows() <= opt.max_edge_faces && long_enough()) {
     sc.edges = unique_edges(*pic.F);
     // Fade the lines when edges get short on the device, so dense meshes do not turn grey.
     const RowMat2d& uv = *pic.uv;
