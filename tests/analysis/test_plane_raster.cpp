@@ -455,31 +455,35 @@ TEST(PlaneRaster, TilingImagesLandWhereTheIsometriesPutThem) {
 }
 
 TEST(PlaneRaster, StampedImagesLeaveNoCrackAlongTheirSeams) {
-  // Four translated copies of the unit square (faces below a pixel: stamped) fill [0, 2]^2:
-  // every pixel whose centre is inside it by more than a pixel is painted, none left white.
+  // Six translated copies of the unit square (faces below a pixel: stamped) fill [0, 3] x [0, 2]:
+  // every pixel inside it is painted, none left white along the seams between the copies (the
+  // seam x = 2 is between two copies both moved by a fraction of a pixel).
   orb::test::TempDir dir("orb_plane_raster");
   const Warped m(300, Warped::kQuadrant);
   std::vector<orb::Isometry> elements = {orb::Isometry::identity()};
-  for (const Eigen::Vector2d t : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(1, 1)})
-    elements.push_back(orb::Isometry::translation(t));
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i)
+      if (i || j) elements.push_back(orb::Isometry::translation(Eigen::Vector2d(i, j)));
   const orb::Picture pic = quadrant_picture(m, elements);
-  // Widths at which the copies are not a whole number of pixels apart (at 406 and 424 the
-  // nearest-pixel stamps alone left cracks one pixel wide between two copies).
-  for (int width : {406, 424, 601, 733}) {  // 406, 424: cracks before close_seams
+  // Widths at which the copies are not a whole number of pixels apart (at 424 and 601 the
+  // nearest-pixel stamps alone left cracks one pixel wide along x = 2).
+  for (int width : {406, 424, 601, 733}) {
     orb::PictureOptions po;
     po.width = width;
     orb::write_picture(pic, po, dir.path().string() + "/four.png", "");
     const Png img = load(dir.path().string() + "/four.png");
     const Frame fr = red_frame(img);
     ASSERT_GT(fr.s, 100);
-    const Eigen::Vector2i lo = fr.px({0, 2}), hi = fr.px({2, 0});
+    const Eigen::Vector2i lo = fr.px({0, 2}), hi = fr.px({3, 0});
     long white = 0, inside = 0;
-    for (int y = lo.y() + 2; y <= hi.y() - 2; ++y)
-      for (int x = lo.x() + 2; x <= hi.x() - 2; ++x) {
+    // The frame is read off a quadrant to a pixel, so 3 units away it is good to a few pixels:
+    // the outer border (where stamps may erode by half a pixel) is left out by 8 pixels.
+    for (int y = lo.y() + 8; y <= hi.y() - 8; ++y)
+      for (int x = lo.x() + 8; x <= hi.x() - 8; ++x) {
         ++inside;
         white += img.at(x, y) == 0xffffffu;
       }
-    EXPECT_GT(inside, 100000);
+    EXPECT_GT(inside, 50000);
     EXPECT_EQ(white, 0) << "width " << width;
   }
 }
