@@ -1,5 +1,5 @@
 // orbifold_picture_bench: the plane pictures of `orbifold embed` (tile.png, tiling.png;
-// analysis/render.h) drawn the old way (cairo_fills: one Cairo path per colour class and image)
+// analysis/render.h) drawn the old way (cairo_reference: one Cairo path per colour class and image)
 // and the new way (faces rasterized once at the picture's resolution, the tiling's images stamped
 // from that raster), both in the same run, on warped grids in the 442 tile (20K-1.3M faces,
 // 37 images in the tiling), 1200 pixels wide. Prints one JSON object per case: median wall and
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
       Timing to{-1, -1};
       double agree = -1;
       if (drawn <= old_max) {
-        po.cairo_fills = true;
+        po.cairo_reference = true;
         to = measure(tiling ? 1 : reps, [&] { orb::write_picture(pic, po, stem + "_old.png", ""); });
         agree = agreement(load(stem + "_old.png"), load(stem + "_new.png"));
       }

@@ -4,7 +4,7 @@ set -euo pipefail
 PKGS=(build-essential cmake ninja-build pkg-config git
       libeigen3-dev libsuitesparse-dev libopenblas0-pthread libopenblas-pthread-dev
       nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-      libceres-dev libspectra-dev libcairo2-dev libcli11-dev
+      libceres-dev libspectra-dev libcairo2-dev libcli11-dev zlib1g-dev
       python3-dev python3-numpy python3-pytest python3-matplotlib pybind11-dev
       parallel)  # GNU parallel: the sharded-sweep check of CI (scripts/sweep_shards.sh)
 # --sanitizers also brings clang and its sanitizer/libFuzzer runtimes (CI, scripts/fuzz.sh).

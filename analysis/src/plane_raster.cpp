@@ -20,7 +20,7 @@ constexpr int kSubBits = 8;  // 1/256 pixel
 constexpr std::int64_t kOne = std::int64_t{1} << kSubBits;
 constexpr std::int64_t kHalf = kOne / 2;
 
-std::int64_t to_fixed(double x) { return static_cast<std::int64_t>(std::llround(x * static_cast<double>(kOne))); }
+std::int64_t to_fixed(double x) { return static_cast<std::int64_t>(std::llrint(x * static_cast<double>(kOne))); }
 
 // floor(a / b) for b > 0.
 std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
@@ -47,16 +47,22 @@ Edge make_edge(std::int64_t ux, std::int64_t uy, std::int64_t vx, std::int64_t v
 
 }  // namespace
 
-void rasterize_faces(ClassRaster& r, const double* P, const RowMat3i& F, const int* faces, int n,
-                     std::uint16_t c) {
+std::vector<std::int64_t> fixed_positions(const double* P, Eigen::Index nv) {
+  std::vector<std::int64_t> Q(2 * static_cast<size_t>(nv));
+  for (size_t i = 0; i < Q.size(); ++i) Q[i] = to_fixed(P[i]);
+  return Q;
+}
+
+void rasterize_faces(ClassRaster& r, const std::vector<std::int64_t>& Q, const RowMat3i& F, const int* faces,
+                     int n, std::uint16_t c) {
   if (r.w == 0 || r.h == 0) return;
   const std::int64_t rx0 = r.x0, ry0 = r.y0, rx1 = r.x0 + r.w - 1, ry1 = r.y0 + r.h - 1;
   for (int k = 0; k < n; ++k) {
     const int f = faces[k];
     const int ia = F(f, 0), ib = F(f, 1), ic = F(f, 2);
-    std::int64_t ax = to_fixed(P[2 * ia]), ay = to_fixed(P[2 * ia + 1]);
-    std::int64_t bx = to_fixed(P[2 * ib]), by = to_fixed(P[2 * ib + 1]);
-    std::int64_t cx = to_fixed(P[2 * ic]), cy = to_fixed(P[2 * ic + 1]);
+    const std::int64_t ax = Q[2 * ia], ay = Q[2 * ia + 1];
+    std::int64_t bx = Q[2 * ib], by = Q[2 * ib + 1];
+    std::int64_t cx = Q[2 * ic], cy = Q[2 * ic + 1];
     const std::int64_t area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
     if (area == 0) continue;
     if (area < 0) {

@@ -9,7 +9,7 @@
 // bin. PNG: the faces are rasterized once into a class raster at the picture's resolution
 // (plane_raster.h: pixel-centre sampling, what Cairo's aliased fill does) and every image of the
 // tiling is stamped from it under its isometry, so the cost is one pass over the faces plus the
-// pixels. SVG (and PNG with cairo_fills): each bin is filled as one Cairo path per group element.
+// pixels. SVG (and PNG with cairo_reference): each bin is filled as one Cairo path per group element.
 #include "orbifold/analysis/render.h"
 
 #include <cairo-svg.h>
@@ -31,6 +31,7 @@
 #include "orbifold/analysis/view_fit.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/progress.h"
+#include "orbifold/analysis/png_encode.h"
 #include "temp_file.h"
 
 namespace orb {
@@ -460,9 +461,10 @@ ClassRaster rasterize_image(const Scene& sc, const std::vector<double>& P, int W
   const int rx0 = std::clamp(static_cast<int>(std::floor(x0)), 0, W), ry0 = std::clamp(static_cast<int>(std::floor(y0)), 0, H);
   const int rx1 = std::clamp(static_cast<int>(std::ceil(x1)) + 1, 0, W), ry1 = std::clamp(static_cast<int>(std::ceil(y1)) + 1, 0, H);
   ClassRaster raster(rx0, ry0, rx1 - rx0, ry1 - ry0);
+  const std::vector<std::int64_t> Q = fixed_positions(P.data(), static_cast<Eigen::Index>(P.size() / 2));
   for (int c = 0; c < kNumClasses; ++c) {
     if (c == kClassDegenerate || sc.cls.count(c) == 0) continue;
-    rasterize_faces(raster, P.data(), F, sc.cls.order.data() + sc.cls.start[c], sc.cls.count(c),
+    rasterize_faces(raster, Q, F, sc.cls.order.data() + sc.cls.start[c], sc.cls.count(c),
                     static_cast<std::uint16_t>(c));
   }
   return raster;
@@ -679,7 +681,7 @@ void draw_scene(cairo_t* cr, const Scene& sc, bool raster) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 
   if (sc.pic->F && sc.pic->F->rows() > 0) {
-    if (raster && !sc.opt->cairo_fills) {
+    if (raster && !sc.opt->cairo_reference) {
       draw_meshes_rasterized(cr, sc);
     } else {
       std::vector<double> P;
@@ -763,7 +765,12 @@ void write_picture(const Picture& pic, const PictureOptions& opt, const std::str
       check_cairo(cairo_status(cr.get()), "drawing", png_path);
     }
     cairo_surface_flush(surf.get());
-    check_cairo(cairo_surface_write_to_png(surf.get(), png_tmp->tmp().c_str()), "PNG", png_path);
+    if (opt.cairo_reference)
+      check_cairo(cairo_surface_write_to_png(surf.get(), png_tmp->tmp().c_str()), "PNG", png_path);
+    else
+      detail::write_png_rgb(png_tmp->tmp(), png_path,
+                            reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(surf.get())),
+                            cairo_image_surface_get_stride(surf.get()) / 4, sc.view.width, sc.view.height);
   }
   if (!svg_path.empty()) {
     svg_tmp = std::make_unique<TempFile>(svg_path);

@@ -14,7 +14,9 @@
 
 #include "orbifold/analysis/colour_map.h"
 #include "orbifold/analysis/plane_raster.h"
+#include "orbifold/analysis/png_encode.h"
 #include "orbifold/analysis/render.h"
+#include "orbifold/core/errors.h"
 #include "orbifold/groups/group.h"
 #include "orbifold/groups/group_elements.h"
 #include "test_helpers.h"
@@ -53,9 +55,10 @@ void grid(int n, double x0, double h, double jitter, unsigned seed, std::vector<
 // Covers counts: every face rasterized alone into its own raster, the counts summed.
 std::vector<int> coverage(const std::vector<double>& P, const orb::RowMat3i& F, int W, int H) {
   std::vector<int> count(static_cast<size_t>(W) * H, 0);
+  const std::vector<std::int64_t> Q = orb::fixed_positions(P.data(), static_cast<Eigen::Index>(P.size() / 2));
   for (int f = 0; f < F.rows(); ++f) {
     ClassRaster r(0, 0, W, H);
-    orb::rasterize_faces(r, P.data(), F, &f, 1, 0);
+    orb::rasterize_faces(r, Q, F, &f, 1, 0);
     for (size_t i = 0; i < count.size(); ++i) count[i] += r.cls[i] == 0;
   }
   return count;
@@ -101,18 +104,19 @@ TEST(PlaneRaster, ZeroAreaFaceCoversNothingAndLaterClassesWin) {
   const std::vector<double> P = {1, 1, 9, 1, 9, 9, 1, 9, 5, 5};
   orb::RowMat3i F(3, 3);
   F << 0, 1, 2, 0, 2, 3, 0, 4, 2;  // the last one is collinear (on the diagonal)
+  const std::vector<std::int64_t> Q = orb::fixed_positions(P.data(), 5);
   ClassRaster r(0, 0, 10, 10);
   const int first[] = {0, 1};
-  orb::rasterize_faces(r, P.data(), F, first, 2, 3);
+  orb::rasterize_faces(r, Q, F, first, 2, 3);
   const int flat = 2;
   ClassRaster empty(0, 0, 10, 10);
-  orb::rasterize_faces(empty, P.data(), F, &flat, 1, 5);
+  orb::rasterize_faces(empty, Q, F, &flat, 1, 5);
   for (auto c : empty.cls) EXPECT_EQ(c, ClassRaster::kEmpty);
   long three = 0;
   for (auto c : r.cls) three += c == 3;
   EXPECT_EQ(three, 64);  // centres 1.5 .. 8.5 on both axes
   const int second = 1;
-  orb::rasterize_faces(r, P.data(), F, &second, 1, 4);  // upper-left half repainted
+  orb::rasterize_faces(r, Q, F, &second, 1, 4);  // upper-left half repainted
   EXPECT_EQ(r.at(2, 7), 4);
   EXPECT_EQ(r.at(7, 2), 3);
 }
@@ -159,7 +163,7 @@ TEST(PlaneRaster, StampsMoveTheRasterByTheirMap) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The PNG path against the Cairo path fills (PictureOptions::cairo_fills).
+// The PNG path against the Cairo path fills (PictureOptions::cairo_reference).
 
 namespace {
 
@@ -286,7 +290,7 @@ Pictures draw_both(const Warped& m, const std::vector<orb::Isometry>& elements, 
   po.width = width;
   po.draw_edges = edges;
   orb::write_picture(pic, po, dir + "/new.png", "");
-  po.cairo_fills = true;
+  po.cairo_reference = true;
   orb::write_picture(pic, po, dir + "/old.png", "");
   return {load(dir + "/old.png"), load(dir + "/new.png")};
 }
@@ -486,4 +490,27 @@ TEST(PlaneRaster, StampedImagesLeaveNoCrackAlongTheirSeams) {
     EXPECT_GT(inside, 50000);
     EXPECT_EQ(white, 0) << "width " << width;
   }
+}
+
+TEST(PngEncode, DecodesToTheSamePixels) {
+  // Random colours, runs and a one-pixel-wide image: Cairo's (libpng's) decoder reads back
+  // every pixel; a file that cannot be written is an IOError naming the final name.
+  orb::test::TempDir dir("orb_png_encode");
+  std::mt19937 rng(3);
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{37, 21}, {1, 5}, {300, 2}}) {
+    const int stride = w + 3;
+    std::vector<std::uint32_t> px(static_cast<size_t>(stride) * h);
+    for (auto& p : px) p = rng() % 4 == 0 ? 0xff102030u : (0xff000000u | (rng() & 0xffffffu));
+    const std::string path = dir.path().string() + "/e.png";
+    orb::detail::write_png_rgb(path, "e.png", px.data(), stride, w, h);
+    const Png back = load(path);
+    ASSERT_EQ(back.w, w);
+    ASSERT_EQ(back.h, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) ASSERT_EQ(back.at(x, y), px[static_cast<size_t>(y) * stride + x] & 0xffffffu) << x << "," << y;
+  }
+  const std::vector<std::uint32_t> one(4, 0);
+  const std::string msg = orb::test::message_of<orb::IOError>(
+      [&] { orb::detail::write_png_rgb(dir.path().string() + "/no/such/dir/x.png", "x.png", one.data(), 2, 2, 2); });
+  EXPECT_NE(msg.find("x.png"), std::string::npos) << msg;
 }

@@ -22,13 +22,17 @@ struct ClassRaster {
   std::uint16_t at(int x, int y) const { return cls[static_cast<size_t>(y - y0) * w + (x - x0)]; }
 };
 
+/// Device positions (2 doubles per vertex, nv vertices) in the rasterizer's fixed point
+/// (1/256 pixel, rounded). Precondition: finite, |x| < 2^40 pixels.
+std::vector<std::int64_t> fixed_positions(const double* P, Eigen::Index nv);
+
 /// Gives class `c` to every pixel of `r` whose centre lies in one of the triangles faces[0..n)
-/// (rows of F into P, the device positions: 2 doubles per vertex), overwriting earlier classes.
-/// Exact in fixed point (1/256 pixel) with a tie rule, so a pixel centre on an edge shared by
-/// two faces of the same orientation belongs to exactly one of them: a mesh leaves no gaps and
-/// no double cover. Zero-area triangles cover nothing. Precondition: indices valid, P finite.
-void rasterize_faces(ClassRaster& r, const double* P, const RowMat3i& F, const int* faces, int n,
-                     std::uint16_t c);
+/// (rows of F into Q = fixed_positions(device positions)), overwriting earlier classes. Exact
+/// in fixed point with a tie rule, so a pixel centre on an edge shared by two faces of the same
+/// orientation belongs to exactly one of them: a mesh leaves no gaps and no double cover.
+/// Zero-area triangles cover nothing. Precondition: indices valid, |Q| < 2^31 (pixels < 2^23).
+void rasterize_faces(ClassRaster& r, const std::vector<std::int64_t>& Q, const RowMat3i& F, const int* faces,
+                     int n, std::uint16_t c);
 
 /// Affine map of the device plane: q -> A q + t.
 struct DeviceMap {

@@ -16,11 +16,12 @@ struct PictureOptions {
   /// Edges are drawn only when their mean length on the picture is at least this many pixels
   /// (shorter ones only tint the fills grey; a tiling's images shrink its edges below it).
   double min_edge_pixels = 2.0;
-  /// PNG fills as Cairo paths, one per colour class and image (the reference the default
-  /// rasterizer is tested and benchmarked against): faces x images path segments. Default: the
-  /// faces rasterized once at the picture's resolution (analysis/plane_raster.h) and the
-  /// tiling's images stamped from that raster under the group's isometries.
-  bool cairo_fills = false;
+  /// PNG drawn the previous way, the reference the default is tested and benchmarked against:
+  /// fills as Cairo paths, one per colour class and image (faces x images path segments), and
+  /// Cairo's PNG writer. Default: the faces rasterized once at the picture's resolution
+  /// (analysis/plane_raster.h), a tiling's images stamped from that raster under the group's
+  /// isometries (or rasterized again when faces are large on the picture), png_encode.h.
+  bool cairo_reference = false;
   double distortion_cap = 3.0;    ///< colour scale for face values: 1 (white/blue) .. cap (red)
   std::string title;              ///< drawn at the top left if non-empty
   /// What face_value measures, written beside the colour bar ("" = no label).
