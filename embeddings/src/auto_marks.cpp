@@ -136,14 +136,7 @@ void lower_to_distance(const LengthGraph& g, const std::vector<int>& src, std::v
 
 }  // namespace
 
-bool SuggestMarksOptions::valid(std::string* why) const {
-  if (why) why->clear();
-  return true;
-}
-
-std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group, const SuggestMarksOptions& opt) {
-  std::string why;
-  if (!opt.valid(&why)) throw ConfigError("suggest_marks options: " + why);
+std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group) {
   std::vector<char> onb;
   const LengthGraph lg = length_graph(m, onb);
   std::vector<int> bverts;
@@ -200,31 +193,10 @@ std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group, co
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> dist_b(m.num_vertices(), bverts.empty() ? 1e300 : inf);
     if (!bverts.empty()) lower_to_distance(lg, bverts, dist_b);
+    // Closed mesh: start far from vertex 0; otherwise far from the chosen corners.
     std::vector<double> dmin(m.num_vertices(), inf);
-    size_t first = 0;
-    if (chosen.empty() && bverts.empty() && !opt.seed_vertex0) {
-      // Closed mesh: the first cone is the vertex farthest from the vertices' mean (no tree;
-      // lowest id among equals), the sampling continues from it.
-      const Eigen::RowVector3d mean = m.V.colwise().mean();
-      int best = 0;
-      double bestv = -1;
-      for (int v = 0; v < m.num_vertices(); ++v) {
-        const double d = (m.V.row(v) - mean).squaredNorm();
-        if (d > bestv) {
-          bestv = d;
-          best = v;
-        }
-      }
-      out[cones_idx[0]] = best;
-      chosen.push_back(best);
-      first = 1;
-      if (cones_idx.size() > 1) lower_to_distance(lg, {best}, dmin);
-    } else {
-      // Far from the chosen corners; without any (a boundary but no corners, or the earlier
-      // rule on a closed mesh), far from vertex 0.
-      lower_to_distance(lg, chosen.empty() ? std::vector<int>{0} : chosen, dmin);
-    }
-    for (size_t j = first; j < cones_idx.size(); ++j) {
+    lower_to_distance(lg, chosen.empty() ? std::vector<int>{0} : chosen, dmin);
+    for (size_t j = 0; j < cones_idx.size(); ++j) {
       int best = -1;
       double bestv = -1;
       for (int v = 0; v < m.num_vertices(); ++v) {

@@ -1,6 +1,5 @@
 // suggest_marks (pruned distance updates, no tree after the last cone) chooses exactly the marks
-// of the plain definition: farthest-point sampling with a full shortest-path tree per step, from
-// the vertex farthest from the mean on closed meshes (and, with seed_vertex0, from vertex 0).
+// of the plain definition: farthest-point sampling with a full shortest-path tree per step.
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
@@ -23,10 +22,7 @@ using namespace orb;
 /// The cones by the definition (corners are taken from suggest_marks: their walk is unchanged).
 /// Full Dijkstra from the corners (or vertex 0), then for each cone the interior vertex
 /// maximizing min(distance to the chosen, 2 x distance to the boundary), and a full tree from it.
-/// On a closed mesh (unless seed_vertex0) the first cone is instead the vertex farthest from the
-/// vertices' mean, and the trees start from it.
-std::vector<int> reference_cones(const TriMesh& m, const WallpaperGroup& g, std::vector<int> out,
-                                 bool seed_vertex0) {
+std::vector<int> reference_cones(const TriMesh& m, const WallpaperGroup& g, std::vector<int> out) {
   EdgeTopology t(m);
   std::vector<char> onb(m.num_vertices(), 0);
   std::vector<int> bverts;
@@ -41,21 +37,9 @@ std::vector<int> reference_cones(const TriMesh& m, const WallpaperGroup& g, std:
     if (marks[i].kind != RoleKind::Cone) chosen.push_back(out[i]);
   const std::vector<double> db =
       bverts.empty() ? std::vector<double>(m.num_vertices(), 1e300) : shortest_path_tree(m, t, bverts).dist;
-  size_t first_cone = 0;
-  while (first_cone < marks.size() && marks[first_cone].kind != RoleKind::Cone) ++first_cone;
-  const bool from_mean = chosen.empty() && bverts.empty() && !seed_vertex0 && first_cone < marks.size();
-  if (from_mean) {
-    const Eigen::RowVector3d mean = m.V.colwise().mean();
-    int far = 0;
-    for (int v = 1; v < m.num_vertices(); ++v)
-      if ((m.V.row(v) - mean).squaredNorm() > (m.V.row(far) - mean).squaredNorm()) far = v;
-    out[first_cone] = far;
-    chosen.push_back(far);
-  }
   std::vector<double> dmin = shortest_path_tree(m, t, chosen.empty() ? std::vector<int>{0} : chosen).dist;
   for (size_t i = 0; i < marks.size(); ++i) {
     if (marks[i].kind != RoleKind::Cone) continue;
-    if (from_mean && i == first_cone) continue;
     int best = -1;
     double bestv = -1;
     for (int v = 0; v < m.num_vertices(); ++v) {
@@ -80,17 +64,13 @@ int cone_count(const WallpaperGroup& g) {
 }
 
 void expect_reference(const TriMesh& m, const WallpaperGroup& g, const std::string& what) {
-  for (bool seed_vertex0 : {false, true}) {
-    SuggestMarksOptions opt;
-    opt.seed_vertex0 = seed_vertex0;
-    const std::vector<int> got = suggest_marks(m, g, opt);
-    ASSERT_EQ(got.size(), g.marks().size()) << what;
-    EXPECT_EQ(got, reference_cones(m, g, got, seed_vertex0)) << what << " on " << g.conway << " seed_vertex0 " << seed_vertex0;
-    // The cones are distinct interior vertices.
-    std::vector<int> s = got;
-    std::sort(s.begin(), s.end());
-    EXPECT_EQ(std::adjacent_find(s.begin(), s.end()), s.end()) << what;
-  }
+  const std::vector<int> got = suggest_marks(m, g);
+  ASSERT_EQ(got.size(), g.marks().size()) << what;
+  EXPECT_EQ(got, reference_cones(m, g, got)) << what << " on " << g.conway;
+  // The cones are distinct interior vertices.
+  std::vector<int> s = got;
+  std::sort(s.begin(), s.end());
+  EXPECT_EQ(std::adjacent_find(s.begin(), s.end()), s.end()) << what;
 }
 
 TEST(AutoMarks, SameConesAsFullTreesOnGeneratedMeshes) {
