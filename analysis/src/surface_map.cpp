@@ -5,6 +5,7 @@
 #include <limits>
 #include "orbifold/analysis/point_location.h"
 #include "orbifold/core/errors.h"
+#include "orbifold/core/progress.h"
 #include "orbifold/core/refine.h"
 #include "orbifold/groups/group_elements.h"
 
@@ -129,6 +130,7 @@ MapDirection map_vertices(const MappedSurface& src, const MappedSurface& dst, do
   std::vector<Eigen::Vector2d> p(static_cast<size_t>(nv));
   for (int v = 0; v < nv; ++v) p[static_cast<size_t>(v)] = es.uv.row(es.cut.reference_copy[static_cast<size_t>(v)]);
   for (int v = 0; v < nv; ++v) {
+    if (v % 4096 == 0) progress_fraction(0.5 * v / std::max(1, nv));
     const PlaneLocation l = loc.locate(p[static_cast<size_t>(v)], tolerance);
     if (!l.found) {
       ++out.not_located;
@@ -143,6 +145,7 @@ MapDirection map_vertices(const MappedSurface& src, const MappedSurface& dst, do
   t0 = Clock::now();
   const double same = 1e-7 * std::max(dst.diagonal(), 1e-300);
   for (int v = 0; v < nv; ++v) {
+    if (v % 4096 == 0) progress_fraction(0.5 + 0.5 * v / std::max(1, nv));
     if (out.image[static_cast<size_t>(v)].face < 0) continue;
     const Eigen::Vector3d x = out.positions.row(v).transpose();
     for (const PlaneLocation& l : loc.locate_all(p[static_cast<size_t>(v)], tolerance)) {
@@ -153,6 +156,7 @@ MapDirection map_vertices(const MappedSurface& src, const MappedSurface& dst, do
     }
   }
   out.check_seconds = seconds_since(t0);
+  progress_detail(std::to_string(nv - out.not_located) + " of " + std::to_string(nv) + " vertices located");
   return out;
 }
 
@@ -202,8 +206,11 @@ SurfaceMapResult compute_surface_map(const TriMesh& A, const TriMesh& B, const W
   r.seconds_embed_b = seconds_since(t0);
   r.times_a = r.a.embedding.times;
   r.times_b = r.b.embedding.times;
+  progress_stage("locate a -> b");
   r.a_to_b = map_vertices(r.a, r.b, options.locate_tolerance);
+  progress_stage("locate b -> a");
   r.b_to_a = map_vertices(r.b, r.a, options.locate_tolerance);
+  progress_stage("map measures");
   t0 = Clock::now();
   for (size_t k = 0; k < marks_a.size(); ++k) {
     const Eigen::Vector3d fa = r.a_to_b.positions.row(marks_a[k]).transpose();
@@ -261,6 +268,7 @@ SurfaceMapResult compute_surface_map(const TriMesh& A, const TriMesh& B, const W
                                                     : MapStatus::FlippedFaces;
     for (const auto& p : problems) r.message += (r.message.empty() ? "" : "; ") + p;
   }
+  progress_end_stage();
   return r;
 }
 

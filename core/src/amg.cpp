@@ -5,6 +5,7 @@
 #include <sstream>
 #include "orbifold/core/errors.h"
 #include "orbifold/core/fork_safety.h"
+#include "orbifold/core/progress.h"
 
 namespace orb {
 
@@ -663,6 +664,13 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
             return mag2(r[i]);
           });
           rnorm = std::sqrt(rr);
+          if (progress_installed()) {
+            // Done so far: the share of the residual reduction to the target (log scale), over
+            // the columns.
+            const double f = std::log(rnorm / bnorm) / std::log(cg.tolerance);
+            progress_fraction((col + std::clamp(std::isfinite(f) ? f : 0.0, 0.0, 1.0)) / B.cols());
+            progress_detail("AMG-CG iteration " + std::to_string(it + 1));
+          }
           if (rnorm <= target) { ++it; break; }
           s.vcycle(0, r.data(), z.data());
           const double rz2 = chunked_sum(n, [&](int i) { return re(conj_(r[i]) * z[i]); });

@@ -51,7 +51,8 @@ ProgressReporter::ProgressReporter(const ProgressOptions& o, Sink sink, Clock cl
 double ProgressReporter::elapsed() const { return clock_() - t0_; }
 
 std::string ProgressReporter::stage_line(const ProgressStage& s) const {
-  return opt_.prefix + s.name + " " + seconds_text(s.seconds) + " (elapsed " + seconds_text(s.start + s.seconds) + ")";
+  return opt_.prefix + s.name + " " + seconds_text(s.seconds) + (s.detail.empty() ? "" : ", " + s.detail) +
+         " (elapsed " + seconds_text(s.start + s.seconds) + ")";
 }
 
 void ProgressReporter::emit_locked(const std::string& text) {
@@ -74,7 +75,7 @@ void ProgressReporter::end_stage() {
   std::lock_guard<std::mutex> lock(mu_);
   if (!running_) return;
   const double now = elapsed();
-  done_.push_back({current_, current_start_, now - current_start_});
+  done_.push_back({current_, current_start_, now - current_start_, current_detail_});
   running_ = false;
   flush_pending_locked(now);
 }
@@ -83,24 +84,41 @@ void ProgressReporter::stage(const std::string& name) {
   end_stage();
   std::lock_guard<std::mutex> lock(mu_);
   current_ = name;
+  current_detail_.clear();
+  current_fraction_ = -1;
   current_start_ = elapsed();
   running_ = true;
   last_redraw_ = -1e300;
 }
 
-void ProgressReporter::fraction(double f) {
-  std::lock_guard<std::mutex> lock(mu_);
-  if (!running_) return;
-  const double now = elapsed();
+void ProgressReporter::redraw_locked(double now) {
   flush_pending_locked(now);
   if (!printing_ || !opt_.terminal || now - last_redraw_ < opt_.redraw_s) return;
   last_redraw_ = now;
-  if (!(f >= 0)) f = 0;
-  f = std::min(f, 1.0);
-  char pct[16];
-  std::snprintf(pct, sizeof pct, "%3.0f%%", 100 * f);
-  emit_locked("\r" + opt_.prefix + current_ + " " + pct + " (elapsed " + seconds_text(now) + ")\x1b[K");
+  std::string line = "\r" + opt_.prefix + current_;
+  if (current_fraction_ >= 0) {
+    char pct[16];
+    std::snprintf(pct, sizeof pct, "%3.0f%%", 100 * current_fraction_);
+    line += std::string(" ") + pct;
+  }
+  if (!current_detail_.empty()) line += " " + current_detail_;
+  emit_locked(line + " (elapsed " + seconds_text(now) + ")\x1b[K");
   dirty_line_ = true;
+}
+
+void ProgressReporter::fraction(double f) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (!running_) return;
+  if (!(f >= 0)) f = 0;
+  current_fraction_ = std::min(f, 1.0);
+  redraw_locked(elapsed());
+}
+
+void ProgressReporter::detail(const std::string& text) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (!running_) return;
+  current_detail_ = text;
+  redraw_locked(elapsed());
 }
 
 void ProgressReporter::finish(const std::string& inside) {
@@ -134,6 +152,10 @@ void progress_stage(const char* name) {
 void progress_fraction(double f) {
   if (ProgressReporter* r = g_current.load()) r->fraction(f);
 }
+void progress_detail(const std::string& text) {
+  if (ProgressReporter* r = g_current.load()) r->detail(text);
+}
+bool progress_installed() { return g_current.load() != nullptr; }
 void progress_end_stage() {
   if (ProgressReporter* r = g_current.load()) r->end_stage();
 }

@@ -12,7 +12,7 @@ namespace orb {
 
 namespace {
 
-/// The vertex graph with its edge lengths (CSR, neighbours in increasing order), built from the
+/// The vertex graph with its edge lengths (CSR, neighbours in the faces' order), built from the
 /// faces alone (no EdgeTopology: only corners need one); on_boundary[v] = 1 for the vertices of
 /// edges with a single face.
 struct LengthGraph {
@@ -41,21 +41,27 @@ LengthGraph length_graph(const TriMesh& m, std::vector<char>& on_boundary) {
       g.next[fill[a]++] = m.F(f, (k + 1) % 3);
       g.next[fill[a]++] = m.F(f, (k + 2) % 3);
     }
-  // Each edge appears once per face on it: sort each vertex's list, keep one of each, and mark
-  // the edges seen once (boundary).
+  // Each edge appears once per face on it: keep one of each (the first met: the distances do
+  // not depend on the neighbours' order), and mark the edges seen once (boundary).
   on_boundary.assign(nv, 0);
+  std::vector<int> stamp(nv, -1), count(nv, 0);
   int out = 0;
   for (int v = 0; v < nv; ++v) {
     const int b = g.start[v], e = g.start[v + 1];
-    std::sort(g.next.begin() + b, g.next.begin() + e);
     g.start[v] = out;
-    for (int i = b; i < e;) {
-      int j = i + 1;
-      while (j < e && g.next[j] == g.next[i]) ++j;
-      if (j - i == 1) on_boundary[v] = on_boundary[g.next[i]] = 1;
-      g.next[out++] = g.next[i];
-      i = j;
+    const int first = out;
+    for (int i = b; i < e; ++i) {
+      const int w = g.next[i];
+      if (stamp[w] != v) {
+        stamp[w] = v;
+        count[w] = 1;
+        g.next[out++] = w;
+      } else {
+        ++count[w];
+      }
     }
+    for (int i = first; i < out; ++i)
+      if (count[g.next[i]] == 1) on_boundary[v] = on_boundary[g.next[i]] = 1;
   }
   g.start[nv] = out;
   g.next.resize(out);

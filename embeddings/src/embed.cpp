@@ -170,6 +170,7 @@ struct OrbifoldSolver::Impl {
     if (opt.conditioning) kept = sys;
     solver.setup(std::move(sys), opt.linear_solver_options(symmetric), &setup.analyze, &setup.factorize);
     sys = LinearSystem();
+    progress_detail(std::to_string(solver.unknowns()) + " unknowns");
     if (opt.conditioning) {
       spectrum = SystemSpectrum();
       if (symmetric) spectrum = system_spectrum(kept, solver);
@@ -251,6 +252,7 @@ struct OrbifoldSolver::Impl {
     r.solver = solver.description();
     r.solver_iterations = solver.iterations();
     r.solver_residual = solver.residual();
+    progress_detail(r.solver_iterations > 0 ? std::to_string(r.solver_iterations) + " CG iterations" : "direct");
     r.uv = reconstruct(z, D);
     last_D = D;
     last_uref.assign(frames.num_vertices(), Eigen::Vector2d::Zero());

@@ -138,6 +138,50 @@ TEST(Progress, ScopeRoutesLibraryReportsAndRestoresThePrevious) {
   EXPECT_EQ(inner.stages()[0].name, "weights");
 }
 
+TEST(Progress, DetailFollowsThePercentageAndEndsUpInTheStageLine) {
+  Fake f;
+  orb::ProgressOptions o;
+  o.terminal = true;
+  o.redraw_s = 0;
+  auto p = f.make(o);
+  p.stage("solve");
+  f.now += 2.5;
+  p.detail("AMG-CG iteration 3");  // no fraction yet: the detail alone
+  ASSERT_EQ(f.out.size(), 1u);
+  EXPECT_EQ(f.out[0], "\rorbifold: solve AMG-CG iteration 3 (elapsed 2.50 s)\x1b[K");
+  p.fraction(0.25);
+  ASSERT_EQ(f.out.size(), 2u);
+  EXPECT_EQ(f.out[1], "\rorbifold: solve  25% AMG-CG iteration 3 (elapsed 2.50 s)\x1b[K");
+  p.detail("12 CG iterations");
+  f.now += 0.5;
+  p.stage("write");  // a new stage starts without the old detail
+  ASSERT_EQ(f.out.size(), 4u);
+  EXPECT_EQ(f.out[3], "\rorbifold: solve 3.00 s, 12 CG iterations (elapsed 3.00 s)\x1b[K\n");
+  p.fraction(0.5);
+  EXPECT_EQ(f.out.back(), "\rorbifold: write  50% (elapsed 3.00 s)\x1b[K");
+  p.finish();
+  const auto st = p.stages();
+  ASSERT_EQ(st.size(), 2u);
+  EXPECT_EQ(st[0].detail, "12 CG iterations");
+  EXPECT_EQ(st[1].detail, "");
+}
+
+TEST(Progress, DetailWithoutARunningStageIsIgnoredAndLinesWithoutATerminalCarryIt) {
+  Fake f;
+  orb::ProgressOptions o;
+  o.delay_s = 0;
+  auto p = f.make(o);
+  p.detail("nothing running");
+  EXPECT_TRUE(f.out.empty());
+  p.stage("factor");
+  p.detail("1200 unknowns");
+  EXPECT_TRUE(f.out.empty()) << "not a terminal: no redraw";
+  f.now += 1.0;
+  p.end_stage();
+  ASSERT_EQ(f.out.size(), 1u);
+  EXPECT_EQ(f.out[0], "orbifold: factor 1.00 s, 1200 unknowns (elapsed 1.00 s)\n");
+}
+
 TEST(Progress, InvalidOptionsThrow) {
   orb::ProgressOptions o;
   o.delay_s = -1;

@@ -5,8 +5,10 @@
 // far are printed and every later one as it ends. On a terminal the running stage is one line
 // redrawn in place ("\r"); otherwise one line per finished stage. finish() prints the "total"
 // line (full wall time, plus what the caller names inside it, e.g. the solve).
-// Library code reports through progress_stage / progress_fraction, which go to the reporter a
-// ProgressScope installed (none installed: they do nothing). Thread-safe.
+// A stage may carry a detail (e.g. "AMG-CG iteration 12" while it runs, "24 CG iterations" once
+// done): shown after the percentage on a terminal and after the stage's time in its line.
+// Library code reports through progress_stage / progress_fraction / progress_detail, which go to
+// the reporter a ProgressScope installed (none installed: they do nothing). Thread-safe.
 #include <functional>
 #include <mutex>
 #include <string>
@@ -23,10 +25,12 @@ struct ProgressOptions {
   bool valid(std::string* why = nullptr) const;  ///< delay_s, redraw_s >= 0 and finite
 };
 
-/// One finished stage: name, start and duration (seconds since the reporter was made).
+/// One finished stage: name, start and duration (seconds since the reporter was made), and the
+/// last detail reported during it ("" = none).
 struct ProgressStage {
   std::string name;
   double start = 0, seconds = 0;
+  std::string detail;
 };
 
 class ProgressReporter {
@@ -39,6 +43,9 @@ public:
   void stage(const std::string& name);
   /// Fraction in [0, 1] of the running stage done (clamped; ignored without a running stage).
   void fraction(double f);
+  /// What the running stage is doing or did (replaces the previous detail; ignored without a
+  /// running stage), e.g. an iteration count.
+  void detail(const std::string& text);
   /// Ends the running stage.
   void end_stage();
   /// Ends the running stage; if anything was printed (or the delay has passed), prints
@@ -50,6 +57,7 @@ public:
 
 private:
   void emit_locked(const std::string& text);
+  void redraw_locked(double now);
   void flush_pending_locked(double now);
   std::string stage_line(const ProgressStage& s) const;
   ProgressOptions opt_;
@@ -61,7 +69,8 @@ private:
   size_t printed_stages_ = 0;  ///< done_[0, printed_stages_) have their line out
   bool printing_ = false;      ///< the delay has passed (or a line went out)
   bool running_ = false;
-  std::string current_;
+  std::string current_, current_detail_;
+  double current_fraction_ = -1;  ///< < 0: none reported
   double current_start_ = 0, last_redraw_ = -1e300;
   bool dirty_line_ = false;    ///< terminal: a redrawn line without its newline is on screen
 };
@@ -81,6 +90,8 @@ private:
 
 void progress_stage(const char* name);  ///< to the installed reporter, if any
 void progress_fraction(double f);       ///< to the installed reporter, if any
+void progress_detail(const std::string& text);  ///< to the installed reporter, if any
+bool progress_installed();              ///< a reporter is installed (skip building details otherwise)
 void progress_end_stage();              ///< to the installed reporter, if any
 
 }  // namespace orb
