@@ -68,8 +68,10 @@ TEST(SolveProgress, AmgCgReportsItsIterationsAndAPercentage) {
   for (const std::string& line : c.out) {
     std::smatch m;
     if (!std::regex_match(line, m, redraw)) continue;
+    // Each iteration redraws for its percentage and for its count (the first of the two still
+    // shows the previous count); a second solve would count from 1 again.
     const int k = std::stoi(m[2]);
-    EXPECT_EQ(k, last_k + 1) << line;
+    EXPECT_TRUE(k == last_k || k == last_k + 1 || k == 1) << line << " after iteration " << last_k;
     last_k = k;
     last_line = line;
   }
