@@ -157,11 +157,11 @@ ChildRun spawn(const std::vector<std::string>& args, const std::string& log) {
 }
 
 /// The stage lines `orbifold embed` prints on stderr (ORB_PROGRESS_DELAY=0: every stage, one line
-/// each when stderr is not a terminal): "orbifold: NAME S s (elapsed E s)" and the final
+/// each when stderr is not a terminal): "orbifold: NAME S s[, DETAIL] (elapsed E s)" and the final
 /// "orbifold: total S s wall (...)". Returns {"stages": {name: seconds, ...}, "in_process": S}.
 json parse_progress(const std::string& log) {
   json out = {{"stages", json::object()}};
-  static const std::regex stage_re(R"(^orbifold: (.+) ([0-9.]+) s \(elapsed [0-9.]+ s\)$)");
+  static const std::regex stage_re(R"(^orbifold: (.+?) ([0-9.]+) s(?:, [^(]+)? \(elapsed [0-9.]+ s\)$)");  // ", DETAIL" optional
   static const std::regex total_re(R"(^orbifold: total ([0-9.]+) s wall)");
   std::istringstream in(log);
   std::string line;

@@ -2,6 +2,7 @@
 // and the total line naming the embedding inside the wall time; --quiet prints none; run prints
 // one line per run and the experiment's total. ORB_PROGRESS_DELAY=0 stands for a long command.
 #include <gtest/gtest.h>
+#include <regex>
 #include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
@@ -56,7 +57,9 @@ TEST(ProgressCli, EmbedPrintsEveryStageThenTheTotal) {
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto lines = lines_of(r.err);
   ASSERT_FALSE(lines.empty());
-  // The stages in pipeline order, each a line "orbifold: NAME S s (elapsed S s)".
+  // The stages in pipeline order, each a line "orbifold: NAME S s (elapsed S s)", or with the
+  // stage's detail "orbifold: NAME S s, DETAIL (elapsed S s)" (factor: the unknowns, solve:
+  // the CG iterations or "direct").
   const std::vector<std::string> order = {"read",   "check mesh", "cones",   "check",     "cut",
                                           "weights", "assemble",  "factor",  "solve",     "shape fix",
                                           "measure", "draw tile", "write obj", "write summary", "commit"};
@@ -65,7 +68,10 @@ TEST(ProgressCli, EmbedPrintsEveryStageThenTheTotal) {
     const std::string head = "orbifold: " + stage + " ";
     while (at < lines.size() && lines[at].rfind(head, 0) != 0) ++at;
     ASSERT_LT(at, lines.size()) << "no line for stage '" << stage << "' in order in:\n" << r.err;
-    EXPECT_NE(lines[at].find(" s (elapsed "), std::string::npos) << lines[at];
+    EXPECT_TRUE(std::regex_match(lines[at], std::regex("orbifold: .+ [0-9.]+ s(, [^(]+)? \\(elapsed [0-9.]+ s\\)")))
+        << lines[at];
+    if (stage == "factor") EXPECT_TRUE(std::regex_search(lines[at], std::regex(" s, [0-9]+ unknowns \\("))) << lines[at];
+    if (stage == "solve") EXPECT_TRUE(std::regex_search(lines[at], std::regex(" s, ([0-9]+ CG iterations|direct) \\("))) << lines[at];
   }
   EXPECT_EQ(lines.back().rfind("orbifold: total ", 0), 0u) << r.err;
   EXPECT_NE(lines.back().find("wall (embedding "), std::string::npos) << lines.back();
