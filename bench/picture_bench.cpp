@@ -25,6 +25,7 @@
 
 #include "orbifold/analysis/render.h"
 #include "orbifold/apps/process_tuning.h"
+#include "orbifold/core/warped_grid.h"
 #include "orbifold/groups/group.h"
 #include "orbifold/groups/group_elements.h"
 
@@ -36,29 +37,14 @@ double cpu_seconds() {
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// n x n cells of the unit square, two faces each, warped smoothly (no flips, boundary kept).
+// The warped grid of core/warped_grid.h; a value per cell, the second face of a cell 2% above the first.
 void warped_grid(int n, orb::RowMat2d& uv, orb::RowMat3i& F, Eigen::VectorXd& val) {
-  const double pi = 3.14159265358979323846;
-  uv.resize((n + 1) * (n + 1), 2);
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const double x = double(i) / n, y = double(j) / n;
-      uv.row(j * (n + 1) + i) << x + 0.1 / (2 * pi) * std::sin(2 * pi * x) * std::sin(pi * y),
-          y + 0.1 / (2 * pi) * std::sin(2 * pi * y) * std::sin(pi * x);
-    }
-  F.resize(2 * n * n, 3);
-  val.resize(2 * n * n);
-  int f = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
-      const double x = (i + 0.5) / n, y = (j + 0.5) / n;
-      const double v = 1.0 + 2.2 * std::abs(std::sin(3 * x) * std::cos(5 * y));
-      F.row(f) << a, b, c;
-      val[f++] = v;
-      F.row(f) << a, c, d;
-      val[f++] = v * 1.02;
-    }
+  orb::make_warped_grid(n, uv, F);
+  val.resize(F.rows());
+  for (int f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector2d c = orb::warped_grid_cell_centre(n, f);
+    val[f] = (1.0 + 2.2 * std::abs(std::sin(3 * c.x()) * std::cos(5 * c.y()))) * (f % 2 ? 1.02 : 1.0);
+  }
 }
 
 struct Png {

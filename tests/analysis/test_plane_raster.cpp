@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "orbifold/core/warped_grid.h"
 #include "orbifold/analysis/colour_map.h"
 #include "orbifold/analysis/plane_raster.h"
 #include "orbifold/analysis/png_encode.h"
@@ -243,29 +244,15 @@ struct Warped {
   Eigen::VectorXd val;
   enum Values { kRough, kSmooth, kQuadrant };
   explicit Warped(int n, Values values = kRough) {
-    const double pi = 3.14159265358979323846;
-    uv.resize((n + 1) * (n + 1), 2);
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) {
-        const double x = double(i) / n, y = double(j) / n;
-        uv.row(j * (n + 1) + i) << x + 0.1 / (2 * pi) * std::sin(2 * pi * x) * std::sin(pi * y),
-            y + 0.1 / (2 * pi) * std::sin(2 * pi * y) * std::sin(pi * x);
-      }
-    F.resize(2 * n * n, 3);
-    val.resize(2 * n * n);
-    int f = 0;
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
-        const double x = (i + 0.5) / n, y = (j + 0.5) / n;
-        const double v = values == kQuadrant ? (x < 0.5 && y < 0.5 ? 50.0 : 1.0)
-                         : values == kSmooth ? 1.0 + 0.8 * (x + y)
-                                             : 1.0 + 2.2 * std::abs(std::sin(3 * x) * std::cos(5 * y));
-        F.row(f) << a, b, c;
-        val[f++] = v;
-        F.row(f) << a, c, d;
-        val[f++] = v;
-      }
+    orb::make_warped_grid(n, uv, F);
+    val.resize(F.rows());
+    for (int f = 0; f < F.rows(); ++f) {
+      const Eigen::Vector2d c = orb::warped_grid_cell_centre(n, f);
+      const double x = c.x(), y = c.y();
+      val[f] = values == kQuadrant ? (x < 0.5 && y < 0.5 ? 50.0 : 1.0)
+               : values == kSmooth ? 1.0 + 0.8 * (x + y)
+                                   : 1.0 + 2.2 * std::abs(std::sin(3 * x) * std::cos(5 * y));
+    }
   }
 };
 
