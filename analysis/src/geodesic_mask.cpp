@@ -21,6 +21,7 @@ Eigen::VectorXd edge_graph_distance(const TriMesh& m, const std::vector<int>& so
 std::vector<char> faces_away_from(const TriMesh& m, const std::vector<int>& sources, double radius) {
   if (!(radius >= 0) || !std::isfinite(radius))
     throw InputError("distance from marks: radius " + std::to_string(radius) + " must be a finite number >= 0");
+  if (sources.empty()) return std::vector<char>(m.num_faces(), 1);  // a group without cones: no face is near a mark
   const Eigen::VectorXd d = edge_graph_distance(m, sources);
   std::vector<char> mask(m.num_faces(), 0);
   for (int f = 0; f < m.num_faces(); ++f)

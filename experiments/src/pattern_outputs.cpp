@@ -1,5 +1,4 @@
 #include "orbifold/experiments/pattern_outputs.h"
-#include "plane_picture.h"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +6,7 @@
 #include <random>
 #include "orbifold/analysis/application_renders.h"
 #include "orbifold/analysis/point_location.h"
+#include "orbifold/analysis/uv_plane_picture.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
 #include "orbifold/experiments/version.h"
@@ -63,11 +63,6 @@ PatternInvariance check_pattern_invariance(const SymmetricPattern& p, const Imag
 
 namespace {
 
-/// The embedding in the plane, every pixel inside a face coloured by the pattern at that point.
-Image pattern_picture(const EmbedResult& r, const SymmetricPattern& p, int width) {
-  return detail::paint_uv_plane(r, width, [&](const Eigen::Vector2d& q, double) { return p.colour(q); });
-}
-
 std::string pattern_obj(const TriMesh& mesh, const EmbedResult& r, const SymmetricPattern& p) {
   std::string s = "# orbifold pattern: the cut mesh, vt = texture coordinates (one lattice cell = the unit square)\n";
   s += "mtllib pattern.mtl\nusemtl pattern\n";
@@ -116,7 +111,7 @@ void write_pattern_outputs(const std::string& dir, const TriMesh& mesh, const Em
     written.push_back("render.png");
   }
   if (oo.png) {
-    write_png(pattern_picture(r, p, oo.image_width), dir + "/pattern_plane.png");
+    write_png(pattern_plane_picture(r, p, oo.image_width), dir + "/pattern_plane.png");
     written.push_back("pattern_plane.png");
   } else {
     skipped["pattern_plane.png"] = "png output is off";

@@ -1,10 +1,10 @@
 #include "orbifold/experiments/quad_outputs.h"
-#include "plane_picture.h"
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <cmath>
 #include "orbifold/analysis/point_location.h"
+#include "orbifold/analysis/uv_plane_picture.h"
 #include "orbifold/analysis/application_renders.h"
 #include "orbifold/analysis/image.h"
 #include "orbifold/core/errors.h"
@@ -27,21 +27,7 @@ std::string quad_status(const QuadMeshResult& q, int input_euler, std::string* w
   return w.empty() ? "ok" : "not-a-quad-mesh";
 }
 
-namespace {
-
-/// The embedding in the plane with its quad cells (the integer grid scaled by N) as a checkerboard.
-Image quad_picture(const EmbedResult& r, int N, int width) {
-  return detail::paint_uv_plane(r, width, [N](const Eigen::Vector2d& q, double scale) {
-    const double a = q.x() * N, b = q.y() * N;
-    const double fa = a - std::floor(a), fb = b - std::floor(b);
-    const bool line = std::min({fa, 1 - fa, fb, 1 - fb}) * scale / N < 1.0;  // cell borders about 2 pixels wide
-    const bool odd = (static_cast<long>(std::floor(a)) + static_cast<long>(std::floor(b))) & 1;
-    const auto c = [](int r, int g, int b) { return Rgb{r / 255.0, g / 255.0, b / 255.0}; };
-    return line ? c(30, 30, 40) : odd ? c(70, 110, 170) : c(235, 228, 210);
-  });
-}
-
-}  // namespace
+int quad_plane_width(const OutputOptions& oo) { return std::min(1000, oo.image_width); }
 
 void write_quad_outputs(const std::string& dir, const MappedSurface& s, const QuadMeshResult& q,
                         const QuadMeshOptions& o, const OutputOptions& oo, const nlohmann::json& extra) {
@@ -73,7 +59,7 @@ void write_quad_outputs(const std::string& dir, const MappedSurface& s, const Qu
     written.push_back("quads.png");
   }
   if (oo.png) {
-    write_png(quad_picture(s.embedding, o.resolution, std::min(1000, oo.image_width)), dir + "/quads_plane.png");
+    write_png(quad_plane_picture(s.embedding, o.resolution, quad_plane_width(oo)), dir + "/quads_plane.png");
     written.push_back("quads_plane.png");
   } else {
     skipped["quads_plane.png"] = "png output is off";

@@ -4,6 +4,8 @@
 // as `orbifold pattern`). Keyword names are the JSON keys of the kinds compare, quads and pattern;
 // the rest are embed()'s run options.
 #include <algorithm>
+#include <limits>
+#include <optional>
 #include <set>
 #include <pybind11/stl.h>
 #include "arrays.h"
@@ -13,7 +15,9 @@
 #include "orbifold/analysis/method_comparison.h"
 #include "orbifold/analysis/quad_mesh.h"
 #include "orbifold/analysis/symmetric_pattern.h"
+#include "orbifold/analysis/uv_plane_picture.h"
 #include "orbifold/core/errors.h"
+#include "orbifold/experiments/experiment.h"
 #include "orbifold/experiments/pattern_outputs.h"
 #include "orbifold/experiments/quad_outputs.h"
 #include "orbifold/experiments/study_outputs.h"
@@ -85,36 +89,65 @@ void bind_applications(py::module_& m) {
             histogram.is_none() ? orb::HistogramSettings{} : orb::parse_histogram_settings(from_python(histogram, "histogram"), "histogram");
         EmbedArgs a = embed_args(V, F, group, cones, kw);
         orb::ComparisonSetup setup;
-        std::vector<orb::ComparedMethod> runs;
-        std::vector<orb::Histogram> hists;
+        // As the compare kind: a method that throws gets an error row (run_guarded's status and
+        // message); the others still run.
+        struct Run {
+          std::string name;
+          orb::RunRecord rec;
+          std::optional<orb::ComparedMethod> c;
+          orb::Histogram hist;
+        };
+        std::vector<Run> runs;
         double k_max = 0;
         {
           py::gil_scoped_release nogil;
           fill_marks(a);
           // As the compare kind: the orbifold run first; every method maps its cut disk.
           setup = orb::comparison_setup(*a.mesh, a.group, a.marks, a.options, away_radius);
-          for (const std::string& name : names)
-            runs.push_back(orb::run_compared_method(name, *a.mesh, a.group, a.marks, a.options, setup));
+          for (const std::string& name : names) {
+            Run r;
+            r.name = name;
+            r.rec = orb::run_guarded(name, [&] {
+              r.c = orb::run_compared_method(name, *a.mesh, a.group, a.marks, a.options, setup);
+              orb::RunRecord ok;
+              ok.status = orb::to_string(r.c->result->status);
+              return ok;
+            });
+            if (r.rec.status == "error") r.c.reset();
+            runs.push_back(std::move(r));
+          }
           std::vector<const orb::MapStatistics*> stats;
-          for (const orb::ComparedMethod& r : runs) stats.push_back(&r.stats);
+          for (const Run& r : runs)
+            if (r.c) stats.push_back(&r.c->stats);
           k_max = orb::histogram_k_max(hs, stats);
-          for (const orb::ComparedMethod& r : runs) hists.push_back(orb::conformal_histogram(r.stats, hs.bins, k_max));
+          for (Run& r : runs)
+            if (r.c) r.hist = orb::conformal_histogram(r.c->stats, hs.bins, k_max);
         }
-        // The compare.csv columns, one entry per method.
+        // The compare.csv columns, one entry per method (error rows: NaN, flips -1).
         const py::ssize_t n = static_cast<py::ssize_t>(runs.size());
+        const double nan = std::numeric_limits<double>::quiet_NaN();
         py::list col_method, col_status;
         Eigen::VectorXd sec(n), mean(n), median(n), p95(n), kmax(n), area(n);
-        std::vector<int> flips(runs.size());
+        std::vector<int> flips(runs.size(), -1);
         py::dict per_method;
         for (py::ssize_t i = 0; i < n; ++i) {
-          orb::ComparedMethod& r = runs[static_cast<size_t>(i)];
+          Run& run = runs[static_cast<size_t>(i)];
+          col_method.append(run.name);
+          col_status.append(run.rec.status);
+          py::dict d;
+          if (!run.c) {
+            sec[i] = mean[i] = median[i] = p95[i] = kmax[i] = area[i] = nan;
+            d["status"] = run.rec.status;
+            d["usable"] = false;
+            d["message"] = run.rec.message;
+            per_method[py::str(run.name)] = d;
+            continue;
+          }
+          orb::ComparedMethod& r = *run.c;
           const orb::MeasureStats& K = r.stats.K;
-          col_method.append(r.name);
-          col_status.append(orb::to_string(r.result->status));
           sec[i] = r.seconds, mean[i] = K.weighted_mean, median[i] = K.median, p95[i] = K.p95, kmax[i] = K.max;
           area[i] = r.stats.area_distortion_mean;
           flips[static_cast<size_t>(i)] = r.stats.flipped_faces;
-          py::dict d;
           d["status"] = orb::to_string(r.result->status);
           d["usable"] = r.result->usable();
           d["message"] = r.result->message;
@@ -124,7 +157,7 @@ void bind_applications(py::module_& m) {
                                            {"area_distortion_mean", r.stats.area_distortion_mean},
                                            {"flipped_faces", r.stats.flipped_faces}});
           d["record"] = to_python(r.result->to_json());  // the method's own record (CETM: its cetm block)
-          d["histogram"] = to_python(hists[static_cast<size_t>(i)].to_json());
+          d["histogram"] = to_python(run.hist.to_json());
           d["outline"] = points2(r.outline);
           const py::ssize_t nu = r.result->uv.rows(), nf = r.result->uv_faces.rows();
           d["uv"] = owning(orb::RowMat2d(r.result->uv), {nu, 2});
@@ -173,15 +206,18 @@ Returns "table": the compare.csv columns, one entry per method: "method", "statu
 "statistics" (as summary.json's), "record" (the method's summary.json record), "histogram"
 (counts over the shared bins), "outline" (k, 2) the domain's outline, "uv" (#Vc, 2), "uv_faces"
 (#F, 3) rows of uv per face of the cut mesh, "distortion" (#F,) K, "measures" (every measure
-per face)}}; "cut_mesh" (V, F) of the cut disk; "orbifold" (the orbifold Result); "group",
+per face)}}. A method that raises (CETM on a group without cones: xx, *x) does not stop the
+others: as compare.csv's error row, its "status" is "error", its numbers NaN and "flips" -1, and
+"methods"[name] is {"status": "error", "usable": False, "message": the error (as summary.json's)};
+the shared histogram bins come from the other methods. "cut_mesh" (V, F) of the cut disk; "orbifold" (the orbifold Result); "group",
 "marks", "away_radius_mesh_units", "away_faces", "histogram" (bins, k_lo, k_max).
 Raises InputError (unknown or repeated method, away_radius < 0, bad arrays, marks), ConfigError
-(options, histogram), MeshError, SolverError (also a method's own: CETM refuses xx and *x).)");
+(options, histogram), MeshError, SolverError (from the orbifold run every method needs).)");
 
   m.def(
       "quads",
       [](py::handle V, py::handle F, py::handle group, py::handle cones, int resolution, bool picture,
-         py::handle outputs, py::kwargs kw) {
+         bool plane_picture, py::handle outputs, py::kwargs kw) {
         const orb::OutputOptions oo = outputs_arg(outputs);
         orb::QuadMeshOptions qo;
         qo.resolution = resolution;
@@ -190,7 +226,7 @@ Raises InputError (unknown or repeated method, away_radius < 0, bad arrays, mark
         EmbedArgs a = embed_args(V, F, group, cones, kw);
         auto s = std::make_shared<orb::MappedSurface>();
         orb::QuadMeshResult q;
-        orb::Image img;
+        orb::Image img, plane;
         std::string status, message;
         {
           py::gil_scoped_release nogil;
@@ -203,6 +239,8 @@ Raises InputError (unknown or repeated method, away_radius < 0, bad arrays, mark
           if (!s->embedding.usable()) message = s->embedding.message;
           // quads.png as the quads kind draws it.
           if (picture) img = orb::render_quads(q, *s, orb::application_view(oo, 2 * static_cast<long long>(q.quads.size()), oo.image_width));
+          // quads_plane.png as the quads kind draws it.
+          if (plane_picture) plane = orb::quad_plane_picture(s->embedding, qo.resolution, orb::quad_plane_width(oo));
         }
         const py::ssize_t nq = static_cast<py::ssize_t>(q.quads.size()), nv = q.V.rows();
         std::vector<int> quads(q.quads.size() * 4), face(q.vertex_point.size()), valence(q.valence.begin(), q.valence.end());
@@ -226,13 +264,15 @@ Raises InputError (unknown or repeated method, away_radius < 0, bad arrays, mark
         out["vertex_bary"] = owning(std::move(bary), {nv, 3});
         out["valence"] = owning(std::move(valence), {nv});
         if (picture) out["picture"] = image_array(std::move(img));
+        if (plane_picture) out["plane_picture"] = image_array(std::move(plane));
         auto refined = std::shared_ptr<const orb::TriMesh>(s, &s->refined);
         out["embedding"] = make_result(std::move(s->embedding), refined, a.group, a.options, a.marks);
         return out;
       },
       py::arg("V"), py::arg("F"), py::arg("group") = "2222", py::arg("cones") = py::none(),
-      py::arg("resolution") = orb::QuadMeshOptions{}.resolution, py::arg("picture") = false, py::arg("outputs") = py::none(),
-      R"(quads(V, F, group="2222", cones=None, resolution=8, picture=False, outputs=None, **options) -> dict
+      py::arg("resolution") = orb::QuadMeshOptions{}.resolution, py::arg("picture") = false,
+      py::arg("plane_picture") = false, py::arg("outputs") = py::none(),
+      R"(quads(V, F, group="2222", cones=None, resolution=8, picture=False, plane_picture=False, outputs=None, **options) -> dict
 
 The quad mesh of `orbifold quads` (kind "quads", analysis/quad_mesh.h): V (#V, 3) / F (#F, 3)
 embedded onto 2222 or 442 without the shape fix (its cones on integer points of the tile), the
@@ -246,13 +286,15 @@ the embedding's status) with "message", and "embedding" (the Result; its mesh is
 embedded). picture=True: also "picture", quads.png as (h, w, 3) uint8 (the quad mesh in 3D, its
 edges as tubes, the cones as spheres), drawn with outputs (the kind's "outputs" keys:
 image_width, render_up, render_auto_view, render_azimuth, render_elevation).
+plane_picture=True: also "plane_picture", quads_plane.png as (h, w, 3) uint8 (the embedding in
+the plane, the quad cells as a checkerboard; outputs' image_width, at most 1000).
 Raises InputError (another group, a tile shape, resolution outside 1..4096, bad arrays, marks,
 no quads to draw), ConfigError (options, outputs), MeshError, SolverError.)");
 
   m.def(
       "pattern",
       [](py::handle V, py::handle F, py::handle group, py::handle cones, const std::string& pattern, int scale,
-         py::handle image, int texture_size, bool picture, py::handle outputs, py::kwargs kw) {
+         py::handle image, int texture_size, bool picture, bool plane_picture, py::handle outputs, py::kwargs kw) {
         const orb::OutputOptions oo = outputs_arg(outputs);
         orb::PatternOptions po;
         po.kind = orb::pattern_kind_from_string(pattern);
@@ -269,7 +311,7 @@ no quads to draw), ConfigError (options, outputs), MeshError, SolverError.)");
         orb::Image texture;
         orb::PatternInvariance inv;
         orb::GroupFrame frame;
-        orb::Image img;
+        orb::Image img, plane;
         {
           py::gil_scoped_release nogil;
           fill_marks(a);
@@ -291,6 +333,8 @@ no quads to draw), ConfigError (options, outputs), MeshError, SolverError.)");
           if (picture)
             img = orb::render_pattern(res.mesh(*a.mesh), res, p, texture,
                                       orb::application_view(oo, res.mesh(*a.mesh).num_faces(), oo.image_width));
+          // pattern_plane.png as the pattern kind draws it.
+          if (plane_picture) plane = orb::pattern_plane_picture(res, p, oo.image_width);
         }
         const py::ssize_t nc = tc.rows();
         const py::ssize_t k = static_cast<py::ssize_t>(frame.cosets.size());
@@ -311,14 +355,16 @@ no quads to draw), ConfigError (options, outputs), MeshError, SolverError.)");
         out["cosets"] = py::make_tuple(owning(std::move(A), {k, 2, 2}), owning(std::move(t), {k, 2}));
         out["invariance"] = to_python(inv.to_json());
         if (picture) out["picture"] = image_array(std::move(img));
+        if (plane_picture) out["plane_picture"] = image_array(std::move(plane));
         out["status"] = orb::to_string(res.status);
         out["embedding"] = make_result(std::move(res), a.mesh, a.group, a.options, a.marks);
         return out;
       },
       py::arg("V"), py::arg("F"), py::arg("group") = "442", py::arg("cones") = py::none(),
       py::arg("pattern") = "squares", py::arg("scale") = orb::PatternOptions{}.scale, py::arg("image") = py::none(),
-      py::arg("texture_size") = 1024, py::arg("picture") = false, py::arg("outputs") = py::none(),
-      R"(pattern(V, F, group="442", cones=None, pattern="squares", scale=2, image=None, texture_size=1024, picture=False, outputs=None, **options) -> dict
+      py::arg("texture_size") = 1024, py::arg("picture") = false, py::arg("plane_picture") = false,
+      py::arg("outputs") = py::none(),
+      R"(pattern(V, F, group="442", cones=None, pattern="squares", scale=2, image=None, texture_size=1024, picture=False, plane_picture=False, outputs=None, **options) -> dict
 
 The group-invariant pattern of `orbifold pattern` (kind "pattern", analysis/symmetric_pattern.h)
 pulled back through the embedding of V (#V, 3) / F (#F, 3) onto `group`: pattern "stripes",
@@ -331,7 +377,9 @@ the pattern is seamless); "texture" (texture_size, texture_size, 3) uint8: one l
 (A (k, 2, 2), t (k, 2)): one group element per coset of the translations; "invariance" (as
 summary.json); "status" and "embedding" (the Result). picture=True: also "picture", render.png
 as (h, w, 3) uint8 (the mesh in 3D textured with the pattern), drawn with outputs (the kind's
-"outputs" keys: image_width, render_up, ...).
+"outputs" keys: image_width, render_up, ...). plane_picture=True: also "plane_picture",
+pattern_plane.png as (h, w, 3) uint8 (the embedding in the plane coloured by the pattern;
+outputs' image_width).
 Raises InputError (unknown pattern, scale < 1, texture_size outside 8..8192, bad arrays,
 marks), IOError (an image that cannot be read), ConfigError (options, outputs), MeshError,
 SolverError.)");

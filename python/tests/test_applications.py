@@ -111,6 +111,43 @@ def test_compare_cetm_keeps_the_length_cross_ratios(meshes):
     assert rec["max_angle_error"] <= 1e-10
 
 
+def test_compare_error_row_as_the_clis_compare_csv(cli, tmp_path):
+    """A method that raises (CETM on xx, a group without cones) gets compare.csv's error row; the
+    other methods still run, on the same cut disk as the CLI's."""
+    from conftest import read_json
+    V, F = orbifold.generate("klein_bottle", n=24, m=12)
+    path = tmp_path / "klein.obj"
+    orbifold.write_mesh(path, V, F)
+    V, F = orbifold.read_mesh(path)
+    methods = ["orbifold", "cetm", "fixed-circle"]
+    code, _, err = run_cli(cli, "compare", path, "--group", "xx", "--out", tmp_path / "c", "--no-png",
+                           "--methods", ",".join(methods))
+    assert code == 2 and "1 of 3 runs failed: cetm (error)" in err, err  # the CLI: exit code of the failed run
+    rows = [line.split(",") for line in open(tmp_path / "c" / "compare.csv").read().split("\n") if line]
+    head, rows = rows[0], rows[1:]
+    out = orbifold.compare(V, F, group="xx", methods=methods)
+    t = out["table"]
+    assert t["method"] == methods == [r[0] for r in rows]
+    assert t["status"] == ["ok", "error", "ok"] == [r[1] for r in rows]
+    assert all(c == "" for c in rows[1][2:])  # the CLI's error row: no numbers
+    for col in ("seconds", "mean_K", "median_K", "p95_K", "max_K", "area_distortion_mean"):
+        assert np.isnan(t[col][1]), col
+    assert t["flips"][1] == -1 and t["flips"].dtype == np.int32
+    cetm = out["methods"]["cetm"]
+    summary = read_json(tmp_path / "c" / "summary.json")
+    assert cetm == {"status": "error", "usable": False, "message": summary["methods"][1]["message"]}
+    assert "CETM does not support group xx" in cetm["message"]
+    # No marks: every face counts as away from them; the ok rows are the CLI's numbers.
+    assert out["marks"] == [] and out["away_faces"] == len(F) == summary["away_faces"]
+    for i in (0, 2):
+        for col in ("mean_K", "median_K", "p95_K", "max_K", "area_distortion_mean"):
+            assert float(rows[i][head.index(col)]) == pytest.approx(t[col][i], rel=1e-8), col
+    # The fixed circle's boundary lies on the unit circle, as on a sphere's cut disk.
+    CV, CF = out["cut_mesh"]
+    ci = out["methods"]["fixed-circle"]["uv"][boundary_vertices(CF)]
+    assert np.max(np.abs(np.linalg.norm(ci, axis=1) - 1)) <= 1e-12
+
+
 def test_compare_errors(meshes):
     m = meshes["blob"]
     with pytest.raises(orbifold.InputError, match="unknown.*fixed-square"):
@@ -170,23 +207,30 @@ def test_quad_vertices_are_integer_points_of_the_map(meshes):
 
 
 def test_quads_and_pattern_pictures_are_the_clis(cli, meshes, tmp_path):
-    """picture=True draws quads.png / the pattern's render.png with the kinds' own function."""
+    """picture=True draws quads.png / the pattern's render.png, plane_picture=True quads_plane.png /
+    pattern_plane.png, with the kinds' own functions."""
     from conftest import read_png
     m = meshes["blob"]
     code, _, err = run_cli(cli, "quads", m.path, "--group", "2222", "--resolution", "5", "--width", "240",
                            "--out", tmp_path / "q")
     assert code == 0, err
-    q = orbifold.quads(m.V, m.F, group="2222", resolution=5, picture=True, outputs={"image_width": 240})
+    q = orbifold.quads(m.V, m.F, group="2222", resolution=5, picture=True, plane_picture=True,
+                       outputs={"image_width": 240})
     assert q["picture"].shape == (180, 240, 3)
     assert np.array_equal(q["picture"], read_png(tmp_path / "q" / "quads.png"))
+    assert q["plane_picture"].shape[1] == 240
+    assert np.array_equal(q["plane_picture"], read_png(tmp_path / "q" / "quads_plane.png"))
     code, _, err = run_cli(cli, "pattern", m.path, "--group", "442", "--pattern", "checker", "--scale", "3",
                            "--texture-size", "64", "--width", "240", "--out", tmp_path / "p")
     assert code == 0, err
     p = orbifold.pattern(m.V, m.F, group="442", pattern="checker", scale=3, texture_size=64, picture=True,
-                         outputs={"image_width": 240})
+                         plane_picture=True, outputs={"image_width": 240})
     assert np.array_equal(p["picture"], read_png(tmp_path / "p" / "render.png"))
+    assert p["plane_picture"].shape[1] == 240
+    assert np.array_equal(p["plane_picture"], read_png(tmp_path / "p" / "pattern_plane.png"))
     assert np.array_equal(p["texture"], read_png(tmp_path / "p" / "texture.png"))
-    assert "picture" not in orbifold.quads(m.V, m.F, resolution=5)
+    plain = orbifold.quads(m.V, m.F, resolution=5)
+    assert "picture" not in plain and "plane_picture" not in plain
     with pytest.raises(orbifold.ConfigError, match="^image_widht: unknown key"):
         orbifold.quads(m.V, m.F, picture=True, outputs={"image_widht": 240})
 

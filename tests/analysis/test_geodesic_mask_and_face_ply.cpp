@@ -46,6 +46,11 @@ TEST(GeodesicMask, EdgeGraphDistancesAndTheFacesBeyondARadius) {
   const MeasureStats s = measure_stats_where(v, Eigen::VectorXd::Ones(m.num_faces()), away);
   EXPECT_EQ(s.count, 6);
   EXPECT_DOUBLE_EQ(s.weighted_mean, (6 + 7 + 8 + 9 + 10 + 11) / 6.0);
+  // No marks (a group without cones, e.g. xx): no face is near one.
+  const std::vector<char> all = faces_away_from(m, {}, 1.0);
+  EXPECT_EQ(all.size(), static_cast<size_t>(m.num_faces()));
+  EXPECT_EQ(std::count(all.begin(), all.end(), 1), m.num_faces());
+  EXPECT_THROW(faces_away_from(m, {}, -1.0), InputError);
   EXPECT_THROW(faces_away_from(m, {99}, 1.0), InputError);
   EXPECT_THROW(faces_away_from(m, {0}, -1.0), InputError);
   EXPECT_THROW(edge_graph_distance(m, {}), InputError);

@@ -140,6 +140,37 @@ TEST(CompareKind, BadMethodListsNameTheKey) {
   EXPECT_NE(msg.find("levels: unknown key"), std::string::npos) << msg;
 }
 
+// A group without cones (xx: no marks): every face is away from the marks, and CETM, which
+// refuses xx, gets an error row while the other methods still run (before: the whole experiment
+// failed with "distance from marks: no mark given").
+TEST(CompareKind, GroupWithoutConesRunsWithAnErrorRowForCetm) {
+  test::TempDir dir("orb_compare_xx");
+  json j = compare_config();
+  j["mesh"] = {{"generator", "klein_bottle"}, {"params", {{"n", 24}, {"m", 12}}}};
+  j["group"] = "xx";
+  j["methods"] = {"orbifold", "cetm", "fixed-circle"};
+  j["outputs"] = {{"png", false}};
+  const auto e = parse_experiment(j, {"cmp.json", ""});
+  RunExperimentOptions ro;
+  ro.progress = false;
+  const ExperimentSummary s = run_experiment(*e, dir / "out", ro);
+  ASSERT_EQ(s.runs.size(), 3u);
+  const auto rows = read_csv(dir / "out/compare.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1][0], "orbifold");
+  EXPECT_EQ(rows[1][1], "ok");
+  EXPECT_EQ(rows[2][0], "cetm");
+  EXPECT_EQ(rows[2][1], "error");
+  for (size_t c = 2; c < rows[2].size(); ++c) EXPECT_EQ(rows[2][c], "") << c;
+  EXPECT_EQ(rows[3][0], "fixed-circle");
+  EXPECT_EQ(rows[3][1], "ok");
+  const json sum = read_json(dir / "out/summary.json");
+  EXPECT_TRUE(sum["marks"].empty());
+  EXPECT_EQ(sum["away_faces"], 24 * 12 * 2);  // all faces of the Klein bottle
+  const std::string msg = sum["methods"][1]["message"];
+  EXPECT_NE(msg.find("CETM does not support group xx"), std::string::npos) << msg;
+}
+
 }  // namespace
 
 namespace {

@@ -14,8 +14,9 @@ namespace orb {
 /// Throws InputError for a source id out of range or an empty source list.
 Eigen::VectorXd edge_graph_distance(const TriMesh& m, const std::vector<int>& sources);
 
-/// Per face (#F): 1 if all three corners are farther than `radius` from the sources, else 0.
-/// radius >= 0 (mesh units); throws InputError otherwise and as edge_graph_distance.
+/// Per face (#F): 1 if all three corners are farther than `radius` from the sources, else 0; no
+/// sources (a group without cones): every face 1. radius >= 0 (mesh units); throws InputError
+/// otherwise and for a source out of range.
 std::vector<char> faces_away_from(const TriMesh& m, const std::vector<int>& sources, double radius);
 
 /// measure_stats over the faces with mask[f] != 0 (values, weights and mask of equal size #F;

@@ -25,7 +25,7 @@ PatternInvariance check_pattern_invariance(const SymmetricPattern& p, const Imag
 /// each cut vertex, `mtllib pattern.mtl`), pattern.mtl (map_Kd texture.png), texture.png (one
 /// lattice cell of the pattern, texture_size pixels square), render.png (the mesh in 3D textured
 /// with the pattern: render_pattern; needs oo.png and oo.render, within render_face_budget),
-/// pattern_plane.png (the embedding coloured by the pattern; oo.png) and summary.json (pattern,
+/// pattern_plane.png (pattern_plane_picture; oo.png) and summary.json (pattern,
 /// lattice, invariance check, the embedding's record, `extra`). mesh: the mesh the embedding
 /// refers to. Throws IOError.
 void write_pattern_outputs(const std::string& dir, const TriMesh& mesh, const EmbedResult& r,

@@ -11,10 +11,14 @@ namespace orb {
 /// away from the marks and no inverted quad; else "not-a-quad-mesh" with the failed checks in *why.
 std::string quad_status(const QuadMeshResult& q, int input_euler, std::string* why);
 
+/// The width of quads_plane.png: oo.image_width, at most 1000 pixels.
+int quad_plane_width(const OutputOptions& oo);
+
 /// Writes into `dir` (created if missing): quads.obj (one `v` per quad vertex, one 4-corner `f`
 /// per quad, counter-clockwise), quads.png (the quad mesh in 3D with its edges: render_quads; needs
-/// oo.png and oo.render, within render_face_budget), quads_plane.png (the embedding with its cells;
-/// oo.png) and summary.json (the checks, status, the embedding's record, `extra`). Throws IOError.
+/// oo.png and oo.render, within render_face_budget), quads_plane.png (quad_plane_picture at
+/// quad_plane_width; oo.png) and summary.json (the checks, status, the embedding's record,
+/// `extra`). Throws IOError.
 void write_quad_outputs(const std::string& dir, const MappedSurface& s, const QuadMeshResult& q,
                         const QuadMeshOptions& o, const OutputOptions& oo = {},
                         const nlohmann::json& extra = nlohmann::json::object());
