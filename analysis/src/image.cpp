@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "orbifold/analysis/png_encode.h"
 #include "orbifold/core/errors.h"
 #include "temp_file.h"
 
@@ -99,22 +100,9 @@ void write_png(const Image& img, const std::string& path) {
   if (!img.consistent()) throw InputError("write_png: image size does not match its pixel data");
   detail::check_picture_folder(path);
   detail::TempFile tmp(path);
-  SurfacePtr surf(cairo_image_surface_create(CAIRO_FORMAT_RGB24, img.width, img.height), cairo_surface_destroy);
-  if (cairo_surface_status(surf.get()) != CAIRO_STATUS_SUCCESS)
-    throw IOError("cannot write " + path + ": " + cairo_status_to_string(cairo_surface_status(surf.get())));
-  cairo_surface_flush(surf.get());
-  unsigned char* data = cairo_image_surface_get_data(surf.get());
-  const int stride = cairo_image_surface_get_stride(surf.get());
-  for (int y = 0; y < img.height; ++y) {
-    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(y) * stride);
-    for (int x = 0; x < img.width; ++x) {
-      const size_t o = 3 * (static_cast<size_t>(y) * img.width + x);
-      row[x] = 0xff000000u | (std::uint32_t(img.rgb[o]) << 16) | (std::uint32_t(img.rgb[o + 1]) << 8) | img.rgb[o + 2];
-    }
-  }
-  cairo_surface_mark_dirty(surf.get());
-  const cairo_status_t st = cairo_surface_write_to_png(surf.get(), tmp.tmp().c_str());
-  if (st != CAIRO_STATUS_SUCCESS) throw IOError("cannot write " + path + ": PNG: " + cairo_status_to_string(st));
+  // png_encode.h: Sub-filtered rows at zlib's fastest level (Cairo's writer, libpng's defaults,
+  // took 0.1-0.15 s per 1200 x 900 render).
+  detail::write_png_rgb8(tmp.tmp(), path, img.rgb.data(), img.width, img.height);
   tmp.commit();
 }
 

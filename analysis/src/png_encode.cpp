@@ -31,9 +31,9 @@ void chunk(std::string& out, const char* type, const unsigned char* data, size_t
   put32(out, static_cast<std::uint32_t>(crc));
 }
 
-}  // namespace
-
-std::string encode_png_rgb(const std::uint32_t* pixels, int stride, int w, int h) {
+// The PNG file of w x h pixels whose row y is fetched as RGB bytes by rgb_row(y, out).
+template <class RowFn>
+std::string encode_rows(int w, int h, const RowFn& rgb_row) {
   ORB_ASSERT(w >= 1 && h >= 1, "encode_png_rgb: empty image");
   z_stream z{};
   // Level 1 with run-length matching only: the filtered rows of flat-coloured regions are runs
@@ -41,23 +41,17 @@ std::string encode_png_rgb(const std::uint32_t* pixels, int stride, int w, int h
   const int init = deflateInit2(&z, 1, Z_DEFLATED, 15, 8, Z_RLE);
   ORB_ASSERT(init == Z_OK, "encode_png_rgb: deflateInit2 failed");
   const size_t row_bytes = 1 + 3 * static_cast<size_t>(w);
-  std::vector<unsigned char> row(row_bytes);
+  std::vector<unsigned char> rgb(3 * static_cast<size_t>(w)), row(row_bytes);
   std::vector<unsigned char> idat(deflateBound(&z, static_cast<uLong>(row_bytes * h)) + 64);
   z.next_out = idat.data();
   z.avail_out = static_cast<uInt>(idat.size());
   for (int y = 0; y < h; ++y) {
-    const std::uint32_t* p = pixels + static_cast<size_t>(y) * stride;
+    const unsigned char* p = rgb_row(y, rgb.data());
     row[0] = 1;  // filter Sub: each byte minus the same channel of the pixel to its left
-    unsigned char pr = 0, pg = 0, pb = 0;
-    for (int x = 0; x < w; ++x) {
-      const unsigned char r = p[x] >> 16 & 255, g = p[x] >> 8 & 255, b = p[x] & 255;
-      row[1 + 3 * x] = static_cast<unsigned char>(r - pr);
-      row[2 + 3 * x] = static_cast<unsigned char>(g - pg);
-      row[3 + 3 * x] = static_cast<unsigned char>(b - pb);
-      pr = r;
-      pg = g;
-      pb = b;
-    }
+    row[1] = p[0];
+    row[2] = p[1];
+    row[3] = p[2];
+    for (size_t i = 3; i < 3 * static_cast<size_t>(w); ++i) row[1 + i] = static_cast<unsigned char>(p[i] - p[i - 3]);
     z.next_in = row.data();
     z.avail_in = static_cast<uInt>(row_bytes);
     const int st = deflate(&z, y + 1 == h ? Z_FINISH : Z_NO_FLUSH);
@@ -86,15 +80,40 @@ std::string encode_png_rgb(const std::uint32_t* pixels, int stride, int w, int h
   return out;
 }
 
-void write_png_rgb(const std::string& path, const std::string& shown, const std::uint32_t* pixels, int stride,
-                   int w, int h) {
-  const std::string bytes = encode_png_rgb(pixels, stride, w, h);
+void write_bytes(const std::string& path, const std::string& shown, const std::string& bytes) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) throw IOError("cannot write " + shown + ": " + std::strerror(errno));
   const size_t put = std::fwrite(bytes.data(), 1, bytes.size(), f);
   const bool ok = put == bytes.size() && std::fflush(f) == 0;
   const int err = errno;
   if (std::fclose(f) != 0 || !ok) throw IOError("cannot write " + shown + ": " + std::strerror(ok ? errno : err));
+}
+
+}  // namespace
+
+std::string encode_png_rgb(const std::uint32_t* pixels, int stride, int w, int h) {
+  return encode_rows(w, h, [&](int y, unsigned char* out) {
+    const std::uint32_t* p = pixels + static_cast<size_t>(y) * stride;
+    for (int x = 0; x < w; ++x) {
+      out[3 * x] = static_cast<unsigned char>(p[x] >> 16 & 255);
+      out[3 * x + 1] = static_cast<unsigned char>(p[x] >> 8 & 255);
+      out[3 * x + 2] = static_cast<unsigned char>(p[x] & 255);
+    }
+    return static_cast<const unsigned char*>(out);
+  });
+}
+
+std::string encode_png_rgb8(const std::uint8_t* rgb, int w, int h) {
+  return encode_rows(w, h, [&](int y, unsigned char*) { return rgb + 3 * static_cast<size_t>(w) * y; });
+}
+
+void write_png_rgb(const std::string& path, const std::string& shown, const std::uint32_t* pixels, int stride,
+                   int w, int h) {
+  write_bytes(path, shown, encode_png_rgb(pixels, stride, w, h));
+}
+
+void write_png_rgb8(const std::string& path, const std::string& shown, const std::uint8_t* rgb, int w, int h) {
+  write_bytes(path, shown, encode_png_rgb8(rgb, w, h));
 }
 
 }  // namespace orb::detail

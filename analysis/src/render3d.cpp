@@ -289,7 +289,10 @@ struct Bins {
   std::vector<int> ids;
 };
 
-Bins bin_triangles(const Projected& pm, const int* F, int nf, const Projected& px, const int* T, int nt, int H) {
+// keep_sign != 0: only the mesh faces whose screen orientation (y down) has this sign are binned
+// (the others face away from the eye on a closed surface); the extras are always binned.
+Bins bin_triangles(const Projected& pm, const int* F, int nf, const Projected& px, const int* T, int nt, int H,
+                   int keep_sign) {
   const int nb = (H + kBand - 1) / kBand;
   std::vector<int> lo(static_cast<size_t>(nf) + nt, -1), hi(lo.size(), -1);
   Bins b;
@@ -297,6 +300,11 @@ Bins bin_triangles(const Projected& pm, const int* F, int nf, const Projected& p
   for (int id = 0; id < nf + nt; ++id) {
     const Projected& pj = id < nf ? pm : px;
     const int* t = id < nf ? F + 3 * static_cast<size_t>(id) : T + 3 * static_cast<size_t>(id - nf);
+    if (keep_sign != 0 && id < nf) {
+      const double x0 = pj.x[t[0]], y0 = pj.y[t[0]];
+      const double area = (pj.x[t[1]] - x0) * (pj.y[t[2]] - y0) - (pj.y[t[1]] - y0) * (pj.x[t[2]] - x0);
+      if (!(area * keep_sign > 0)) continue;
+    }
     int j0, j1;
     if (!triangle_rows(pj, t[0], t[1], t[2], H, j0, j1)) continue;
     lo[id] = j0 / kBand;
@@ -490,40 +498,107 @@ Eigen::Vector3d project_to_pixel(const Camera& cam, const Eigen::Vector3d& p, in
   return {pr.cx + pr.scale * x, pr.cy - pr.scale * y, z};
 }
 
-Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
+struct SceneRaster::Impl {
+  const RowMat3d* V = nullptr;
+  const RowMat3i* F = nullptr;
+  std::vector<Sphere3> spheres;
+  std::vector<Tube3> tubes;
+  int width = 0, height = 0, ss = 1, W = 0, H = 0, nf = 0;
+  bool closed_surface = false;
+  Camera cam;
+  Projector pr;
+  Projected pm, px;
+  Extras ex;
+  std::vector<std::int32_t> id;  // W * H, -1 = background
+};
+
+namespace {
+
+bool same_camera(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fov_deg == b.fov_deg &&
+         a.ortho_height == b.ortho_height;
+}
+
+bool same_spheres(const std::vector<Sphere3>& a, const std::vector<Sphere3>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].centre != b[i].centre || a[i].radius != b[i].radius) return false;
+  return true;
+}
+
+bool same_tubes(const std::vector<Tube3>& a, const std::vector<Tube3>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].points != b[i].points || a[i].radius != b[i].radius || a[i].round_joints != b[i].round_joints) return false;
+  return true;
+}
+
+int thread_count(const Render3dOptions& opt) {
+  return opt.threads > 0 ? opt.threads : std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
+}
+
+// The sign of the volume a closed mesh encloses: > 0 when its faces are oriented outwards.
+double enclosed_volume_sign(const RowMat3d& V, const RowMat3i& F) {
+  double vol = 0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+    vol += a.dot(b.cross(c));
+  }
+  return vol;
+}
+
+}  // namespace
+
+SceneRaster rasterize_scene(const Scene3d& s, const Render3dOptions& opt) {
   check_scene(s, opt);
+  auto im = std::make_shared<SceneRaster::Impl>();
+  SceneRaster::Impl& r = *im;
+  r.V = s.V;
+  r.F = s.F;
+  r.spheres = s.spheres;
+  r.tubes = s.tubes;
   const RowMat3d& V = *s.V;
   const RowMat3i& F = *s.F;
-  const int ss = opt.supersample;
-  const int W = opt.width * ss, H = opt.height * ss;
-  const int threads = opt.threads > 0 ? opt.threads
-                                      : std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
+  r.width = opt.width;
+  r.height = opt.height;
+  r.ss = opt.supersample;
+  r.W = opt.width * r.ss;
+  r.H = opt.height * r.ss;
+  r.closed_surface = opt.closed_surface;
+  const int W = r.W, H = r.H;
+  const int threads = thread_count(opt);
 
-  Extras ex;
-  for (const auto& sp : s.spheres) add_sphere(ex, sp.centre, sp.radius, sp.colour, 1);
-  for (const auto& t : s.tubes) add_tube(ex, t);
+  for (const auto& sp : s.spheres) add_sphere(r.ex, sp.centre, sp.radius, sp.colour, 1);
+  for (const auto& t : s.tubes) add_tube(r.ex, t);
 
   // Scene bounds (for the automatic camera and the orthographic depth offset).
   const RowMat3d& all = points_or_origin(V);
   const Eigen::Vector3d lo = all.colwise().minCoeff().transpose(), hi = all.colwise().maxCoeff().transpose();
   Eigen::Vector3d centre = 0.5 * (lo + hi);
   double radius = 0.5 * (hi - lo).norm();
-  for (const auto& p : ex.P) radius = std::max(radius, (p - centre).norm());
+  for (const auto& p : r.ex.P) radius = std::max(radius, (p - centre).norm());
   if (!(radius > 0)) radius = 1;
 
-  const Camera cam = camera_of(all, opt);
-  const Projector pr = make_projector(cam, W, H, radius, centre);
-  Projected pm, px;
-  project_points(pr, nullptr, &V, pm);
-  project_points(pr, &ex.P, nullptr, px);
+  r.cam = camera_of(all, opt);
+  r.pr = make_projector(r.cam, W, H, radius, centre);
+  project_points(r.pr, nullptr, &V, r.pm);
+  project_points(r.pr, &r.ex.P, nullptr, r.px);
 
   Buffers b;
   b.W = W;
   b.H = H;
   b.depth.assign(static_cast<size_t>(W) * H, 0.0f);
   b.id.assign(static_cast<size_t>(W) * H, -1);
-  const int nf = static_cast<int>(F.rows());
-  const Bins bins = bin_triangles(pm, F.data(), nf, px, ex.T.data(), ex.triangles(), H);
+  r.nf = static_cast<int>(F.rows());
+  const int nf = r.nf;
+  // A closed surface seen from outside: the faces turned away from the eye are hidden behind the
+  // others, so only those facing it are drawn (outward-oriented faces appear clockwise on the
+  // y-down screen; the orientation is read off the sign of the enclosed volume).
+  int keep_sign = 0;
+  if (opt.closed_surface && nf > 0) keep_sign = enclosed_volume_sign(V, F) >= 0 ? -1 : 1;
+  const Bins bins = bin_triangles(r.pm, F.data(), nf, r.px, r.ex.T.data(), r.ex.triangles(), H, keep_sign);
+  const Projected &pm = r.pm, &px = r.px;
+  const Extras& ex = r.ex;
   parallel_bands(H, threads, [&](int r0, int r1) {
     const int k = r0 / kBand;
     for (int i = bins.start[k]; i < bins.start[k + 1]; ++i) {
@@ -536,6 +611,28 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
       }
     }
   });
+  r.id = std::move(b.id);
+  SceneRaster out;
+  out.impl_ = std::move(im);
+  return out;
+}
+
+Image shade_scene(const SceneRaster& raster, const Scene3d& s, const Render3dOptions& opt) {
+  if (!raster.impl_) throw InputError("shade_scene: the raster is empty (use rasterize_scene)");
+  const SceneRaster::Impl& r = *raster.impl_;
+  check_scene(s, opt);
+  if (s.V != r.V || s.F != r.F || !same_spheres(s.spheres, r.spheres) || !same_tubes(s.tubes, r.tubes))
+    throw InputError("shade_scene: the scene's mesh, spheres or tubes are not the ones rasterized");
+  if (opt.width != r.width || opt.height != r.height || opt.supersample != r.ss || opt.closed_surface != r.closed_surface ||
+      !same_camera(camera_of(points_or_origin(*s.V), opt), r.cam))
+    throw InputError("shade_scene: the options' size, supersample, camera or closed_surface differ from the raster's");
+  const RowMat3d& V = *s.V;
+  const RowMat3i& F = *s.F;
+  const int ss = r.ss, W = r.W, nf = r.nf;
+  const int threads = thread_count(opt);
+  const Projector& pr = r.pr;
+  const Projected &pm = r.pm, &px = r.px;
+  const Extras& ex = r.ex;
 
   // Per-face base colour and shade (lambert with the head light, two-sided).
   const Eigen::Vector3d lc = head_light();
@@ -543,7 +640,8 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
   const ColourMap& cmap = opt.colour_map ? *opt.colour_map : ColourMap::distortion();
   std::vector<float> shade(nf);
   const bool face_field = s.face_value.size() != 0, vertex_field = s.vertex_value.size() != 0, textured = s.uv != nullptr;
-  std::vector<Rgb> face_colour(face_field || (!vertex_field && !textured) ? nf : 0);
+  const bool per_face = !vertex_field && !textured;  // a face's colour does not vary over it
+  std::vector<Rgb> face_colour(per_face ? nf : 0);   // per_face: base colour x shade
   parallel_bands(nf, threads, [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) {
       const Eigen::Vector3d a = V.row(F(f, 0)), bb = V.row(F(f, 1)), c = V.row(F(f, 2));
@@ -553,18 +651,27 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
       shade[f] = static_cast<float>(opt.ambient + opt.diffuse * cosl);
       if (face_field) {
         const double v = s.face_value[f];
-        face_colour[f] = std::isnan(v) ? kNaNColour : cmap.at(normalized(v, opt.value_lo, opt.value_hi));
-      } else if (!vertex_field && !textured) {
-        face_colour[f] = opt.flat;
+        face_colour[f] = scale(std::isnan(v) ? kNaNColour : cmap.at(normalized(v, opt.value_lo, opt.value_hi)), shade[f]);
+      } else if (per_face) {
+        face_colour[f] = scale(opt.flat, shade[f]);
       }
     }
   });
+  // Extras' triangles: the base colour of their sphere or tube (the scene's, not the raster's).
+  std::vector<Rgb> extra_colour;
+  extra_colour.reserve(ex.colour.size());
+  {
+    Extras tmp;
+    for (const auto& sp : s.spheres) add_sphere(tmp, sp.centre, sp.radius, sp.colour, 1);
+    for (const auto& t : s.tubes) add_tube(tmp, t);
+    extra_colour = std::move(tmp.colour);
+  }
 
   auto sample_colour = [&](int id, double sx, double sy) -> Rgb {
     if (id < 0) return opt.background;
     if (id < nf) {
       const int f = id;
-      if (!vertex_field && !textured) return scale(face_colour[f], shade[f]);
+      if (per_face) return face_colour[f];
       const int a = F(f, 0), bb = F(f, 1), c = F(f, 2);
       double w[3];
       if (!screen_bary(pm, a, bb, c, sx, sy, w)) w[0] = w[1] = w[2] = 1.0 / 3;
@@ -596,35 +703,55 @@ Image render_scene(const Scene3d& s, const Render3dOptions& opt) {
     // Spheres and tubes: the head light plus a little specular highlight.
     const double d = std::abs(n.dot(light));
     const double spec = std::pow(std::max(0.0, n.dot((light - pr.fwd).normalized())), 24.0);
-    const Rgb base = scale(ex.colour[t], opt.ambient + opt.diffuse * d);
+    const Rgb base = scale(extra_colour[static_cast<size_t>(t)], opt.ambient + opt.diffuse * d);
     return mix(base, Rgb{1, 1, 1}, 0.5 * spec);
   };
 
   Image img;
-  img.width = opt.width;
-  img.height = opt.height;
+  img.width = r.width;
+  img.height = r.height;
   img.rgb.assign(static_cast<size_t>(img.width) * img.height * 3, 0);
   const double inv = 1.0 / (ss * ss);
-  parallel_bands(opt.height, threads, [&](int r0, int r1) {
+  const std::int32_t* ids = r.id.data();
+  auto byte = [&](double v) { return static_cast<std::uint8_t>(std::clamp(v * inv, 0.0, 1.0) * 255 + 0.5); };
+  parallel_bands(r.height, threads, [&](int r0, int r1) {
     for (int y = r0; y < r1; ++y)
-      for (int x = 0; x < opt.width; ++x) {
-        double r = 0, g = 0, bl = 0;
-        for (int j = 0; j < ss; ++j)
-          for (int i = 0; i < ss; ++i) {
-            const int sx = x * ss + i, sy = y * ss + j;
-            const Rgb c = sample_colour(b.id[static_cast<size_t>(sy) * W + sx], sx + 0.5, sy + 0.5);
-            r += c.r;
-            g += c.g;
-            bl += c.b;
-          }
-        auto byte = [&](double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v * inv, 0.0, 1.0) * 255)); };
+      for (int x = 0; x < r.width; ++x) {
+        const std::int32_t* first = ids + static_cast<size_t>(y) * ss * W + static_cast<size_t>(x) * ss;
+        double red = 0, g = 0, bl = 0;
+        // Where one face or the background covers all of a pixel's samples and its colour does
+        // not vary over it, one lookup gives the pixel.
+        bool uniform = per_face || first[0] < 0;
+        for (int j = 0; j < ss && uniform; ++j)
+          for (int i = 0; i < ss; ++i)
+            if (first[static_cast<size_t>(j) * W + i] != first[0]) {
+              uniform = false;
+              break;
+            }
+        if (uniform && (first[0] < nf)) {
+          const Rgb c = sample_colour(first[0], x * ss + 0.5, y * ss + 0.5);
+          red = c.r * (ss * ss);
+          g = c.g * (ss * ss);
+          bl = c.b * (ss * ss);
+        } else {
+          for (int j = 0; j < ss; ++j)
+            for (int i = 0; i < ss; ++i) {
+              const int sx = x * ss + i, sy = y * ss + j;
+              const Rgb c = sample_colour(first[static_cast<size_t>(j) * W + i], sx + 0.5, sy + 0.5);
+              red += c.r;
+              g += c.g;
+              bl += c.b;
+            }
+        }
         const size_t o = 3 * (static_cast<size_t>(y) * img.width + x);
-        img.rgb[o] = byte(r);
+        img.rgb[o] = byte(red);
         img.rgb[o + 1] = byte(g);
         img.rgb[o + 2] = byte(bl);
       }
   });
   return img;
 }
+
+Image render_scene(const Scene3d& s, const Render3dOptions& opt) { return shade_scene(rasterize_scene(s, opt), s, opt); }
 
 }  // namespace orb

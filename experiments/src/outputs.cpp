@@ -164,9 +164,13 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
       if (view.auto_view) ro.view_dir = view_towards(deco, mesh.V, ro.up);
       ro.value_lo = 1;
       ro.value_hi = po.distortion_cap;  // the tile picture's colour scale
+      // Embedded meshes are closed spheres or tori seen from outside: faces turned away are hidden.
+      ro.closed_surface = g.topology == SurfaceType::Sphere || g.topology == SurfaceType::Torus;
       sc.face_value = r.distortion;
       progress_stage("draw render");
-      write_png(render_scene(sc, ro), dir + "/render.png");
+      // One raster of the mesh, the marks and the cuts, shaded twice (the same camera).
+      const SceneRaster raster = rasterize_scene(sc, ro);
+      write_png(shade_scene(raster, sc, ro), dir + "/render.png");
       written.push_back("render.png");
       // The UVs as a checkerboard: about 8 cells across the tile.
       double diam = 0;
@@ -177,7 +181,7 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
       sc.uv_faces = &r.cut.cut.F;
       ro.checker_cells = diam > 0 ? 8.0 / diam : 8.0;
       progress_stage("draw render_uv");
-      write_png(render_scene(sc, ro), dir + "/render_uv.png");
+      write_png(shade_scene(raster, sc, ro), dir + "/render_uv.png");
       written.push_back("render_uv.png");
     }
   }

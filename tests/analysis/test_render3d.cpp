@@ -410,3 +410,149 @@ TEST(Render3d, BadInputIsAnInputErrorNamingTheProblem) {
   EXPECT_NE(message_of<orb::InputError>([&] { orb::render_scene(s, o); }).find("eye and target coincide"),
             std::string::npos);
 }
+
+namespace {
+
+// A closed mesh with a face field, corner UVs (spherical angles), a mark and a cut tube.
+struct ClosedScene {
+  orb::TriMesh m;
+  Eigen::VectorXd val;
+  RowMat2d uv;
+  Scene3d s;
+  explicit ClosedScene(const orb::TriMesh& mesh) : m(mesh) {
+    val.resize(m.num_faces());
+    for (int f = 0; f < m.num_faces(); ++f) val[f] = 1 + (f % 13) / 6.0;
+    uv.resize(m.num_vertices(), 2);
+    for (int i = 0; i < m.num_vertices(); ++i)
+      uv.row(i) << std::atan2(m.V(i, 1), m.V(i, 0)), std::acos(std::clamp(m.V(i, 2) / m.V.row(i).norm(), -1.0, 1.0));
+    s.V = &m.V;
+    s.F = &m.F;
+    s.spheres.push_back({Eigen::Vector3d(m.V.row(0)), 0.08, orb::mark_colour(0)});
+    orb::Tube3 t;
+    t.radius = 0.02;
+    t.colour = orb::seam_colour(0);
+    for (int i = 0; i < 4; ++i) t.points.emplace_back(m.V.row(i * 5));
+    s.tubes.push_back(t);
+  }
+  Scene3d faces() const {
+    Scene3d c = s;
+    c.face_value = val;
+    return c;
+  }
+  Scene3d checker() const {
+    Scene3d c = s;
+    c.uv = &uv;
+    c.uv_faces = &m.F;
+    return c;
+  }
+};
+
+int differing_pixels(const Image& a, const Image& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  int n = 0;
+  for (size_t i = 0; i + 2 < a.rgb.size() && a.rgb.size() == b.rgb.size(); i += 3)
+    n += a.rgb[i] != b.rgb[i] || a.rgb[i + 1] != b.rgb[i + 1] || a.rgb[i + 2] != b.rgb[i + 2];
+  return n;
+}
+
+}  // namespace
+
+TEST(Render3d, OneRasterShadedTwiceGivesThePixelsOfTwoRenders) {
+  const ClosedScene cs(orb::make_bumpy_blob(3, 0.3));
+  for (bool closed : {false, true}) {
+    Render3dOptions o;
+    o.width = 160;
+    o.height = 120;
+    o.supersample = 3;
+    o.azimuth_deg = 30;
+    o.closed_surface = closed;
+    const Scene3d a = cs.faces(), b = cs.checker();
+    const orb::SceneRaster raster = orb::rasterize_scene(a, o);
+    const Image fa = orb::shade_scene(raster, a, o);
+    Render3dOptions ob = o;
+    ob.checker_cells = 3;
+    ob.ambient = 0.5;
+    const Image fb = orb::shade_scene(raster, b, ob);
+    EXPECT_EQ(fa.rgb, orb::render_scene(a, o).rgb) << "closed " << closed;
+    EXPECT_EQ(fb.rgb, orb::render_scene(b, ob).rgb) << "closed " << closed;
+    EXPECT_GT(differing_pixels(fa, fb), o.width * o.height / 10);  // two different colourings
+    // The marks' colours may change between shadings, their geometry may not.
+    Scene3d c = a;
+    c.spheres[0].colour = Rgb{0, 0, 1};
+    EXPECT_EQ(orb::shade_scene(raster, c, o).rgb, orb::render_scene(c, o).rgb);
+  }
+}
+
+TEST(Render3d, ShadingARasterOfOtherGeometryOrCameraIsAnInputError) {
+  const ClosedScene cs(orb::make_icosphere(2));
+  Render3dOptions o;
+  o.width = 64;
+  o.height = 48;
+  const orb::SceneRaster raster = orb::rasterize_scene(cs.s, o);
+  EXPECT_THROW(orb::shade_scene(orb::SceneRaster{}, cs.s, o), orb::InputError);
+  const RowMat3d V2 = cs.m.V;
+  Scene3d moved = cs.s;
+  moved.V = &V2;  // equal values, another object: the raster may be stale
+  EXPECT_THROW(orb::shade_scene(raster, moved, o), orb::InputError);
+  Scene3d sphere = cs.s;
+  sphere.spheres[0].radius *= 2;
+  EXPECT_THROW(orb::shade_scene(raster, sphere, o), orb::InputError);
+  for (int k = 0; k < 4; ++k) {
+    Render3dOptions p = o;
+    if (k == 0) p.width = 65;
+    if (k == 1) p.supersample = 2;
+    if (k == 2) p.azimuth_deg = 10;
+    if (k == 3) p.closed_surface = true;
+    const std::string msg = orb::test::message_of<orb::InputError>([&] { orb::shade_scene(raster, cs.s, p); });
+    EXPECT_NE(msg.find("differ from the raster"), std::string::npos) << k << ": " << msg;
+  }
+}
+
+TEST(Render3d, ClosedSurfaceSkipsOnlyHiddenFaces) {
+  // A closed surface seen from outside: drawing only the faces towards the eye gives the image of
+  // drawing them all (perspective and orthographic, several views, faces oriented either way).
+  for (int inward = 0; inward < 2; ++inward) {
+    for (const orb::TriMesh& mesh0 : {orb::make_icosphere(3), orb::make_torus(32, 16)}) {
+      orb::TriMesh mesh = mesh0;
+      if (inward) mesh.F.col(1).swap(mesh.F.col(2));
+      const ClosedScene cs(mesh);
+      for (double fov : {30.0, 0.0})
+        for (double az : {0.0, 70.0}) {
+          Render3dOptions o;
+          o.width = 120;
+          o.height = 90;
+          o.supersample = 2;
+          o.fov_deg = fov;
+          o.azimuth_deg = az;
+          o.elevation_deg = 35;
+          for (const Scene3d& sc : {cs.faces(), cs.checker()}) {
+            const Image all = orb::render_scene(sc, o);
+            o.closed_surface = true;
+            const Image front = orb::render_scene(sc, o);
+            o.closed_surface = false;
+            EXPECT_EQ(differing_pixels(all, front), 0) << "inward " << inward << " fov " << fov << " az " << az;
+          }
+        }
+    }
+  }
+  // An open mesh is drawn from both sides without the option, and loses its far side with it:
+  // a half sphere seen from its open side shows its inside only without closed_surface.
+  orb::TriMesh half = orb::make_icosphere(3);
+  std::vector<int> keep;
+  for (int f = 0; f < half.num_faces(); ++f)
+    if (half.V(half.F(f, 0), 2) < 0 && half.V(half.F(f, 1), 2) < 0 && half.V(half.F(f, 2), 2) < 0) keep.push_back(f);
+  RowMat3i F(static_cast<Eigen::Index>(keep.size()), 3);
+  for (size_t i = 0; i < keep.size(); ++i) F.row(static_cast<Eigen::Index>(i)) = half.F.row(keep[i]);
+  Scene3d s;
+  s.V = &half.V;
+  s.F = &F;
+  Render3dOptions o;
+  o.width = o.height = 40;
+  o.elevation_deg = 0;  // eye on +z, looking into the bowl
+  const Image both = orb::render_scene(s, o);
+  o.closed_surface = true;
+  const Image culled = orb::render_scene(s, o);
+  EXPECT_FALSE(same(both.at(20, 20), kWhite));
+  EXPECT_TRUE(same(culled.at(20, 20), kWhite));
+}

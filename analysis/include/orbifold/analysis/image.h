@@ -1,6 +1,6 @@
 #pragma once
 // One RGB image type for every raster picture (3D renders, pattern textures, composites) and its
-// PNG reader and writer (Cairo).
+// PNG reader (Cairo) and writer (png_encode.h).
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// A fast PNG encoder for the plane pictures (8-bit RGB, each row
+// A fast PNG encoder for the plane pictures and the 3D renders (8-bit RGB, each row
 // filtered by its left neighbour, one zlib stream at the fastest level). Cairo's own
 // cairo_surface_write_to_png (libpng's defaults: adaptive filters, zlib level 6) took about
 // half the time of a million-face tile picture.
@@ -12,9 +12,15 @@ namespace orb::detail {
 /// Precondition: w, h >= 1.
 std::string encode_png_rgb(const std::uint32_t* pixels, int stride, int w, int h);
 
+/// The PNG file of w x h pixels given as RGB bytes, row-major (orb::Image's layout).
+/// Precondition: w, h >= 1.
+std::string encode_png_rgb8(const std::uint8_t* rgb, int w, int h);
+
 /// encode_png_rgb written to `path` (the caller's temporary name). Throws IOError naming
 /// `shown` (the final name) if it cannot be written.
 void write_png_rgb(const std::string& path, const std::string& shown, const std::uint32_t* pixels, int stride,
                    int w, int h);
+/// encode_png_rgb8 written to `path`, as write_png_rgb.
+void write_png_rgb8(const std::string& path, const std::string& shown, const std::uint8_t* rgb, int w, int h);
 
 }  // namespace orb::detail

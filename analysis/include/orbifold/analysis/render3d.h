@@ -1,9 +1,11 @@
 #pragma once
 // 3D pictures of a mesh: a software rasterizer (z-buffer, supersampled anti-aliasing, flat
-// shading with a head light) writing PNG through Cairo. The surface is coloured by a per-face or
-// per-vertex value (a colour map), or textured through corner UVs (checkerboard or an image);
-// marks are drawn as spheres and cut paths as tubes, in the same depth buffer.
+// shading with a head light). The surface is coloured by a per-face or per-vertex value (a
+// colour map), or textured through corner UVs (checkerboard or an image); marks are drawn as
+// spheres and cut paths as tubes, in the same depth buffer. The geometry is rasterized once
+// (SceneRaster) and shaded per colouring.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 #include <Eigen/Core>
@@ -95,16 +97,44 @@ struct Render3dOptions {
   /// (camera space (-0.35, 0.45, 1) normalized); faces are lit from both sides.
   double ambient = 0.35, diffuse = 0.65;
   int threads = 0;                  ///< 0 = hardware threads (at most 8); the image does not depend on it
+  /// The mesh is closed and the eye outside it: faces turned away from the eye are hidden behind
+  /// the others and are not drawn (half the rasterization; the same image). The outward side is
+  /// read off the sign of the enclosed volume. Leave false for open meshes or an eye inside.
+  bool closed_surface = false;
   bool valid(std::string* why) const;
 };
 
 /// Unit vector towards the head light in camera space (x right, y up, z towards the eye).
 Eigen::Vector3d head_light();
 
-/// Renders the scene. Triangles with a vertex behind the near plane are not drawn.
-/// Throws InputError on bad options or inconsistent sizes / out-of-range indices / non-finite
-/// positions.
+/// Renders the scene: shade_scene(rasterize_scene(scene, opt), scene, opt). Triangles with a
+/// vertex behind the near plane are not drawn. Throws InputError on bad options or inconsistent
+/// sizes / out-of-range indices / non-finite positions.
 Image render_scene(const Scene3d& scene, const Render3dOptions& opt);
+
+/// The supersampled triangle-id buffer of a scene's geometry (V, F, spheres, tubes) seen through
+/// the camera of the options (width, height, supersample, camera, closed_surface), with what
+/// shading needs (projected vertices). Rasterize once, shade several colourings of the same mesh
+/// (render.png and render_uv.png). Refers to the scene's V and F: keep them alive and unchanged.
+class SceneRaster {
+ public:
+  struct Impl;
+  SceneRaster() = default;
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+  friend SceneRaster rasterize_scene(const Scene3d&, const Render3dOptions&);
+  friend Image shade_scene(const SceneRaster&, const Scene3d&, const Render3dOptions&);
+};
+
+/// The raster of the scene's geometry (its colouring is ignored). Throws as render_scene.
+SceneRaster rasterize_scene(const Scene3d& scene, const Render3dOptions& opt);
+
+/// The picture of `scene` coloured and lit by `opt`, from the raster of the same geometry (the
+/// same V and F objects, equal spheres and tubes but for their colours) and the same size,
+/// supersample, camera and closed_surface: the pixels of render_scene(scene, opt). Throws
+/// InputError when they differ, or as render_scene.
+Image shade_scene(const SceneRaster& raster, const Scene3d& scene, const Render3dOptions& opt);
 
 /// The camera render_scene uses for the scene: opt.camera, or the fitted one. Throws as render_scene.
 Camera scene_camera(const Scene3d& scene, const Render3dOptions& opt);
