@@ -5,6 +5,7 @@
 #include <future>
 #include <system_error>
 #include "orbifold/analysis/cut_decorations.h"
+#include "orbifold/analysis/embedding_picture.h"
 #include "orbifold/analysis/render.h"
 #include "orbifold/analysis/render3d.h"
 #include "orbifold/core/errors.h"
@@ -101,29 +102,9 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
     written.push_back("embedding.obj");
     written.push_back("cut_vertices.csv");
   }
-  Picture pic;
-  pic.uv = &r.uv;
-  pic.F = &r.cut.cut.F;
-  pic.face_value = r.distortion;
-  for (const auto& v : r.tile.vertices) pic.tile.push_back(v.pos);
-  for (const auto& [name, v] : r.cut.role_vertex) {
-    const Role& role = g.role(name);
-    if (role.kind != RoleKind::Cone && role.kind != RoleKind::Corner) continue;
-    // The k-th mark's colour is its sphere's in render.png (cut_decorations.h).
-    int k = mark_colour_count() - 1;
-    for (size_t i = 0; i < r.cut.mark_roles.size(); ++i)
-      if (r.cut.mark_roles[i] == name) k = static_cast<int>(i);
-    for (int c = 0; c < nc; ++c)
-      if (r.cut.cut.orig[c] == v) {
-        pic.marks.push_back({Eigen::Vector2d(r.uv.row(c)), mark_label(role)});
-        pic.mark_colours.push_back(mark_colour(k));
-      }
-  }
-  pic.seams = seam_polylines(r.cut, r.uv);
-  PictureOptions po;
-  po.width = oo.image_width;
-  po.title = g.conway + " (" + g.iuc + "), " + to_string(eo.weights) + " weights, mean distortion " +
-             std::to_string(r.distortion_mean).substr(0, 6);
+  EmbeddingPicture ep = embedding_picture(r, g, eo, false, oo.image_width);
+  const Picture& pic = ep.picture;
+  const PictureOptions& po = ep.options;
   auto picture = [&](const std::string& stem, long long faces_drawn) {
     std::string note;
     const bool svg = oo.svg && svg_within_budget(faces_drawn, oo, &note);
@@ -136,13 +117,7 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
   };
   picture("tile", r.cut.cut.F.rows());
   if (oo.tiling) {
-    double diam = 0;
-    for (const auto& a : r.tile.vertices)
-      for (const auto& b : r.tile.vertices) diam = std::max(diam, (a.pos - b.pos).norm());
-    pic.elements = group_elements_near(r.tile, 1.25 * diam);
-    pic.marks.clear();
-    pic.mark_colours.clear();
-    po.title = g.conway + " tiling (" + std::to_string(pic.elements.size()) + " images of the embedding)";
+    ep = embedding_picture(r, g, eo, true, oo.image_width);
     picture("tiling", static_cast<long long>(pic.elements.size()) * r.cut.cut.F.rows());
   }
   if (oo.render && oo.png) {
@@ -173,9 +148,7 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
       write_png(shade_scene(raster, sc, ro), dir + "/render.png");
       written.push_back("render.png");
       // The UVs as a checkerboard: about 8 cells across the tile.
-      double diam = 0;
-      for (const auto& a : r.tile.vertices)
-        for (const auto& b : r.tile.vertices) diam = std::max(diam, (a.pos - b.pos).norm());
+      const double diam = tile_diameter(r.tile);
       sc.face_value.resize(0);
       sc.uv = &r.uv;
       sc.uv_faces = &r.cut.cut.F;

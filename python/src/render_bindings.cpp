@@ -13,6 +13,7 @@
 #include "bindings.h"
 #include "json_convert.h"
 #include "orbifold/analysis/cut_decorations.h"
+#include "orbifold/analysis/embedding_picture.h"
 #include "orbifold/analysis/render.h"
 #include "orbifold/analysis/render3d.h"
 #include "orbifold/core/errors.h"
@@ -196,40 +197,11 @@ along the view (> 0 in front).
         const orb::OutputOptions oo = output_options_from(kw);
         const orb::WallpaperGroup& g = *rr.group;
         // The picture of outputs.cpp's tile.png / tiling.png.
-        orb::Picture pic;
-        pic.uv = &r.uv;
-        pic.F = &r.cut.cut.F;
-        pic.face_value = face_value.is_none() ? r.distortion
-                                              : values_or_empty(face_value, "face_value", r.cut.cut.F.rows(), "face");
-        for (const auto& v : r.tile.vertices) pic.tile.push_back(v.pos);
-        const int nc = r.cut.cut.num_vertices();
-        for (const auto& [name, v] : r.cut.role_vertex) {
-          const orb::Role& role = g.role(name);
-          if (role.kind != orb::RoleKind::Cone && role.kind != orb::RoleKind::Corner) continue;
-          int k = orb::mark_colour_count() - 1;
-          for (size_t i = 0; i < r.cut.mark_roles.size(); ++i)
-            if (r.cut.mark_roles[i] == name) k = static_cast<int>(i);
-          for (int c = 0; c < nc; ++c)
-            if (r.cut.cut.orig[c] == v) {
-              pic.marks.push_back({Eigen::Vector2d(r.uv.row(c)), orb::mark_label(role)});
-              pic.mark_colours.push_back(orb::mark_colour(k));
-            }
-        }
-        pic.seams = orb::seam_polylines(r.cut, r.uv);
-        orb::PictureOptions po;
-        po.width = oo.image_width;
-        po.distortion_cap = distortion_cap;
-        po.title = g.conway + " (" + g.iuc + "), " + orb::to_string(rr.options->weights) + " weights, mean distortion " +
-                   std::to_string(r.distortion_mean).substr(0, 6);
-        if (tiling) {
-          double diam = 0;
-          for (const auto& a : r.tile.vertices)
-            for (const auto& b : r.tile.vertices) diam = std::max(diam, (a.pos - b.pos).norm());
-          pic.elements = orb::group_elements_near(r.tile, 1.25 * diam);
-          pic.marks.clear();
-          pic.mark_colours.clear();
-          po.title = g.conway + " tiling (" + std::to_string(pic.elements.size()) + " images of the embedding)";
-        }
+        orb::EmbeddingPicture ep = orb::embedding_picture(r, g, *rr.options, tiling, oo.image_width, distortion_cap);
+        orb::Picture& pic = ep.picture;
+        orb::PictureOptions& po = ep.options;
+        if (!face_value.is_none())
+          pic.face_value = values_or_empty(face_value, "face_value", r.cut.cut.F.rows(), "face");
         if (!title.is_none()) po.title = py::str(title).cast<std::string>();
         if (!value_label.is_none()) po.value_label = py::str(value_label).cast<std::string>();
         std::string why;
