@@ -73,18 +73,12 @@ struct MeshCase {
   }
 };
 
-struct Options {
-  std::vector<MeshCase> cases;
-  std::string group = "442";
+/// CommonOptions: cases, group, repeat (run the pipeline and the floor N times per case, report
+/// the fastest), json_out, noise, seed, cgal (the CGAL peer), cgal_max_vertices.
+struct Options : orb::bench::CommonOptions<MeshCase> {
   orb::WeightType weights = orb::WeightType::Cotan;
   orb::LinearSolver solver = orb::LinearSolver::Auto;
-  int repeat = 1;
-  std::string json_out;
-  double noise = 0.2;
-  std::uint64_t seed = 1;
   bool study = false;
-  std::string cgal = "auto";        ///< "auto" (beside this executable), "off", or a path
-  int cgal_max_vertices = 700000;   ///< skip the CGAL peer above this
   std::string cgal_solver = "umfpack";  ///< the peer's linear solver: umfpack (its fastest) or sparselu (its default)
   int study_max_vertices = 1000000; ///< skip the study above this (it factors ten variants)
   bool markdown = true;
@@ -114,32 +108,10 @@ struct Options {
 
 Options parse_args(int argc, char** argv) {
   Options o;
-  bool sizes_given = false;
-  std::vector<int> sizes;
-  std::vector<MeshCase> meshes;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) usage("missing value after " + a);
-      return argv[++i];
-    };
-    if (a == "-h" || a == "--help") usage("");
-    else if (a == "--sizes") { sizes = orb::bench::parse_int_list(next(), "--sizes", usage); sizes_given = true; }
-    else if (a == "--group") o.group = next();
-    else if (a == "--weights") o.weights = orb::weight_type_from_string(next());
+  orb::bench::parse_bench_args(argc, argv, usage, o, [&](const std::string& a, auto& next, auto&) {
+    if (a == "--weights") o.weights = orb::weight_type_from_string(next());
     else if (a == "--solver") o.solver = orb::linear_solver_from_string(next());
-    else if (a == "--mesh") { MeshCase c; c.file = next(); meshes.push_back(c); }
-    else if (a == "--cones") {
-      if (meshes.empty()) usage("--cones must follow a --mesh");
-      meshes.back().cones = orb::bench::parse_int_list(next(), "--cones", usage);
-    }
-    else if (a == "--repeat") { o.repeat = std::atoi(next().c_str()); if (o.repeat < 1) usage("--repeat must be >= 1"); }
-    else if (a == "--json") o.json_out = next();
-    else if (a == "--noise") o.noise = std::atof(next().c_str());
-    else if (a == "--seed") o.seed = std::strtoull(next().c_str(), nullptr, 10);
     else if (a == "--study") o.study = true;
-    else if (a == "--cgal") o.cgal = next();
-    else if (a == "--cgal-max-vertices") o.cgal_max_vertices = std::atoi(next().c_str());
     else if (a == "--cgal-solver") {
       o.cgal_solver = next();
       if (o.cgal_solver != "umfpack" && o.cgal_solver != "sparselu") usage("--cgal-solver must be umfpack or sparselu");
@@ -149,16 +121,9 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--child-case") o.child_case = std::atoi(next().c_str());
     else if (a == "--child-out") o.child_out = next();
     else if (a == "--child-part") o.child_part = next();
-    else usage("unknown argument '" + a + "'");
-  }
-  if (!sizes_given && meshes.empty()) sizes = {10000, 40000, 160000, 650000};
-  for (int n : sizes) {
-    if (n < 1) usage("sizes must be positive");
-    MeshCase c;
-    c.target = n;
-    o.cases.push_back(c);
-  }
-  for (auto& m : meshes) o.cases.push_back(m);
+    else return false;
+    return true;
+  });
   return o;
 }
 

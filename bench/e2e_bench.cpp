@@ -49,17 +49,12 @@ struct Case {
   std::vector<int> cones;  ///< 0-based, Conway order; empty: suggest_marks (computed here, given to both)
 };
 
-struct Options {
-  std::vector<Case> cases;
-  std::string group = "442";
+/// CommonOptions: cases, group, repeat (runs of ours per case, fastest wall reported; CGAL runs
+/// once), json_out, noise, seed, cgal (the CGAL peer), cgal_max_vertices.
+struct Options : orb::bench::CommonOptions<Case> {
+  Options() { repeat = 3; }
   std::string orbifold = "auto";  ///< the orbifold executable (auto: beside this one)
-  std::string cgal = "auto";      ///< the CGAL peer (auto: beside this one if built; off)
   std::string reference;          ///< another orbifold executable, run alternately with ours
-  int cgal_max_vertices = 700000;
-  int repeat = 3;                 ///< runs of ours per case (fastest wall reported); CGAL runs once
-  std::string json_out;
-  double noise = 0.2;
-  std::uint64_t seed = 1;
   std::vector<std::string> extra;  ///< extra arguments for orbifold embed
 };
 
@@ -78,42 +73,13 @@ struct Options {
 
 Options parse_args(int argc, char** argv) {
   Options o;
-  std::vector<int> sizes;
-  bool sizes_given = false;
-  std::vector<Case> meshes;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) usage("missing value after " + a);
-      return argv[++i];
-    };
-    if (a == "-h" || a == "--help") usage("");
-    else if (a == "--sizes") { sizes = orb::bench::parse_int_list(next(), "--sizes", usage); sizes_given = true; }
-    else if (a == "--mesh") { Case c; c.file = next(); meshes.push_back(c); }
-    else if (a == "--cones") {
-      if (meshes.empty()) usage("--cones must follow a --mesh");
-      meshes.back().cones = orb::bench::parse_int_list(next(), "--cones", usage);
-    }
-    else if (a == "--group") o.group = next();
-    else if (a == "--repeat") { o.repeat = std::atoi(next().c_str()); if (o.repeat < 1) usage("--repeat must be >= 1"); }
-    else if (a == "--orbifold") o.orbifold = next();
+  orb::bench::parse_bench_args(argc, argv, usage, o, [&](const std::string& a, auto& next, auto& rest) {
+    if (a == "--orbifold") o.orbifold = next();
     else if (a == "--reference") o.reference = next();
-    else if (a == "--cgal") o.cgal = next();
-    else if (a == "--cgal-max-vertices") o.cgal_max_vertices = std::atoi(next().c_str());
-    else if (a == "--json") o.json_out = next();
-    else if (a == "--noise") o.noise = std::atof(next().c_str());
-    else if (a == "--seed") o.seed = std::strtoull(next().c_str(), nullptr, 10);
-    else if (a == "--") { o.extra.assign(argv + i + 1, argv + argc); break; }
-    else usage("unknown argument '" + a + "'");
-  }
-  if (!sizes_given && meshes.empty()) sizes = {10000, 40000, 160000, 650000};
-  for (int n : sizes) {
-    if (n < 1) usage("sizes must be positive");
-    Case c;
-    c.target = n;
-    o.cases.push_back(c);
-  }
-  for (auto& m : meshes) o.cases.push_back(m);
+    else if (a == "--") o.extra = rest();
+    else return false;
+    return true;
+  });
   return o;
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 // Small helpers shared by every test executable (they need GoogleTest only, no orbifold layer).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -54,5 +58,27 @@ public:
 private:
   std::filesystem::path p_;
 };
+
+/// s as one word for /bin/sh (in single quotes).
+inline std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+#ifdef ORB_CLI
+/// Runs the built CLI with `args` (words already quoted), stdout to /dev/null and stderr to
+/// err_file; returns its exit code (-1 if it did not exit) and, when err is given, its stderr.
+inline int run_cli(const std::string& args, const std::string& err_file, std::string* err = nullptr) {
+  const int st = std::system((shell_quote(ORB_CLI) + " " + args + " > /dev/null 2> " + shell_quote(err_file)).c_str());
+  if (err) {
+    std::ifstream in(err_file);
+    std::stringstream s;
+    s << in.rdbuf();
+    *err = s.str();
+  }
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+#endif
 
 }  // namespace orb::test

@@ -1,7 +1,6 @@
 // Kinds "map" and "pattern" and their verbs: the files the issue asks for, read back and checked
 // against the mathematics (locations reproduce the images, the texture is group invariant).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <fstream>
 #include <sstream>
 #include "orbifold/analysis/symmetric_pattern.h"
@@ -13,6 +12,8 @@
 #include "../test_helpers.h"
 
 namespace fs = std::filesystem;
+using orb::test::run_cli;
+using orb::test::shell_quote;
 using nlohmann::json;
 using namespace orb;
 
@@ -29,17 +30,6 @@ std::vector<std::string> lines_of(const std::string& p) {
   std::vector<std::string> out;
   for (std::string l; std::getline(in, l);) out.push_back(l);
   return out;
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-int cli(const std::string& args, const std::string& err_file) {
-  const int st = std::system((quote(ORB_CLI) + " " + args + " > /dev/null 2> " + quote(err_file)).c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
 }  // namespace
@@ -94,15 +84,19 @@ TEST(MapVerb, IdentityOnTheSameMeshAndBadMarksExit2) {
   const test::TempDir t("orb_map_verb");
   const TriMesh a = make_bumpy_blob(2, 0.3, 4);
   write_mesh(t / "a.obj", a);
-  ASSERT_EQ(cli("map " + quote(t / "a.obj") + " " + quote(t / "a.obj") + " --group 442 --cones-a 0,5,9 --cones-b 0,5,9 --no-png --out " +
-                    quote(t / "o"), t / "err"), 0);
+  ASSERT_EQ(run_cli("map " + shell_quote(t / "a.obj") + " " + shell_quote(t / "a.obj") +
+                        " --group 442 --cones-a 0,5,9 --cones-b 0,5,9 --no-png --out " + shell_quote(t / "o"),
+                    t / "err"),
+            0);
   const json sum = read_json(t / "o/summary.json");
   EXPECT_EQ(sum.at("status"), "ok");
   EXPECT_LT(sum.at("round_trip").at("a_b_a").at("max").get<double>(), 1e-9);
   const TriMesh moved = read_mesh(t / "o/a_to_b.obj");
   EXPECT_LT((moved.V - a.V).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_EQ(cli("map " + quote(t / "a.obj") + " " + quote(t / "a.obj") + " --group 442 --cones-a 0,5 --cones-b 0,5,9 --out " +
-                    quote(t / "o2"), t / "err"), 2);
+  EXPECT_EQ(run_cli("map " + shell_quote(t / "a.obj") + " " + shell_quote(t / "a.obj") +
+                        " --group 442 --cones-a 0,5 --cones-b 0,5,9 --out " + shell_quote(t / "o2"),
+                    t / "err"),
+            2);
   EXPECT_FALSE(fs::exists(t / "o2"));
 }
 

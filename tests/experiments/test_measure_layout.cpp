@@ -22,6 +22,8 @@
 using namespace orb;
 using nlohmann::json;
 namespace fs = std::filesystem;
+using orb::test::run_cli;
+using orb::test::shell_quote;
 
 namespace {
 
@@ -32,22 +34,6 @@ json read_json(const std::string& p) {
 }
 
 void write_text(const std::string& p, const std::string& s) { std::ofstream(p) << s; }
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-/// Runs the CLI; returns its exit code and stderr.
-int cli(const std::string& args, const std::string& err_file, std::string* err) {
-  const int st = std::system((quote(ORB_CLI) + " " + args + " > /dev/null 2> " + quote(err_file)).c_str());
-  std::ifstream in(err_file);
-  std::stringstream s;
-  s << in.rdbuf();
-  *err = s.str();
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 template <class F>
 std::string message_of(F&& f) {
@@ -93,13 +79,15 @@ TEST(MeasureLayout, OwnEmbeddingReproducesEmbedsDistortionBlock) {
   }
   // The CLI writes the same block under the same keys.
   std::string err;
-  ASSERT_EQ(cli("measure " + quote(t / "mesh.obj") + " " + quote(t / "442/embedding.obj") + " --out " + quote(t / "m"),
-                t / "err", &err),
+  ASSERT_EQ(run_cli("measure " + shell_quote(t / "mesh.obj") + " " + shell_quote(t / "442/embedding.obj") + " --out " +
+                        shell_quote(t / "m"),
+                    t / "err", &err),
             2)
       << "mesh.obj does not exist yet: " << err;
   write_mesh(t / "mesh.obj", make_icosphere(2));
-  ASSERT_EQ(cli("measure " + quote(t / "mesh.obj") + " " + quote(t / "442/embedding.obj") + " --out " + quote(t / "m"),
-                t / "err", &err),
+  ASSERT_EQ(run_cli("measure " + shell_quote(t / "mesh.obj") + " " + shell_quote(t / "442/embedding.obj") + " --out " +
+                        shell_quote(t / "m"),
+                    t / "err", &err),
             0)
       << err;
   const json ms = read_json(t / "m/summary.json"), es = read_json(t / "442/summary.json");
@@ -260,15 +248,18 @@ TEST(MeasureLayout, BadInputIsRefusedNamingWhatWasFound) {
 
   // The CLI: exit 2, one line naming the problem, no output folder.
   std::string err;
-  EXPECT_EQ(cli("measure " + quote(t / "novt.obj") + " --out " + quote(t / "o1"), t / "err", &err), 2);
+  EXPECT_EQ(run_cli("measure " + shell_quote(t / "novt.obj") + " --out " + shell_quote(t / "o1"), t / "err", &err), 2);
   EXPECT_NE(err.find("orbifold: "), std::string::npos);
   EXPECT_NE(err.find("no vt lines"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(t / "o1"));
   write_obj(t / "one.obj", one);
-  EXPECT_EQ(cli("measure " + quote(t / "one.obj") + " " + quote(t / "two.obj") + " --out " + quote(t / "o2"), t / "err", &err), 2);
+  EXPECT_EQ(run_cli("measure " + shell_quote(t / "one.obj") + " " + shell_quote(t / "two.obj") + " --out " +
+                        shell_quote(t / "o2"),
+                    t / "err", &err),
+            2);
   EXPECT_NE(err.find("face count mismatch"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(t / "o2"));
-  EXPECT_EQ(cli("measure " + quote(t / "nan.obj") + " --out " + quote(t / "o3"), t / "err", &err), 2);
+  EXPECT_EQ(run_cli("measure " + shell_quote(t / "nan.obj") + " --out " + shell_quote(t / "o3"), t / "err", &err), 2);
   EXPECT_NE(err.find("found 'nan'"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(t / "o3"));
 }

@@ -2,7 +2,6 @@
 // region and the hint, summary.json's status and findings), an extreme tile shape is refused
 // before any work (exit 2, no output folder).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,24 +13,10 @@
 
 using nlohmann::json;
 namespace fs = std::filesystem;
+using orb::test::run_cli;
+using orb::test::shell_quote;
 
 namespace {
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-/// Runs the CLI; returns its exit code and stderr.
-int cli(const std::string& args, const std::string& err_file, std::string* err) {
-  const int st = std::system((quote(ORB_CLI) + " " + args + " > /dev/null 2> " + quote(err_file)).c_str());
-  std::ifstream in(err_file);
-  std::stringstream s;
-  s << in.rdbuf();
-  *err = s.str();
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 }  // namespace
 
@@ -40,9 +25,9 @@ TEST(StatusCli, CollapsedProtrusionIsAWarningWithExitZero) {
   const orb::test::TempDir t("orb_status");
   orb::write_obj(t / "capsule.obj", orb::test::capsule(32));
   std::string err;
-  const int code = cli("embed " + quote(t / "capsule.obj") + " --group 442 --cones 24,28,32 --no-png --no-svg --out " +
-                           quote(t / "out"),
-                       t / "err", &err);
+  const int code = run_cli("embed " + shell_quote(t / "capsule.obj") +
+                               " --group 442 --cones 24,28,32 --no-png --no-svg --out " + shell_quote(t / "out"),
+                           t / "err", &err);
   EXPECT_EQ(code, 0) << err;
   EXPECT_NE(err.find("orbifold: warning (collapsed-faces): "), std::string::npos) << err;
   EXPECT_NE(err.find("--cones auto"), std::string::npos) << err;
@@ -68,8 +53,9 @@ TEST(StatusCli, ExtremeTileShapeIsRefusedBeforeAnyWork) {
   const orb::test::TempDir t("orb_status");
   orb::write_obj(t / "ico.obj", orb::make_icosphere(2));
   std::string err;
-  EXPECT_EQ(cli("embed " + quote(t / "ico.obj") + " --group 2222 --tile-shape 1e10,0,0,1e-10 --out " + quote(t / "o"),
-                t / "err", &err),
+  EXPECT_EQ(run_cli("embed " + shell_quote(t / "ico.obj") + " --group 2222 --tile-shape 1e10,0,0,1e-10 --out " +
+                        shell_quote(t / "o"),
+                    t / "err", &err),
             2);
   EXPECT_NE(err.find("tile_shape stretches the tile by 1e+20"), std::string::npos) << err;
   EXPECT_EQ(err.find('\n'), err.size() - 1) << "one line: " << err;
