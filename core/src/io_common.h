@@ -1,7 +1,8 @@
 #pragma once
-// Private to the mesh readers and writers (io_common.cpp, io_obj.cpp, io_off.cpp, io_ply.cpp): the
-// whole-file buffer, the number scanners and the line cursor every text reader uses, and the
-// number formatting the writers share. The scanners are inline: they run once per number read.
+// Private to the mesh readers and writers (io_common.cpp, io_obj.cpp, io_off.cpp, io_ply.cpp) and
+// the UV layout reader (uv_obj.cpp): the whole-file buffer, the OBJ keyword, the number scanners
+// and the line cursor every text reader uses, and the number formatting the writers share. The
+// scanners are inline: they run once per number read.
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -23,6 +24,16 @@ constexpr long long kMaxCount = std::numeric_limits<int>::max() - 1;
 
 inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 inline bool is_ws_or_nl(char c) { return is_space(c) || c == '\n'; }
+
+/// The statement keyword of an OBJ line [p, eol) ("v", "vt", "f", ...; empty for blank and
+/// comment lines).
+inline std::string_view obj_keyword(const char* p, const char* eol) {
+  while (p < eol && is_space(*p)) ++p;
+  if (p >= eol || *p == '#') return {};
+  const char* k = p;
+  while (p < eol && !is_space(*p)) ++p;
+  return {k, static_cast<size_t>(p - k)};
+}
 
 /// Printable, quoted, truncated rendering of the token at p (for "found ..." in messages).
 std::string describe_token(const char* p, const char* end);

@@ -22,17 +22,6 @@ namespace orb {
 
 using namespace io_detail;
 
-namespace {
-/// The statement keyword of an OBJ line ("v", "f", ...; empty for blank and comment lines).
-inline std::string_view obj_keyword(const char* p, const char* eol) {
-  while (p < eol && is_space(*p)) ++p;
-  if (p >= eol || *p == '#') return {};
-  const char* k = p;
-  while (p < eol && !is_space(*p)) ++p;
-  return {k, static_cast<size_t>(p - k)};
-}
-}  // namespace
-
 PolyMesh read_obj_buffer(std::string_view bytes, const std::string& name) {
   check_text(bytes, name);
   const char* p = bytes.data();
