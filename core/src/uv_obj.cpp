@@ -24,7 +24,14 @@ std::string quoted(std::string_view t) {
   return "'" + (t.size() > 32 ? std::string(t.substr(0, 32)) + "..." : std::string(t)) + "'";
 }
 
-/// One line of the file: the text before its first '#', with the line number for messages.
+/// An index i (1-based, or negative relative) into `count` items as 0-based; -1 if out of range.
+inline long long resolve(long long i, long long count) {
+  const long long idx = i > 0 ? i - 1 : count + i;
+  return i == 0 || idx < 0 || idx >= count ? -1 : idx;
+}
+
+/// One line of the file [p, end) with its line number for messages; a '#' ends it (the text
+/// after it is a comment).
 struct Line {
   const std::string* name;
   long long no;
@@ -34,27 +41,36 @@ struct Line {
   [[noreturn]] void fail(const std::string& expected, const std::string& found) const {
     throw IOError(*name + ":" + std::to_string(no) + ": expected " + expected + ", found " + found);
   }
+  bool token_ends(const char* q) const { return q >= end || is_space(*q) || *q == '#'; }
+  /// Skips white space; at a '#' the line ends there.
+  void skip_ws() {
+    while (p < end && is_space(*p)) ++p;
+    if (p < end && *p == '#') end = p;
+  }
   /// The next whitespace-separated token (empty at the end of the line).
   std::string_view token() {
-    while (p < end && is_space(*p)) ++p;
+    skip_ws();
     const char* b = p;
-    while (p < end && !is_space(*p)) ++p;
+    while (!token_ends(p)) ++p;
     return {b, static_cast<size_t>(p - b)};
   }
   /// A finite number token; `what` names it in the message.
   double number(const char* what) {
-    const std::string_view t = token();
-    if (t.empty()) fail(what, "end of line");
-    const char* e = t.data() + t.size();
+    skip_ws();
+    const char* b = p;
     double x = 0;
-    const char* after = scan_real(t.data(), e, x);
-    if (after != e) {  // what from_chars does not read (hexadecimal floats): strtod, as before
+    const char* after = p < end ? scan_real(p, end, x) : nullptr;
+    if (after && token_ends(after)) {
+      p = after;
+    } else {  // end of line, a malformed token, or what from_chars does not read (hexadecimal): strtod
+      const std::string_view t = token();
+      if (t.empty()) fail(what, "end of line");
       const std::string s(t);
       char* se = nullptr;
       x = std::strtod(s.c_str(), &se);
       if (se == s.c_str() || *se != '\0') fail(what, quoted(t));
     }
-    if (!std::isfinite(x)) fail(std::string("a finite ") + what, quoted(t));
+    if (!std::isfinite(x)) fail(std::string("a finite ") + what, quoted({b, static_cast<size_t>(p - b)}));
     return x;
   }
   /// A 1-based (or negative relative) index token into `count` items; returns 0-based.
@@ -65,8 +81,8 @@ struct Line {
     long long i = 0;
     const auto r = std::from_chars(b, e, i);
     if (t.empty() || r.ec != std::errc() || r.ptr != e) fail(std::string("a ") + what + " index", quoted(t));
-    const long long idx = i > 0 ? i - 1 : count + i;
-    if (i == 0 || idx < 0 || idx >= count)
+    const long long idx = resolve(i, count);
+    if (idx < 0)
       fail(std::string("a ") + what + " index in 1.." + std::to_string(count) + " (or -" + std::to_string(count) +
                "..-1)",
            quoted(t) + " (" + std::to_string(count) + " " + what + " lines so far)");
@@ -76,14 +92,40 @@ struct Line {
 
 enum class Statement { Other, V, Vt, F };
 
-/// The statement of the line [p, eol) (text after a '#' is a comment) and where it ends.
-inline Statement statement(const char* p, const char* eol, const char** text_end, const char** kw_end) {
-  const void* hash = std::memchr(p, '#', static_cast<size_t>(eol - p));
-  *text_end = hash ? static_cast<const char*>(hash) : eol;
-  const std::string_view kw = obj_keyword(p, *text_end);
+/// The statement of the line [p, eol) (its first token, up to a '#': the rest is a comment) and
+/// where it ends.
+inline Statement statement(const char* p, const char* eol, const char** kw_end) {
+  std::string_view kw = obj_keyword(p, eol);
+  if (const void* hash = std::memchr(kw.data(), '#', kw.size()))
+    kw = kw.substr(0, static_cast<size_t>(static_cast<const char*>(hash) - kw.data()));
   *kw_end = kw.data() + kw.size();
   if (kw.size() == 1) return kw[0] == 'v' ? Statement::V : kw[0] == 'f' ? Statement::F : Statement::Other;
   return kw.size() == 2 && kw[0] == 'v' && kw[1] == 't' ? Statement::Vt : Statement::Other;
+}
+
+/// The common face line "f v/vt[/vn] v/vt[/vn] v/vt[/vn]" with indices in range, read in one
+/// pass into v[3], t[3]; false for anything else (the exact reading then judges the line).
+inline bool simple_face(Line& l, long long nv, long long nt, int v[3], int t[3]) {
+  for (int k = 0; k < 3; ++k) {
+    l.skip_ws();
+    long long i = 0, j = 0;
+    auto r = std::from_chars(l.p, l.end, i);
+    if (r.ec != std::errc() || r.ptr >= l.end || *r.ptr != '/') return false;
+    r = std::from_chars(r.ptr + 1, l.end, j);
+    if (r.ec != std::errc()) return false;
+    const char* q = r.ptr;
+    if (q < l.end && *q == '/')
+      while (!l.token_ends(++q)) {}  // the normal index is not needed (nor read)
+    else if (!l.token_ends(q))
+      return false;
+    const long long iv = resolve(i, nv), it = resolve(j, nt);
+    if (iv < 0 || it < 0) return false;
+    v[k] = static_cast<int>(iv);
+    t[k] = static_cast<int>(it);
+    l.p = q;
+  }
+  l.skip_ws();
+  return l.p >= l.end;
 }
 
 template <class M>
@@ -105,8 +147,8 @@ UvObj read_uv_obj_buffer(std::string_view bytes, const std::string& name) {
   for (const char* q = p; q < end;) {
     const char* eol = static_cast<const char*>(std::memchr(q, '\n', static_cast<size_t>(end - q)));
     if (!eol) eol = end;
-    const char *text_end, *kw_end;
-    switch (statement(q, eol, &text_end, &kw_end)) {
+    const char* kw_end;
+    switch (statement(q, eol, &kw_end)) {
       case Statement::V: ++count_v; break;
       case Statement::Vt: ++count_vt; break;
       case Statement::F: ++count_f; break;
@@ -127,9 +169,9 @@ UvObj read_uv_obj_buffer(std::string_view bytes, const std::string& name) {
     ++line;
     const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
     if (!eol) eol = end;
-    const char *text_end, *kw_end;
-    const Statement s = statement(p, eol, &text_end, &kw_end);
-    Line l{&name, line, kw_end, text_end};
+    const char* kw_end;
+    const Statement s = statement(p, eol, &kw_end);
+    Line l{&name, line, kw_end, eol};
     p = eol < end ? eol + 1 : end;
     if (s == Statement::V) {
       ORB_ASSERT(nv < count_v, "read_uv_obj: more v lines than counted");
@@ -143,6 +185,15 @@ UvObj read_uv_obj_buffer(std::string_view bytes, const std::string& name) {
       o.uv(nt, 1) = l.number("v coordinate");
       ++nt;
     } else if (s == Statement::F) {
+      ORB_ASSERT(faces < count_f, "read_uv_obj: more f lines than counted");
+      int fv[3], ft[3];
+      const Line start = l;
+      if (simple_face(l, nv, nt, fv, ft)) {
+        for (int k = 0; k < 3; ++k) o.F(faces, k) = fv[k], o.Fuv(faces, k) = ft[k];
+        ++faces;
+        continue;
+      }
+      l = start;
       std::string_view corners[3];
       int n = 0;
       for (std::string_view t = l.token(); !t.empty(); t = l.token()) {
@@ -150,7 +201,6 @@ UvObj read_uv_obj_buffer(std::string_view bytes, const std::string& name) {
         ++n;
       }
       if (n != 3) l.fail("a triangle (3 corners)", "a face with " + std::to_string(n) + " corners");
-      ORB_ASSERT(faces < count_f, "read_uv_obj: more f lines than counted");
       const Eigen::Index f = faces++;
       for (int k = 0; k < 3; ++k) {
         const std::string_view c = corners[k];
@@ -171,9 +221,11 @@ UvObj read_uv_obj_buffer(std::string_view bytes, const std::string& name) {
   if (nt == 0)
     throw IOError(name + ": no vt lines (" + std::to_string(nv) + " v lines, " + std::to_string(faces) +
                   " faces): not a UV layout; expected vt lines and faces f v/vt");
-  if (bare_line) Line{&name, bare_line, nullptr, nullptr}.fail("a corner with a texture index (v/vt or v/vt/vn)", quoted(bare_corner));
+  if (bare_line)
+    Line{&name, bare_line, nullptr, nullptr}.fail("a corner with a texture index (v/vt or v/vt/vn)", quoted(bare_corner));
   if (faces == 0) throw IOError(name + ": no faces (expected f v/vt v/vt v/vt lines)");
-  ORB_ASSERT(nv == count_v && nt == count_vt && faces == count_f, "read_uv_obj: statement counts changed between passes");
+  ORB_ASSERT(nv == count_v && nt == count_vt && faces == count_f,
+             "read_uv_obj: statement counts changed between passes");
   return o;
 }
 

@@ -45,7 +45,7 @@ TEST(UvObj, TheFormsUvToolsWriteGiveTheSameLayout) {
   const UvObj a = read_uv_obj_buffer(plain, "a.obj");
   const std::string other =
       "\xEF\xBB\xBF# made by a UV tool\r\nmtllib x.mtl\r\nv 0 0 0 1\r\nv 1.0 0 0 # a comment\r\nv 0 +1 0\r\n"
-      "vn 0 0 1\r\nvt 0 0 0\r\nvt 0x1p0 0\r\nvt 0 1e0\r\ng part\r\nusemtl m\r\n  f\t1/1/1 -2/-2/1 3/-1/1\r\n";
+      "vn 0 0 1\r\nvt 0 0 0\r\nvt 0x1p0 0#c\r\nvt 0 1e0\r\ng part\r\nusemtl m\r\n  f\t1/1/1 -2/-2/ 3/-1#c\r\n";
   const UvObj b = read_uv_obj_buffer(other, "b.obj");
   EXPECT_TRUE(same_bits(a.V, b.V));
   EXPECT_TRUE(same_bits(a.uv, b.uv));
