@@ -1,6 +1,5 @@
 // `orbifold cetm`: CETM beside the orbifold embedding on the same cut disk, from the command line.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -13,18 +12,7 @@
 
 using namespace orb;
 
-namespace {
-
-int run_cli(const std::string& args, const std::string& err_file, std::string* err) {
-  const int st = std::system(("'" + std::string(ORB_CLI) + "' " + args + " > /dev/null 2> '" + err_file + "'").c_str());
-  std::ifstream in(err_file);
-  std::stringstream s;
-  s << in.rdbuf();
-  *err = s.str();
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-}  // namespace
+using orb::test::run_cli;
 
 TEST(CetmCli, WritesBothMapsOnTheSameCutAndTheComparison) {
   test::TempDir dir("orb_cetm_cli");

@@ -2,7 +2,6 @@
 // the method folder's statistics; every method folder has its map, picture, histogram and PLY;
 // the overlaid histograms share their bins; bad method lists are ConfigErrors naming the key.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -175,22 +174,17 @@ TEST(CompareKind, GroupWithoutConesRunsWithAnErrorRowForCetm) {
 
 namespace {
 
-int run_cli(const std::string& args, std::string* err, const test::TempDir& dir) {
-  const std::string errf = dir / "stderr.txt";
-  const int st = std::system((std::string(ORB_CLI) + " " + args + " > /dev/null 2> " + errf).c_str());
-  std::ifstream in(errf);
-  std::stringstream s;
-  s << in.rdbuf();
-  *err = s.str();
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
 TEST(CompareVerb, WritesTheKindsFolderAndNamesBadMethods) {
   test::TempDir dir("orb_compare_cli");
   std::string err;
-  ASSERT_EQ(run_cli("generate bumpy_blob -p subdivisions=2 --out " + (dir / "m.obj"), &err, dir), 0) << err;
-  EXPECT_EQ(run_cli("compare " + (dir / "m.obj") + " --group 333 --methods orbifold,fixed-circle --no-png --out " +
-                        (dir / "c"), &err, dir), 0) << err;
+  ASSERT_EQ(test::run_cli("generate bumpy_blob -p subdivisions=2 --out " + (dir / "m.obj"), dir / "stderr.txt", &err),
+            0)
+      << err;
+  EXPECT_EQ(test::run_cli("compare " + (dir / "m.obj") +
+                              " --group 333 --methods orbifold,fixed-circle --no-png --out " + (dir / "c"),
+                          dir / "stderr.txt", &err),
+            0)
+      << err;
   const auto rows = read_csv(dir / "c/compare.csv");
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1][0], "orbifold");
@@ -198,7 +192,9 @@ TEST(CompareVerb, WritesTheKindsFolderAndNamesBadMethods) {
   EXPECT_FALSE(fs::exists(dir / "c/histograms.png"));
   EXPECT_TRUE(fs::exists(dir / "c/histograms.csv"));
   EXPECT_EQ(read_json(dir / "c/config.resolved.json")["kind"], "compare");
-  EXPECT_EQ(run_cli("compare " + (dir / "m.obj") + " --methods orbifold,bff --out " + (dir / "d"), &err, dir), 2);
+  EXPECT_EQ(test::run_cli("compare " + (dir / "m.obj") + " --methods orbifold,bff --out " + (dir / "d"),
+                          dir / "stderr.txt", &err),
+            2);
   EXPECT_NE(err.find("unknown method 'bff'"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "d"));
 }
