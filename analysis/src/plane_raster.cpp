@@ -150,4 +150,103 @@ void stamp_raster(const ClassRaster& src, const DeviceMap& to_dest, const std::u
   }
 }
 
+namespace {
+
+// The fraction of a unit pixel whose points x have (x - centre) . e <= t, e a unit vector: the
+// CDF of the sum of uniform variables on [-p, p] and [-q, q] (p = max(|ex|, |ey|) / 2, q the
+// other), whose antiderivative pieces R give it in closed form.
+struct PixelProfile {
+  double p = 0.5, q = 0;
+  explicit PixelProfile(double ex, double ey)
+      : p(0.5 * std::max(std::abs(ex), std::abs(ey))), q(0.5 * std::min(std::abs(ex), std::abs(ey))) {}
+  double R(double z) const {  // integral of clamp((s + p) / 2p, 0, 1) from -inf to z
+    if (z <= -p) return 0;
+    if (z >= p) return z;
+    return (z + p) * (z + p) / (4 * p);
+  }
+  double cdf(double t) const {
+    if (q < 1e-9) return std::clamp((t + p) / (2 * p), 0.0, 1.0);
+    return std::clamp((R(t + q) - R(t - q)) / (2 * q), 0.0, 1.0);
+  }
+  double reach() const { return p + q; }  // |t| beyond which cdf is 0 or 1
+};
+
+}  // namespace
+
+void draw_segments(const double* P, const std::uint64_t* segments, size_t n, double width, std::uint32_t colour,
+                   double alpha, std::uint32_t* pixels, int stride, int w, int h) {
+  if (n == 0 || w <= 0 || h <= 0) return;
+  ORB_ASSERT(width > 0 && width <= 4 && alpha >= 0 && alpha <= 1, "draw_segments: width or alpha out of range");
+  const double half = 0.5 * width;
+  // The coverage buffer spans the segments' bounding box (a tiling's image is a small part of it).
+  double bx0 = 1e300, by0 = 1e300, bx1 = -1e300, by1 = -1e300;
+  for (size_t k = 0; k < n; ++k)
+    for (const size_t v : {static_cast<size_t>(segments[k] >> 32), static_cast<size_t>(segments[k] & 0xffffffffu)}) {
+      bx0 = std::min(bx0, P[2 * v]);
+      bx1 = std::max(bx1, P[2 * v]);
+      by0 = std::min(by0, P[2 * v + 1]);
+      by1 = std::max(by1, P[2 * v + 1]);
+    }
+  const int x0 = std::max(0, static_cast<int>(std::floor(bx0 - half - 1))), y0 = std::max(0, static_cast<int>(std::floor(by0 - half - 1)));
+  const int x1 = std::min(w - 1, static_cast<int>(std::ceil(bx1 + half + 1))), y1 = std::min(h - 1, static_cast<int>(std::ceil(by1 + half + 1)));
+  if (x0 > x1 || y0 > y1) return;
+  const int cw = x1 - x0 + 1, ch = y1 - y0 + 1;
+  std::vector<float> cov(static_cast<size_t>(cw) * ch, 1.0f);  // 1 - coverage of the union
+  for (size_t k = 0; k < n; ++k) {
+    const size_t a = static_cast<size_t>(segments[k] >> 32), b = static_cast<size_t>(segments[k] & 0xffffffffu);
+    const double ax = P[2 * a], ay = P[2 * a + 1], dx = P[2 * b] - ax, dy = P[2 * b + 1] - ay;
+    const double len = std::hypot(dx, dy);
+    if (!(len > 0)) continue;
+    const double tx = dx / len, ty = dy / len;  // along; the normal is (-ty, tx)
+    // The pixel's profile across the line and along it (the same, the directions being normal).
+    const PixelProfile prof(tx, ty);
+    const double r = prof.reach();
+    // Walk the major axis; across it the pixels whose profile meets the strip.
+    const bool xmajor = std::abs(tx) >= std::abs(ty);
+    const double am = xmajor ? ax : ay, an = xmajor ? ay : ax;  // a in (major, minor)
+    const double tm = xmajor ? tx : ty, tn = xmajor ? ty : tx;
+    const double slope = tn / tm, reach = (half + r) / std::abs(tm);
+    const double m_lo = std::min(am, am + len * tm) - r, m_hi = std::max(am, am + len * tm) + r;
+    const int mlim = xmajor ? w : h, nlim = xmajor ? h : w;
+    const int i0 = std::max(0, static_cast<int>(std::ceil(m_lo - 0.5))), i1 = std::min(mlim - 1, static_cast<int>(std::floor(m_hi - 0.5)));
+    for (int i = i0; i <= i1; ++i) {
+      const double qm = i + 0.5;
+      const double nl = an + (qm - am) * slope;  // the line's minor coordinate at qm
+      const int j0 = std::max(0, static_cast<int>(std::ceil(nl - reach - 0.5)));
+      const int j1 = std::min(nlim - 1, static_cast<int>(std::floor(nl + reach - 0.5)));
+      for (int j = j0; j <= j1; ++j) {
+        const double qn = j + 0.5;
+        const double qx = xmajor ? qm : qn, qy = xmajor ? qn : qm;
+        const double rx = qx - ax, ry = qy - ay;
+        const double d = -rx * ty + ry * tx, s = rx * tx + ry * ty;
+        // Across: the pixel's share in the strip |d'| <= w/2 (exact for a long line); along:
+        // its share in [0, len].
+        const double across = prof.cdf(half - d) - prof.cdf(-half - d);
+        if (across <= 0) continue;
+        const double along = prof.cdf(len - s) - prof.cdf(-s);
+        if (along <= 0) continue;
+        const int px = static_cast<int>(qx), py = static_cast<int>(qy);
+        if (px < x0 || px > x1 || py < y0 || py > y1) continue;
+        cov[static_cast<size_t>(py - y0) * cw + (px - x0)] *= static_cast<float>(1 - std::min(1.0, across * along));
+      }
+    }
+  }
+  const double cr = colour >> 16 & 255, cg = colour >> 8 & 255, cb = colour & 255;
+  for (int y = y0; y <= y1; ++y) {
+    const float* crow = cov.data() + static_cast<size_t>(y - y0) * cw;
+    std::uint32_t* row = pixels + static_cast<size_t>(y) * stride;
+    for (int x = x0; x <= x1; ++x) {
+      const float c = 1 - crow[x - x0];
+      if (c <= 0) continue;
+      const double t = alpha * c;
+      const std::uint32_t p = row[x];
+      auto mixc = [&](int shift, double col) {
+        const double v = (p >> shift & 255) * (1 - t) + col * t;
+        return static_cast<std::uint32_t>(v + 0.5) << shift;
+      };
+      row[x] = (p & 0xff000000u) | mixc(16, cr) | mixc(8, cg) | mixc(0, cb);
+    }
+  }
+}
+
 }  // namespace orb

@@ -9,7 +9,7 @@
 // bin. PNG: the faces are rasterized once into a class raster at the picture's resolution
 // (plane_raster.h: pixel-centre sampling, what Cairo's aliased fill does) and every image of the
 // tiling is stamped from it under its isometry, so the cost is one pass over the faces plus the
-// pixels. SVG (and PNG with cairo_reference): each bin is filled as one Cairo path per group element.
+// pixels; the mesh edges are box-filtered lines drawn into the same pixels (draw_segments). SVG (and PNG with cairo_reference): each bin is filled as one Cairo path per group element.
 #include "orbifold/analysis/render.h"
 
 #include <cairo-svg.h>
@@ -369,9 +369,14 @@ void device_positions(const Scene& sc, const Isometry& g, std::vector<double>& P
   }
 }
 
-// Edge lines and the strokes of zero-area faces of one image (positions P).
+double edge_width(const View& v) { return std::max(0.6, 0.5 * v.u); }
+double edge_alpha(const Scene& sc, bool full) { return full ? sc.edge_alpha : 0.8 * sc.edge_alpha; }
+
+// The strokes of zero-area faces of one image (positions P).
+void draw_degenerate_faces(cairo_t* cr, const Scene& sc, bool full, const std::vector<double>& P);
+
+// Edge lines and the strokes of zero-area faces of one image (positions P), with Cairo.
 void draw_mesh_lines(cairo_t* cr, const Scene& sc, bool full, const std::vector<double>& P) {
-  const RowMat3i& F = *sc.pic->F;
   const View& v = sc.view;
   if (!sc.edges.empty()) {
     cairo_new_path(cr);
@@ -380,12 +385,17 @@ void draw_mesh_lines(cairo_t* cr, const Scene& sc, bool full, const std::vector<
       cairo_move_to(cr, P[2 * a], P[2 * a + 1]);
       cairo_line_to(cr, P[2 * b], P[2 * b + 1]);
     }
-    cairo_set_line_width(cr, std::max(0.6, 0.5 * v.u));
+    cairo_set_line_width(cr, edge_width(v));
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-    set_rgb(cr, kEdge, full ? sc.edge_alpha : 0.8 * sc.edge_alpha);
+    set_rgb(cr, kEdge, edge_alpha(sc, full));
     cairo_stroke(cr);
   }
+  draw_degenerate_faces(cr, sc, full, P);
+}
 
+void draw_degenerate_faces(cairo_t* cr, const Scene& sc, bool full, const std::vector<double>& P) {
+  const RowMat3i& F = *sc.pic->F;
+  const View& v = sc.view;
   if (sc.cls.degenerate > 0) {
     // Zero-area faces cannot be filled: stroke them (round caps make even a point visible).
     cairo_new_path(cr);
@@ -474,7 +484,7 @@ ClassRaster rasterize_image(const Scene& sc, const std::vector<double>& P, int W
 // the aliased Cairo fill), the identity's raster painted exactly; a tiling's other images are
 // rasterized again when the faces are large on the picture, else stamped from the identity's
 // raster under the isometry conjugated into device coordinates (nearest source pixel). Each
-// image's lines are then drawn by Cairo.
+// image's edges are then drawn into the pixels (draw_segments), its zero-area faces by Cairo.
 void draw_meshes_rasterized(cairo_t* cr, const Scene& sc) {
   const RowMat3i& F = *sc.pic->F;
   const View& v = sc.view;
@@ -519,8 +529,13 @@ void draw_meshes_rasterized(cairo_t* cr, const Scene& sc) {
       m.t = o + S * (g.A * (corner - Si * o) + g.t - corner);
       stamp_raster(raster, m, light.data(), pixels, stride, W, H, true);
     }
+    // The edges as box-filtered lines into the pixels (plane_raster.h: the look of Cairo's
+    // stroke of them, at a fraction of its cost), the zero-area faces stroked by Cairo.
+    if (!sc.edges.empty())
+      draw_segments(P.data(), sc.edges.data(), sc.edges.size(), edge_width(v), cairo_pixel(kEdge) & 0xffffffu,
+                    edge_alpha(sc, id), pixels, stride, W, H);
     cairo_surface_mark_dirty(surf);
-    if (lines) draw_mesh_lines(cr, sc, id, P);
+    if (sc.cls.degenerate > 0) draw_degenerate_faces(cr, sc, id, P);
     progress_fraction(double(i + 1) / double(sc.elems.size()));
   }
 }

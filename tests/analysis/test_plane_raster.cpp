@@ -6,8 +6,11 @@
 
 #include <cairo.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -500,4 +503,151 @@ TEST(PngEncode, DecodesToTheSamePixels) {
   const std::string msg = orb::test::message_of<orb::IOError>(
       [&] { orb::detail::write_png_rgb(dir.path().string() + "/no/such/dir/x.png", "x.png", one.data(), 2, 2, 2); });
   EXPECT_NE(msg.find("x.png"), std::string::npos) << msg;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Edges drawn into the pixels (draw_segments) against Cairo's stroke of them.
+
+namespace {
+
+// Darkness of a white image after drawing: sum over pixels and channels of (255 - v) / 255 / 3.
+double ink(const std::vector<std::uint32_t>& px) {
+  double s = 0;
+  for (std::uint32_t p : px)
+    for (int k = 0; k < 3; ++k) s += (255 - static_cast<int>(p >> (8 * k) & 255)) / 255.0 / 3;
+  return s;
+}
+
+// Per-pixel channel difference statistics of two pictures of the same size.
+struct Difference {
+  double mean = 0;   // mean |difference| per channel, in 1/255
+  double within = 0; // fraction of pixels whose channels all differ by at most `tol`
+  int max = 0;
+};
+
+Difference difference(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b, int tol) {
+  Difference d;
+  EXPECT_EQ(a.size(), b.size());
+  if (a.size() != b.size() || a.empty()) return d;
+  long within = 0;
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    int m = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int e = std::abs(static_cast<int>(a[i] >> (8 * k) & 255) - static_cast<int>(b[i] >> (8 * k) & 255));
+      sum += e;
+      m = std::max(m, e);
+    }
+    within += m <= tol;
+    d.max = std::max(d.max, m);
+  }
+  d.mean = sum / (3.0 * a.size());
+  d.within = static_cast<double>(within) / a.size();
+  return d;
+}
+
+// Segments stroked by Cairo as one path (butt caps), on a white RGB24 surface.
+std::vector<std::uint32_t> cairo_segments(const std::vector<double>& P, const std::vector<std::uint64_t>& seg,
+                                          double width, double alpha, int W, int H) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+  cairo_t* cr = cairo_create(s);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_new_path(cr);
+  for (std::uint64_t e : seg) {
+    const size_t a = e >> 32, b = e & 0xffffffffu;
+    cairo_move_to(cr, P[2 * a], P[2 * a + 1]);
+    cairo_line_to(cr, P[2 * b], P[2 * b + 1]);
+  }
+  cairo_set_line_width(cr, width);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  cairo_set_source_rgba(cr, 0, 0, 0, alpha);
+  cairo_stroke(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(s);
+  std::vector<std::uint32_t> out;
+  const int stride = cairo_image_surface_get_stride(s) / 4;
+  const auto* d = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(s));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) out.push_back(d[static_cast<size_t>(y) * stride + x] & 0xffffffu);
+  cairo_surface_destroy(s);
+  return out;
+}
+
+std::vector<std::uint32_t> raster_segments(const std::vector<double>& P, const std::vector<std::uint64_t>& seg,
+                                           double width, double alpha, int W, int H) {
+  std::vector<std::uint32_t> px(static_cast<size_t>(W) * H, 0xffffffu);
+  orb::draw_segments(P.data(), seg.data(), seg.size(), width, 0x000000u, alpha, px.data(), W, W, H);
+  return px;
+}
+
+std::vector<std::uint64_t> grid_edges(const orb::RowMat3i& F) {
+  std::vector<std::uint64_t> e;
+  for (int f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint64_t u = F(f, k), v = F(f, (k + 1) % 3);
+      e.push_back(std::min(u, v) << 32 | std::max(u, v));
+    }
+  std::sort(e.begin(), e.end());
+  e.erase(std::unique(e.begin(), e.end()), e.end());
+  return e;
+}
+
+}  // namespace
+
+TEST(PlaneRaster, SegmentsGetTheirWidthTimesLengthOfInk) {
+  const int W = 64, H = 64;
+  // Horizontal, vertical, diagonal and steep segments, ends off the pixel grid; alpha 1.
+  const std::vector<std::array<double, 4>> cases = {
+      {5.3, 20.5, 50.7, 20.5}, {30.25, 4.1, 30.25, 60.3}, {6.2, 7.9, 55.1, 57.3}, {40.4, 3.3, 47.9, 61.2}, {8, 8, 9.5, 9}};
+  for (const auto& c : cases)
+    for (double w : {0.6, 1.0, 1.7}) {
+      const std::vector<double> P = {c[0], c[1], c[2], c[3]};
+      const std::vector<std::uint64_t> seg = {1};  // vertices 0 -> 1
+      const double len = std::hypot(c[2] - c[0], c[3] - c[1]);
+      const double got = ink(raster_segments(P, seg, w, 1.0, W, H));
+      // Each pixel rounds to 1/255: up to half of that per touched pixel (about 3 (w + 1) per unit length).
+      EXPECT_NEAR(got, w * len, 0.02 * w * len + 3 * (w + 1) * (len + 2) / 510) << c[0] << "," << c[1] << " w " << w;
+      const double cairo_ink = ink(cairo_segments(P, seg, w, 1.0, W, H));
+      EXPECT_NEAR(got, cairo_ink, 0.05 * cairo_ink) << c[0] << "," << c[1] << " w " << w;
+    }
+}
+
+TEST(PlaneRaster, MeshEdgesLookLikeCairosStroke) {
+  // The edges of a jittered grid (cells of 3 to 12 pixels: the picture draws edges from 2 pixels
+  // on) at the picture's line width and its alpha for that edge length (0.08 per pixel, at most
+  // 0.6): about the same ink as Cairo's antialiased stroke of the same path, and per pixel close
+  // to it. Coverages of overlapping segments combine as independent ones (1 - prod (1 - c)),
+  // near the union Cairo fills. Measured: ink -4 .. -1 %, mean difference 0.5-1.4 / 255, max 12-28.
+  for (double h : {3.0, 6.0, 12.0}) {
+    const int n = static_cast<int>(180 / h), W = 200, H = 200;
+    std::vector<double> P;
+    orb::RowMat3i F;
+    grid(n, 10, h, 0.3, 7, P, F);
+    const std::vector<std::uint64_t> seg = grid_edges(F);
+    const double alpha = std::min(0.6, 0.08 * h);
+    const std::vector<std::uint32_t> a = cairo_segments(P, seg, 0.6, alpha, W, H);
+    const std::vector<std::uint32_t> b = raster_segments(P, seg, 0.6, alpha, W, H);
+    const Difference d = difference(a, b, 16);
+    EXPECT_NEAR(ink(b), ink(a), 0.05 * ink(a)) << "h " << h;
+    EXPECT_LT(d.mean, 1.5) << "h " << h;
+    EXPECT_GT(d.within, 0.995) << "h " << h;
+    EXPECT_LE(d.max, 40) << "h " << h;
+  }
+}
+
+TEST(PlaneRaster, TilePngWithEdgesLooksLikeTheCairoPicture) {
+  // The whole tile picture with its edges (the default below max_edge_faces when they are 2
+  // pixels and longer) against the Cairo picture (cairo_reference: antialiased fills and strokes),
+  // in one flat colour so that the fills agree but along the mesh border and only the edges
+  // differ: by a fraction of the edge's alpha. Measured: mean 0.3-1.0 / 255, max 16-17.
+  orb::test::TempDir dir("orb_plane_raster");
+  for (int n : {30, 100}) {
+    Warped m(n);
+    m.val.resize(0);
+    const Pictures p = draw_both(m, {}, 600, true, dir.path().string());
+    const Difference d = difference(p.old_png.px, p.new_png.px, 16);
+    EXPECT_LT(d.mean, 1.5) << "n " << n;
+    EXPECT_GT(d.within, 0.999) << "n " << n;
+  }
 }

@@ -2,7 +2,8 @@
 // Triangles in the plane rasterized at the resolution of the image: one class id per pixel
 // (point sampling at the pixel centre, as Cairo's aliased fills), and the raster of one
 // embedding stamped under isometries of the device plane (the tiling picture's images), so a
-// picture costs its pixels plus one pass over the faces, whatever the number of images.
+// picture costs its pixels plus one pass over the faces, whatever the number of images; the mesh
+// edges drawn over it as box-filtered thin lines.
 #include <cstdint>
 #include <vector>
 #include <Eigen/Core>
@@ -50,5 +51,18 @@ struct DeviceMap {
 /// Precondition: palette has an entry for every class in src; to_dest invertible.
 void stamp_raster(const ClassRaster& src, const DeviceMap& to_dest, const std::uint32_t* palette,
                   std::uint32_t* pixels, int stride, int width, int height, bool close_seams = false);
+
+/// Thin antialiased line segments (the mesh edges of a picture) composited over a 32-bit image
+/// (`pixels`, `stride` pixels per row, width x height): segment k joins the device positions
+/// P[2a..2a+1] and P[2b..2b+1], (a, b) = (segments[k] >> 32, segments[k] & 0xffffffff). In the
+/// pixel with centre q a segment of length L covers ov(d - w/2, d + w/2) x ov'(s) (d: q's
+/// distance from its line, s: q's position along it, ov the overlap with [-1/2, 1/2], ov' that of
+/// [s - 1/2, s + 1/2] with [0, L]): box-filtered, so a pixel row or column crossed by the
+/// segment gets w in all. The segments' coverages add up per pixel and are clamped to 1, as one
+/// stroke of their union (Cairo's butt-capped stroke of one path), then each pixel is mixed
+/// towards `colour` (0xRRGGBB) by alpha x coverage. Cost: about 3 (w + 1) pixels per unit length.
+/// Precondition: indices valid, P finite, 0 < width <= 4, alpha in [0, 1].
+void draw_segments(const double* P, const std::uint64_t* segments, size_t n, double width, std::uint32_t colour,
+                   double alpha, std::uint32_t* pixels, int stride, int w, int h);
 
 }  // namespace orb

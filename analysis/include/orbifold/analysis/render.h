@@ -17,10 +17,11 @@ struct PictureOptions {
   /// (shorter ones only tint the fills grey; a tiling's images shrink its edges below it).
   double min_edge_pixels = 2.0;
   /// PNG drawn the previous way, the reference the default is tested and benchmarked against:
-  /// fills as Cairo paths, one per colour class and image (faces x images path segments), and
-  /// Cairo's PNG writer. Default: the faces rasterized once at the picture's resolution
+  /// fills as Cairo paths, one per colour class and image (faces x images path segments), edges
+  /// as Cairo strokes, and Cairo's PNG writer. Default: the faces rasterized once at the picture's resolution
   /// (analysis/plane_raster.h), a tiling's images stamped from that raster under the group's
-  /// isometries (or rasterized again when faces are large on the picture), png_encode.h.
+  /// isometries (or rasterized again when faces are large on the picture), the edges drawn into
+  /// the same pixels (plane_raster.h draw_segments), png_encode.h.
   bool cairo_reference = false;
   double distortion_cap = 3.0;    ///< colour scale for face values: 1 (white/blue) .. cap (red)
   std::string title;              ///< drawn at the top left if non-empty
