@@ -80,7 +80,9 @@ std::string encode_rows(int w, int h, const RowFn& rgb_row) {
   return out;
 }
 
-void write_bytes(const std::string& path, const std::string& shown, const std::string& bytes) {
+}  // namespace
+
+void write_file_bytes(const std::string& path, const std::string& shown, const std::string& bytes) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) throw IOError("cannot write " + shown + ": " + std::strerror(errno));
   const size_t put = std::fwrite(bytes.data(), 1, bytes.size(), f);
@@ -88,8 +90,6 @@ void write_bytes(const std::string& path, const std::string& shown, const std::s
   const int err = errno;
   if (std::fclose(f) != 0 || !ok) throw IOError("cannot write " + shown + ": " + std::strerror(ok ? errno : err));
 }
-
-}  // namespace
 
 std::string encode_png_rgb(const std::uint32_t* pixels, int stride, int w, int h) {
   return encode_rows(w, h, [&](int y, unsigned char* out) {
@@ -109,11 +109,11 @@ std::string encode_png_rgb8(const std::uint8_t* rgb, int w, int h) {
 
 void write_png_rgb(const std::string& path, const std::string& shown, const std::uint32_t* pixels, int stride,
                    int w, int h) {
-  write_bytes(path, shown, encode_png_rgb(pixels, stride, w, h));
+  write_file_bytes(path, shown, encode_png_rgb(pixels, stride, w, h));
 }
 
 void write_png_rgb8(const std::string& path, const std::string& shown, const std::uint8_t* rgb, int w, int h) {
-  write_bytes(path, shown, encode_png_rgb8(rgb, w, h));
+  write_file_bytes(path, shown, encode_png_rgb8(rgb, w, h));
 }
 
 }  // namespace orb::detail

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -689,13 +690,16 @@ void draw_colour_bar(cairo_t* cr, const Scene& sc) {
   if (sc.cls.nan) swatch(kNaN, "NaN " + std::to_string(sc.cls.nan));
 }
 
-void draw_scene(cairo_t* cr, const Scene& sc, bool raster) {
+// mesh == false: neither the white background nor the mesh (the SVG writes them itself).
+void draw_scene(cairo_t* cr, const Scene& sc, bool raster, bool mesh = true) {
   const View& v = sc.view;
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  if (mesh) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+  }
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 
-  if (sc.pic->F && sc.pic->F->rows() > 0) {
+  if (mesh && sc.pic->F && sc.pic->F->rows() > 0) {
     if (raster && !sc.opt->cairo_reference) {
       draw_meshes_rasterized(cr, sc);
     } else {
@@ -724,9 +728,136 @@ void draw_scene(cairo_t* cr, const Scene& sc, bool raster) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// SVG: the background and the mesh (fills, edges, zero-area faces: what grows with the faces)
+// written directly, everything else drawn by Cairo's SVG surface into the same document.
+
+// x to 1/100 device unit (far below what a viewer shows), trailing zeros dropped.
+void put_number(std::string& out, double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, std::round(x * 100) / 100, std::chars_format::fixed, 2);
+  char* end = r.ptr;
+  if (std::find(buf, end, '.') != end) {
+    while (end[-1] == '0') --end;
+    if (end[-1] == '.') --end;
+  }
+  if (end - buf == 2 && buf[0] == '-' && buf[1] == '0') {  // -0
+    out += '0';
+    return;
+  }
+  out.append(buf, end);
+}
+
+void put_point(std::string& out, char cmd, const double* p) {
+  out += cmd;
+  put_number(out, p[0]);
+  out += ' ';
+  put_number(out, p[1]);
+}
+
+std::string svg_colour(const Rgb& c) {
+  auto ch = [](double d) { return static_cast<int>(std::lround(255 * std::clamp(d, 0.0, 1.0))); };
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", ch(c.r), ch(c.g), ch(c.b));
+  return buf;
+}
+
+// The <g> of the background and every image's fills, edges and zero-area faces, in draw_scene's
+// order (the identity last).
+std::string svg_mesh(const Scene& sc) {
+  const View& v = sc.view;
+  std::string out;
+  out += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(v.width) + "\" height=\"" + std::to_string(v.height) +
+         "\" fill=\"#ffffff\"/>\n";
+  if (!sc.pic->F || sc.pic->F->rows() == 0) return out;
+  const RowMat3i& F = *sc.pic->F;
+  const size_t per_image = static_cast<size_t>(F.rows()) * 40 + sc.edges.size() * 28 + 1024;
+  out.reserve(out.size() + per_image * sc.elems.size());
+  std::vector<double> P;
+  char num[64];
+  for (const Isometry& g : sc.elems) {
+    const bool full = is_identity(g);
+    device_positions(sc, g, P);
+    out += "<g stroke=\"none\" fill-rule=\"nonzero\">\n";
+    for (int c = 0; c < kNumClasses; ++c) {
+      if (c == kClassDegenerate || sc.cls.count(c) == 0) continue;
+      out += "<path fill=\"" + svg_colour(full ? class_colour(c) : lighter(class_colour(c))) + "\" d=\"";
+      for (int i = sc.cls.start[c]; i < sc.cls.start[c + 1]; ++i) {
+        const int f = sc.cls.order[i];
+        const double* a = &P[2 * F(f, 0)];
+        const double* b = &P[2 * F(f, 1)];
+        const double* cc = &P[2 * F(f, 2)];
+        // One winding for all, so the nonzero fill is the union of the triangles.
+        if ((b[0] - a[0]) * (cc[1] - a[1]) - (b[1] - a[1]) * (cc[0] - a[0]) < 0) std::swap(b, cc);
+        put_point(out, 'M', a);
+        put_point(out, 'L', b);
+        put_point(out, 'L', cc);
+        out += 'Z';
+      }
+      out += "\"/>\n";
+    }
+    out += "</g>\n";
+    if (!sc.edges.empty()) {
+      std::snprintf(num, sizeof num, "%.4g", edge_alpha(sc, full));
+      out += "<path fill=\"none\" stroke=\"" + svg_colour(kEdge) + "\" stroke-opacity=\"" + num + "\" stroke-width=\"";
+      put_number(out, edge_width(v));
+      out += "\" stroke-linecap=\"butt\" d=\"";
+      for (std::uint64_t e : sc.edges) {
+        put_point(out, 'M', &P[2 * static_cast<size_t>(e >> 32)]);
+        put_point(out, 'L', &P[2 * static_cast<size_t>(e & 0xffffffffu)]);
+      }
+      out += "\"/>\n";
+    }
+    if (sc.cls.degenerate > 0) {
+      out += "<path fill=\"none\" stroke=\"" + svg_colour(full ? kDegenerate : lighter(kDegenerate)) + "\" stroke-width=\"";
+      put_number(out, std::max(1.5, 2.0 * v.u));
+      out += "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
+      for (int i = sc.cls.start[kClassDegenerate]; i < sc.cls.start[kClassDegenerate + 1]; ++i) {
+        const int f = sc.cls.order[i];
+        put_point(out, 'M', &P[2 * F(f, 0)]);
+        put_point(out, 'L', &P[2 * F(f, 1)]);
+        put_point(out, 'L', &P[2 * F(f, 2)]);
+        out += 'Z';
+      }
+      out += "\"/>\n";
+    }
+  }
+  return out;
+}
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// The SVG document: Cairo's drawing of the title, tile, seams, marks and colour bar, with the
+// mesh inserted first into its surface group (so it lies under them, as in the PNG).
+std::string svg_document(const Scene& sc, const std::string& path);
+
 void check_cairo(cairo_status_t st, const std::string& what, const std::string& path) {
   if (st != CAIRO_STATUS_SUCCESS)
     throw IOError("cannot write " + path + ": " + what + ": " + cairo_status_to_string(st));
+}
+
+std::string svg_document(const Scene& sc, const std::string& path) {
+  std::string doc;
+  {
+    SurfacePtr surf(cairo_svg_surface_create_for_stream(append_to_string, &doc, sc.view.width, sc.view.height));
+    check_cairo(cairo_surface_status(surf.get()), "SVG surface", path);
+    {
+      ContextPtr cr(cairo_create(surf.get()));
+      draw_scene(cr.get(), sc, false, false);
+      check_cairo(cairo_status(cr.get()), "drawing", path);
+    }
+    cairo_surface_finish(surf.get());
+    check_cairo(cairo_surface_status(surf.get()), "SVG", path);
+  }
+  // Cairo draws into <g id="surfaceN">; the mesh goes first inside it.
+  const size_t g = doc.find("<g id=\"surface");
+  const size_t at = g == std::string::npos ? std::string::npos : doc.find('>', g);
+  ORB_ASSERT(at != std::string::npos, "SVG picture: Cairo's document has no surface group");
+  doc.insert(at + 1, "\n" + svg_mesh(sc));
+  return doc;
 }
 
 }  // namespace
@@ -789,15 +920,19 @@ void write_picture(const Picture& pic, const PictureOptions& opt, const std::str
   }
   if (!svg_path.empty()) {
     svg_tmp = std::make_unique<TempFile>(svg_path);
-    SurfacePtr surf(cairo_svg_surface_create(svg_tmp->tmp().c_str(), sc.view.width, sc.view.height));
-    check_cairo(cairo_surface_status(surf.get()), "SVG surface", svg_path);
-    {
-      ContextPtr cr(cairo_create(surf.get()));
-      draw_scene(cr.get(), sc, false);
-      check_cairo(cairo_status(cr.get()), "drawing", svg_path);
+    if (opt.cairo_reference) {
+      SurfacePtr surf(cairo_svg_surface_create(svg_tmp->tmp().c_str(), sc.view.width, sc.view.height));
+      check_cairo(cairo_surface_status(surf.get()), "SVG surface", svg_path);
+      {
+        ContextPtr cr(cairo_create(surf.get()));
+        draw_scene(cr.get(), sc, false);
+        check_cairo(cairo_status(cr.get()), "drawing", svg_path);
+      }
+      cairo_surface_finish(surf.get());
+      check_cairo(cairo_surface_status(surf.get()), "SVG", svg_path);
+    } else {
+      detail::write_file_bytes(svg_tmp->tmp(), svg_path, svg_document(sc, svg_path));
     }
-    cairo_surface_finish(surf.get());
-    check_cairo(cairo_surface_status(surf.get()), "SVG", svg_path);
   }
   if (png_tmp) png_tmp->commit();
   if (svg_tmp) svg_tmp->commit();

@@ -20,6 +20,9 @@ std::string encode_png_rgb8(const std::uint8_t* rgb, int w, int h);
 /// `shown` (the final name) if it cannot be written.
 void write_png_rgb(const std::string& path, const std::string& shown, const std::uint32_t* pixels, int stride,
                    int w, int h);
+/// `bytes` written to `path` in one piece (the caller's temporary name). Throws IOError naming
+/// `shown` if it cannot be written.
+void write_file_bytes(const std::string& path, const std::string& shown, const std::string& bytes);
 /// encode_png_rgb8 written to `path`, as write_png_rgb.
 void write_png_rgb8(const std::string& path, const std::string& shown, const std::uint8_t* rgb, int w, int h);
 
