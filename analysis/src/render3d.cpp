@@ -355,13 +355,33 @@ void raster_triangle(const Projected& pj, int i0, int i1, int i2, std::int32_t i
     setup(x0, y0, x1, y1, A2, B2, C2);  // opposite vertex 2
     const bool tl0 = top_left(x2 - x1, y2 - y1), tl1 = top_left(x0 - x2, y0 - y2), tl2 = top_left(x1 - x0, y1 - y0);
     const double inv = 1.0 / area;
+    const int steps = ix1 - ix0;
+    // The steps t from ix0 where edge function w + A t >= 0 (a bound from every edge, widened by
+    // one step for rounding): samples outside cannot be inside, the exact test decides the rest.
+    auto span = [steps](double w, double A, int& t0, int& t1) {
+      if (A > 0) {
+        const double t = std::ceil(-w / A) - 1;
+        if (t > t0) t0 = t > steps ? steps + 1 : static_cast<int>(t);
+      } else if (A < 0) {
+        const double t = std::floor(w / -A) + 1;
+        if (t < t1) t1 = t < -1 ? -1 : static_cast<int>(t);
+      } else if (w < 0) {
+        t1 = -1;
+      }
+    };
     for (int j = jy0; j <= jy1; ++j) {
       const double py = j + 0.5;
-      double px = ix0 + 0.5;
-      double w0 = A0 * px + B0 * py + C0, w1 = A1 * px + B1 * py + C1, w2 = A2 * px + B2 * py + C2;
+      const double px = ix0 + 0.5;
+      const double e0 = A0 * px + B0 * py + C0, e1 = A1 * px + B1 * py + C1, e2 = A2 * px + B2 * py + C2;
+      int t0 = 0, t1 = steps;
+      span(e0, A0, t0, t1);
+      span(e1, A1, t0, t1);
+      span(e2, A2, t0, t1);
+      if (t0 > t1) continue;
+      double w0 = e0 + A0 * t0, w1 = e1 + A1 * t0, w2 = e2 + A2 * t0;
       float* drow = b.depth.data() + static_cast<size_t>(j) * W;
       std::int32_t* irow = b.id.data() + static_cast<size_t>(j) * W;
-      for (int i = ix0; i <= ix1; ++i, w0 += A0, w1 += A1, w2 += A2) {
+      for (int i = ix0 + t0; i <= ix0 + t1; ++i, w0 += A0, w1 += A1, w2 += A2) {
         if (w0 < 0 || w1 < 0 || w2 < 0) continue;
         if ((w0 == 0 && !tl0) || (w1 == 0 && !tl1) || (w2 == 0 && !tl2)) continue;
         const float key = static_cast<float>((w0 * k0 + w1 * k1 + w2 * k2) * inv);
@@ -667,23 +687,70 @@ Image shade_scene(const SceneRaster& raster, const Scene3d& s, const Render3dOpt
     extra_colour = std::move(tmp.colour);
   }
 
-  auto sample_colour = [&](int id, double sx, double sy) -> Rgb {
+  // A mesh face's screen-space barycentric planes and perspective weights, kept while the next
+  // samples hit the same face (one setup per face per band instead of one per sample).
+  struct FaceSetup {
+    int id = -1;
+    bool flat = false;  // degenerate on screen: the weights are 1/3 each
+    double x0 = 0, y0 = 0, a1 = 0, b1 = 0, a2 = 0, b2 = 0, iz[3] = {1, 1, 1};
+    double val[3][2] = {};  // per corner: the vertex value, or u and v
+  };
+  const bool persp = pr.persp;
+  auto setup_face = [&](FaceSetup& fs, int f) {
+    fs.id = f;
+    const int a = F(f, 0), bb = F(f, 1), c = F(f, 2);
+    const double x0 = pm.x[a], y0 = pm.y[a], x1 = pm.x[bb], y1 = pm.y[bb], x2 = pm.x[c], y2 = pm.y[c];
+    const double area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+    fs.flat = area == 0;
+    fs.x0 = x0;
+    fs.y0 = y0;
+    if (!fs.flat) {
+      fs.a1 = (y2 - y0) / area;
+      fs.b1 = -(x2 - x0) / area;
+      fs.a2 = -(y1 - y0) / area;
+      fs.b2 = (x1 - x0) / area;
+    }
+    const int vtx[3] = {a, bb, c};
+    for (int k = 0; k < 3; ++k) {
+      fs.iz[k] = persp ? 1.0 / pm.z[vtx[k]] : 1.0;
+      if (vertex_field) {
+        fs.val[k][0] = s.vertex_value[vtx[k]];
+      } else {
+        const int u = (*s.uv_faces)(f, k);
+        fs.val[k][0] = (*s.uv)(u, 0);
+        fs.val[k][1] = (*s.uv)(u, 1);
+      }
+    }
+  };
+  auto sample_colour = [&](FaceSetup& fs, int id, double sx, double sy) -> Rgb {
     if (id < 0) return opt.background;
     if (id < nf) {
       const int f = id;
       if (per_face) return face_colour[f];
-      const int a = F(f, 0), bb = F(f, 1), c = F(f, 2);
-      double w[3];
-      if (!screen_bary(pm, a, bb, c, sx, sy, w)) w[0] = w[1] = w[2] = 1.0 / 3;
-      correct(pm, pr.persp, a, bb, c, w);
+      if (fs.id != f) setup_face(fs, f);
+      double w[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+      if (!fs.flat) {
+        const double dx = sx - fs.x0, dy = sy - fs.y0;
+        w[1] = fs.a1 * dx + fs.b1 * dy;
+        w[2] = fs.a2 * dx + fs.b2 * dy;
+        w[0] = 1 - w[1] - w[2];
+      }
+      if (persp) {  // perspective-correct weights
+        const double q0 = w[0] * fs.iz[0], q1 = w[1] * fs.iz[1], q2 = w[2] * fs.iz[2];
+        const double sum = q0 + q1 + q2;
+        if (sum != 0) {
+          const double is = 1 / sum;
+          w[0] = q0 * is;
+          w[1] = q1 * is;
+          w[2] = q2 * is;
+        }
+      }
       if (vertex_field) {
-        const double v = w[0] * s.vertex_value[a] + w[1] * s.vertex_value[bb] + w[2] * s.vertex_value[c];
+        const double v = w[0] * fs.val[0][0] + w[1] * fs.val[1][0] + w[2] * fs.val[2][0];
         return scale(std::isnan(v) ? kNaNColour : cmap.at(normalized(v, opt.value_lo, opt.value_hi)), shade[f]);
       }
-      const RowMat2d& uv = *s.uv;
-      const int ua = (*s.uv_faces)(f, 0), ub = (*s.uv_faces)(f, 1), uc = (*s.uv_faces)(f, 2);
-      const double u = w[0] * uv(ua, 0) + w[1] * uv(ub, 0) + w[2] * uv(uc, 0);
-      const double v = w[0] * uv(ua, 1) + w[1] * uv(ub, 1) + w[2] * uv(uc, 1);
+      const double u = w[0] * fs.val[0][0] + w[1] * fs.val[1][0] + w[2] * fs.val[2][0];
+      const double v = w[0] * fs.val[0][1] + w[1] * fs.val[1][1] + w[2] * fs.val[2][1];
       Rgb col;
       if (s.texture) {
         col = sample_repeating(*s.texture, Eigen::Vector2d(u, v));
@@ -715,6 +782,7 @@ Image shade_scene(const SceneRaster& raster, const Scene3d& s, const Render3dOpt
   const std::int32_t* ids = r.id.data();
   auto byte = [&](double v) { return static_cast<std::uint8_t>(std::clamp(v * inv, 0.0, 1.0) * 255 + 0.5); };
   parallel_bands(r.height, threads, [&](int r0, int r1) {
+    FaceSetup fs;
     for (int y = r0; y < r1; ++y)
       for (int x = 0; x < r.width; ++x) {
         const std::int32_t* first = ids + static_cast<size_t>(y) * ss * W + static_cast<size_t>(x) * ss;
@@ -729,7 +797,7 @@ Image shade_scene(const SceneRaster& raster, const Scene3d& s, const Render3dOpt
               break;
             }
         if (uniform && (first[0] < nf)) {
-          const Rgb c = sample_colour(first[0], x * ss + 0.5, y * ss + 0.5);
+          const Rgb c = sample_colour(fs, first[0], x * ss + 0.5, y * ss + 0.5);
           red = c.r * (ss * ss);
           g = c.g * (ss * ss);
           bl = c.b * (ss * ss);
@@ -737,7 +805,7 @@ Image shade_scene(const SceneRaster& raster, const Scene3d& s, const Render3dOpt
           for (int j = 0; j < ss; ++j)
             for (int i = 0; i < ss; ++i) {
               const int sx = x * ss + i, sy = y * ss + j;
-              const Rgb c = sample_colour(first[static_cast<size_t>(j) * W + i], sx + 0.5, sy + 0.5);
+              const Rgb c = sample_colour(fs, first[static_cast<size_t>(j) * W + i], sx + 0.5, sy + 0.5);
               red += c.r;
               g += c.g;
               bl += c.b;

@@ -30,7 +30,9 @@ ApplicationView application_view(const OutputOptions& oo, long long faces, int w
   ApplicationView v;
   v.render.width = width;
   v.render.height = std::max(16, width * 3 / 4);
-  v.render.supersample = faces > 300000 ? 2 : 3;
+  // 2 x 2 samples per pixel: 3 x 3 cost 2.25 times the rasterizing and shading for no difference
+  // to see at the pictures' 1200 pixels (bench/README.md "Pictures that cost what they show").
+  v.render.supersample = 2;
   v.render.azimuth_deg = oo.render_azimuth;
   v.render.elevation_deg = oo.render_elevation;
   v.render.up = oo.render_up;

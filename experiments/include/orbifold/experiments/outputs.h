@@ -30,7 +30,7 @@ struct OutputOptions {
 };
 
 /// The 3D view the output options ask for, for a mesh of `faces` faces: `width` x 3/4 width
-/// pixels, supersample 3 (2 above 300K faces), azimuth/elevation and up axis; auto_view =
+/// pixels, supersample 2 (for every size), azimuth/elevation and up axis; auto_view =
 /// render_auto_view (aimed at the marks and the cut).
 ApplicationView application_view(const OutputOptions& oo, long long faces, int width);
 
