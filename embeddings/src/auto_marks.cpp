@@ -14,16 +14,25 @@ namespace {
 
 /// The vertex graph with its edge lengths (CSR, neighbours in the faces' order), built from the
 /// faces alone (no EdgeTopology: only corners need one); on_boundary[v] = 1 for the vertices of
-/// edges with a single face.
+/// edges with a single face. Each arc holds its neighbour and its length side by side (12 bytes,
+/// packed): a vertex settled by Dijkstra reads one run of memory, not one in each of two arrays.
+#pragma pack(push, 4)
+struct Arc {
+  int to;
+  double length;
+};
+#pragma pack(pop)
+static_assert(sizeof(Arc) == 12, "Arc is packed to 12 bytes");
+
 struct LengthGraph {
-  std::vector<int> start, next;
-  std::vector<double> length;
+  std::vector<int> start;  // #V + 1: the arcs of v are arc[start[v], start[v + 1])
+  std::vector<Arc> arc;
 };
 
 LengthGraph length_graph(const TriMesh& m, std::vector<char>& on_boundary) {
   const int nv = m.num_vertices(), nf = m.num_faces();
   LengthGraph g;
-  g.start.assign(nv + 1, 0);
+  g.start.assign(nv + 1, 0);  // first counts two entries per face corner, duplicates included
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = m.F(f, k);
@@ -33,52 +42,55 @@ LengthGraph length_graph(const TriMesh& m, std::vector<char>& on_boundary) {
       g.start[a + 1] += 2;
     }
   for (int v = 0; v < nv; ++v) g.start[v + 1] += g.start[v];
-  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
-  g.next.resize(g.start[nv]);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = m.F(f, k);
-      g.next[fill[a]++] = m.F(f, (k + 1) % 3);
-      g.next[fill[a]++] = m.F(f, (k + 2) % 3);
-    }
+  std::vector<int> nbr(g.start[nv]);
+  {
+    std::vector<int> fill(g.start.begin(), g.start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = m.F(f, k);
+        nbr[fill[a]++] = m.F(f, (k + 1) % 3);
+        nbr[fill[a]++] = m.F(f, (k + 2) % 3);
+      }
+  }
   // Each edge appears once per face on it: keep one of each (the first met: the distances do
   // not depend on the neighbours' order), and mark the edges seen once (boundary).
   on_boundary.assign(nv, 0);
   std::vector<int> stamp(nv, -1), count(nv, 0);
-  int out = 0;
+  int out = 0;  // nbr is compacted in place: the kept neighbours of v end up at [start[v], out)
   for (int v = 0; v < nv; ++v) {
     const int b = g.start[v], e = g.start[v + 1];
-    g.start[v] = out;
     const int first = out;
+    g.start[v] = first;
     for (int i = b; i < e; ++i) {
-      const int w = g.next[i];
+      const int w = nbr[i];
       if (stamp[w] != v) {
         stamp[w] = v;
         count[w] = 1;
-        g.next[out++] = w;
+        nbr[out++] = w;
       } else {
         ++count[w];
       }
     }
     for (int i = first; i < out; ++i)
-      if (count[g.next[i]] == 1) on_boundary[v] = on_boundary[g.next[i]] = 1;
+      if (count[nbr[i]] == 1) on_boundary[v] = on_boundary[nbr[i]] = 1;
   }
   g.start[nv] = out;
-  g.next.resize(out);
-  g.length.resize(out);
+  g.arc.resize(out);
   for (int v = 0; v < nv; ++v)
     for (int i = g.start[v]; i < g.start[v + 1]; ++i)
-      g.length[i] = (m.V.row(v) - m.V.row(g.next[i])).norm();  // as shortest_path_tree measures it
+      g.arc[i] = {nbr[i], (m.V.row(v) - m.V.row(nbr[i])).norm()};  // as shortest_path_tree measures it
   return g;
 }
 
 /// Monotone priority queue of vertices for Dijkstra: a radix heap over the bit patterns of the
 /// (non-negative) distances, which order like the distances. Keys pushed are never below the last
-/// key popped (Dijkstra's keys only grow); stale entries are skipped by the caller.
+/// key popped while the heap was not empty (Dijkstra's keys only grow); stale entries are skipped
+/// by the caller.
 class RadixHeap {
 public:
   bool empty() const { return size_ == 0; }
   void push(double key, int v) {
+    if (size_ == 0) last_ = 0;  // empty: any key is allowed again (a new run may start at 0)
     const std::uint64_t k = bits(key);
     bucket_[slot(k)].push_back({k, v});
     ++size_;
@@ -119,21 +131,28 @@ private:
 /// Dijkstra distances, so d[w] <= d[u] + len(u, w) for every edge (in floating point too), and a
 /// vertex whose distance drops is reached through vertices whose distance drops as well; any
 /// label-setting order gives the same fixed point d[w] = min over settled u of d[u] + len(u, w).
-void lower_to_distance(const LengthGraph& g, const std::vector<int>& src, std::vector<double>& d) {
-  RadixHeap heap;
+void lower_to_distance(const LengthGraph& g, const std::vector<int>& src, std::vector<double>& d, RadixHeap& heap) {
   for (int s : src)
     if (d[s] > 0) {
       d[s] = 0;
       heap.push(0.0, s);
     }
+  const int* start = g.start.data();
+  const Arc* arc = g.arc.data();
+  double* dist = d.data();
+  const double inf = std::numeric_limits<double>::infinity();
   while (!heap.empty()) {
     const auto [dv, v] = heap.pop();
-    if (dv > d[v]) continue;  // stale: v was reached shorter since
-    for (int i = g.start[v]; i < g.start[v + 1]; ++i) {
-      const int w = g.next[i];
-      const double nd = dv + g.length[i];
-      if (nd < d[w]) {
-        d[w] = nd;
+    if (dv > dist[v]) continue;  // stale: v was reached shorter since
+    for (const Arc* a = arc + start[v], *e = arc + start[v + 1]; a != e; ++a) {
+      const double nd = dv + a->length;
+      const int w = a->to;
+      if (nd < dist[w]) {
+        if (dist[w] == inf) {  // first reached: fetch its arcs now, they are read when w is settled
+          __builtin_prefetch(arc + start[w]);
+          __builtin_prefetch(arc + start[w + 1] - 1);
+        }
+        dist[w] = nd;
         heap.push(nd, w);
       }
     }
@@ -198,10 +217,11 @@ std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group) {
   if (!cones_idx.empty()) {
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> dist_b(m.num_vertices(), bverts.empty() ? 1e300 : inf);
-    if (!bverts.empty()) lower_to_distance(lg, bverts, dist_b);
+    RadixHeap heap;  // empty between runs; its buckets keep their memory
+    if (!bverts.empty()) lower_to_distance(lg, bverts, dist_b, heap);
     // Closed mesh: start far from vertex 0; otherwise far from the chosen corners.
     std::vector<double> dmin(m.num_vertices(), inf);
-    lower_to_distance(lg, chosen.empty() ? std::vector<int>{0} : chosen, dmin);
+    lower_to_distance(lg, chosen.empty() ? std::vector<int>{0} : chosen, dmin, heap);
     for (size_t j = 0; j < cones_idx.size(); ++j) {
       int best = -1;
       double bestv = -1;
@@ -214,7 +234,7 @@ std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group) {
       out[cones_idx[j]] = best;
       chosen.push_back(best);
       // dmin <- min(dmin, distance to best), only where it drops; not needed after the last cone.
-      if (j + 1 < cones_idx.size()) lower_to_distance(lg, {best}, dmin);
+      if (j + 1 < cones_idx.size()) lower_to_distance(lg, {best}, dmin, heap);
     }
   }
   return out;
