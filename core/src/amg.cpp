@@ -694,6 +694,32 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
   return worst;
 }
 
+/// Row i of `fine` is the caller's row perm[i], its columns renumbered the same way (A_p(i, c) =
+/// A(perm[i], perm[c])); the imaginary parts sit in `im` over a sorted subset of each row's columns.
+template <class T>
+typename AmgSolver<T>::Mat AmgSolver<T>::fine_matrix() const {
+  const Impl& s = *impl_;
+  const SplitCsr<double>& f = s.fine;
+  const int n = f.rows();
+  Mat A(n, n);
+  if (n == 0 || s.perm.empty()) return A;
+  std::vector<Eigen::Triplet<T, int>> t;
+  t.reserve(static_cast<size_t>(f.nnz()));
+  for (int i = 0; i < n; ++i) {
+    int q = f.im.ptr[i];
+    for (int k = f.re.ptr[i]; k < f.re.ptr[i + 1]; ++k) {
+      const int c = f.re.col[k];
+      T v = T(f.re.val[k]);
+      if (q < f.im.ptr[i + 1] && f.im.col[q] == c) v += times_i(f.im.val[q++], T(1));
+      t.emplace_back(s.perm[i], s.perm[c], v);
+    }
+    ORB_ASSERT(q == f.im.ptr[i + 1], "amg: an imaginary entry outside the real pattern");
+  }
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  return A;
+}
+
 template <class T> int AmgSolver<T>::levels() const { return static_cast<int>(impl_->levels.size()); }
 template <class T> std::vector<int> AmgSolver<T>::level_sizes() const {
   std::vector<int> v;

@@ -19,6 +19,25 @@ constexpr NameEntry<LinearSystem::Form> kFormNames[] = {{LinearSystem::Form::Who
 
 ORB_DEFINE_NAME_TABLE(LinearSystem::Form, "system form", kFormNames, all_system_forms)
 
+LinearSystem::LinearSystem(LinearSystem&& o) { *this = std::move(o); }
+
+LinearSystem& LinearSystem::operator=(LinearSystem&& o) {
+  if (this == &o) return *this;
+  form = o.form;
+  identical = o.identical;
+  take_matrix(K, o.K);
+  take_matrix(Kx, o.Kx);
+  take_matrix(Ky, o.Ky);
+  take_matrix(H, o.H);
+  xs = std::move(o.xs);
+  ys = std::move(o.ys);
+  o.xs.clear();
+  o.ys.clear();
+  o.form = Form::Whole;
+  o.identical = false;
+  return *this;
+}
+
 int LinearSystem::size() const {
   return form == Form::Whole ? static_cast<int>(K.rows())
          : form == Form::Split ? static_cast<int>(Kx.rows() + (identical ? 0 : Ky.rows()))
@@ -112,7 +131,7 @@ struct LinearSystemSolver::Impl {
         !std::equal(pattern_inner_.begin(), pattern_inner_.end(), K.innerIndexPtr()))
       return false;
     // The solvers other than CHOLMOD point at the matrix: it stays in sys_ (CHOLMOD copies it).
-    sys_.K = std::move(K);
+    take_matrix(sys_.K, K);
     const auto t0 = Clock::now();
     whole_->factorize(sys_.K);
     *t_factor += seconds_since(t0);
@@ -241,8 +260,9 @@ struct LinearSystemSolver::Impl {
       }
     }
     // CHOLMOD's factor and the AMG hierarchy keep their own copies; the other solvers point at
-    // the matrix, so it stays; auto's AMG keeps it for a possible fall-back.
-    if ((kind_ == LinearSolver::Cholmod || kind_ == LinearSolver::AmgCG) && !auto_amg_) {
+    // the matrix, so it stays. Auto's complex AMG (zamg_) rebuilds it exactly for a fall-back
+    // (fine_matrix); auto's other AMG paths keep it.
+    if ((kind_ == LinearSolver::Cholmod || kind_ == LinearSolver::AmgCG) && (!auto_amg_ || zamg_)) {
       sys_.K = SpMat();
       sys_.Kx = SpMat();
       sys_.Ky = SpMat();
@@ -256,6 +276,12 @@ struct LinearSystemSolver::Impl {
     fallback_why_ = why;
     kind_ = LinearSolver::Cholmod;
     auto_amg_ = false;
+    if (sys_.K.rows() + sys_.Kx.rows() + sys_.H.rows() == 0 && zamg_) {
+      // The hierarchy's exact copy: H for the complex form, the real Kx for the split one.
+      if (sys_.form == LinearSystem::Form::Complex) take_matrix(sys_.H, zamg_->fine_matrix());
+      else take_matrix(sys_.Kx, SpMat(zamg_->fine_matrix().real()));
+      zamg_.reset();
+    }
     ORB_ASSERT(sys_.K.rows() + sys_.Kx.rows() + sys_.H.rows() > 0, "auto keeps the matrix for the fall-back");
     build(t_analyze, t_factor);
   }
@@ -394,7 +420,7 @@ void LinearSystemSolver::setup(LinearSystem system, const LinearSystemSolverOpti
 void LinearSystemSolver::setup(SpMat K, const LinearSystemSolverOptions& o, double* t_analyze, double* t_factor) {
   LinearSystem s;
   s.form = LinearSystem::Form::Whole;
-  s.K = std::move(K);
+  take_matrix(s.K, K);
   setup(std::move(s), o, t_analyze, t_factor);
 }
 

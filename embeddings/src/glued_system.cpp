@@ -184,7 +184,7 @@ LinearSystem assemble_glued_matrix(const GluedEquations& eq, const ConstraintFra
   sys.form = form;
   const int nv = fr.num_vertices();
   if (form == LinearSystem::Form::Whole) {
-    sys.K = assemble_whole(eq, fr, copies);
+    take_matrix(sys.K, assemble_whole(eq, fr, copies));
     return sys;
   }
   if (form == LinearSystem::Form::Complex) {
@@ -195,8 +195,8 @@ LinearSystem assemble_glued_matrix(const GluedEquations& eq, const ConstraintFra
     }
     std::vector<std::complex<double>> z(B.size());
     for (size_t c = 0; c < B.size(); ++c) z[c] = {B[c](0, 0), B[c](1, 0)};
-    sys.H = assemble_scalar<std::complex<double>>(eq, copies, idx, fr.n / 2,
-                                                  [&](int a, int b) { return std::conj(z[a]) * z[b]; });
+    take_matrix(sys.H, assemble_scalar<std::complex<double>>(eq, copies, idx, fr.n / 2,
+                                                             [&](int a, int b) { return std::conj(z[a]) * z[b]; }));
     return sys;
   }
   // Split: per vertex the frame column along x and along y.
@@ -217,11 +217,11 @@ LinearSystem assemble_glued_matrix(const GluedEquations& eq, const ConstraintFra
                                      return B[a].col(col[ax][orig[a]]).dot(B[b].col(col[ax][orig[b]]));
                                    });
   };
-  sys.Kx = component(0);
+  take_matrix(sys.Kx, component(0));
   // Identical when every vertex has both unknowns and the two matrices agree entry by entry.
   bool both = sys.xs.size() == sys.ys.size();
   for (int v = 0; v < nv && both; ++v) both = (col[0][v] >= 0) == (col[1][v] >= 0);
-  sys.Ky = component(1);
+  take_matrix(sys.Ky, component(1));
   if (both) {
     const double diff = (sys.Kx - sys.Ky).norm(), ref = sys.Kx.norm();
     sys.identical = diff <= 1e-14 * ref;

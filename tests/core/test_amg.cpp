@@ -215,3 +215,22 @@ TEST(Amg, NonConvergenceIsReportedNotHidden) {
 }
 
 }  // namespace
+
+TEST(Amg, FineMatrixGivesBackTheMatrixOfSetupExactly) {
+  // Real and complex (with rotated seam-like couplings): fine_matrix() is what setup() was given,
+  // entry by entry (the caller may then drop its own copy; the auto solver's fall-back uses it).
+  const auto L = pinned_laplacian(3, 2);
+  std::vector<Cplx> phase;
+  const auto H = rotated(L, phase);
+  AmgSolver<Cplx> z(small_coarse());
+  EXPECT_EQ(z.fine_matrix().rows(), 0);  // nothing before setup
+  z.setup(H);
+  const Eigen::SparseMatrix<Cplx> Hz = z.fine_matrix();
+  ASSERT_EQ(Hz.rows(), H.rows());
+  EXPECT_EQ(Hz.nonZeros(), H.nonZeros());
+  EXPECT_EQ((Hz - H).norm(), 0.0);
+  AmgSolver<double> r(small_coarse());
+  r.setup(L);
+  EXPECT_EQ((r.fine_matrix() - L).norm(), 0.0);
+  EXPECT_EQ(r.fine_matrix().nonZeros(), L.nonZeros());
+}

@@ -176,3 +176,64 @@ TEST(LinearSystemSolver, MemoryBudgetAndBadInputAreNamedErrors) {
 }
 
 }  // namespace
+
+TEST(LinearSystem, MovesHandTheMatricesOverWithoutCopying) {
+  // Eigen 3.4's SparseMatrix has no move: a defaulted move of LinearSystem copied every matrix.
+  LinearSystem s;
+  s.K = laplacian_1d(50, 0.1);
+  s.H = s.K.cast<std::complex<double>>();
+  const double* k = s.K.valuePtr();
+  const std::complex<double>* h = s.H.valuePtr();
+  LinearSystem moved(std::move(s));
+  EXPECT_EQ(moved.K.valuePtr(), k);
+  EXPECT_EQ(moved.H.valuePtr(), h);
+  EXPECT_EQ(s.K.rows(), 0);
+  EXPECT_EQ(s.H.nonZeros(), 0);
+  LinearSystem assigned;
+  assigned.Kx = laplacian_1d(10, 0.2);
+  assigned = std::move(moved);
+  EXPECT_EQ(assigned.K.valuePtr(), k);
+  EXPECT_EQ(assigned.Kx.rows(), 0);  // the target's old matrices are gone, not swapped back
+  EXPECT_EQ(moved.K.rows(), 0);
+}
+
+TEST(LinearSystemSolver, AutoAmgFallsBackOnTheComplexAndSplitFormsAfterReleasingTheMatrix) {
+  // Auto's complex AMG does not keep the caller's matrix: the fall-back to CHOLMOD rebuilds it
+  // from the hierarchy and must give the direct solution.
+  const int m = 300;
+  std::vector<Eigen::Triplet<std::complex<double>>> t;
+  for (int i = 0; i < m; ++i) {
+    t.emplace_back(i, i, 2.5 + 0.01 * i);
+    if (i + 1 < m) {
+      const std::complex<double> r = std::polar(1.0, 0.1 * i);
+      t.emplace_back(i, i + 1, -r);
+      t.emplace_back(i + 1, i, -std::conj(r));
+    }
+  }
+  LinearSystem c;
+  c.form = LinearSystem::Form::Complex;
+  c.H.resize(m, m);
+  c.H.setFromTriplets(t.begin(), t.end());
+  LinearSystem sp;
+  sp.form = LinearSystem::Form::Split;
+  for (int i = 0; i < m; ++i) { sp.xs.push_back(2 * i); sp.ys.push_back(2 * i + 1); }
+  sp.Kx = laplacian_1d(m, 0.3);
+  sp.identical = true;
+  const Eigen::VectorXd b = rhs_of(2 * m);
+  for (const LinearSystem& s : {c, sp}) {
+    LinearSystemSolverOptions o;
+    o.amg_min_unknowns = 100;
+    LinearSystemSolver ls;
+    ls.setup(LinearSystem(s), o);
+    ASSERT_TRUE(ls.can_fall_back()) << ls.description();
+    const Eigen::VectorXd z1 = ls.solve(b);
+    EXPECT_GT(ls.iterations(), 0) << ls.description();
+    double ta = 0, tf = 0;
+    ls.use_direct(&ta, &tf, "test asked");
+    EXPECT_NE(ls.description().find("fell back to CHOLMOD"), std::string::npos) << ls.description();
+    const Eigen::VectorXd z2 = ls.solve(b);
+    EXPECT_EQ(ls.iterations(), 0);
+    EXPECT_LT(rel_residual(s, z2, b), 1e-12) << to_string(s.form);
+    EXPECT_LT((z1 - z2).norm() / z2.norm(), 1e-9) << to_string(s.form);
+  }
+}

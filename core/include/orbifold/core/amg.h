@@ -66,6 +66,10 @@ public:
   /// One V-cycle: z ~ A^-1 r. r, z: n.
   void apply(const Vec& r, Vec& z) const;
 
+  /// The matrix given to setup(), rebuilt exactly from the hierarchy's own double copy (n by n,
+  /// compressed), so a caller need not keep it for a fall-back. Empty before setup().
+  Mat fine_matrix() const;
+
   int levels() const;
   std::vector<int> level_sizes() const;
   double operator_complexity() const;  ///< sum of nnz over all levels / nnz of the fine matrix

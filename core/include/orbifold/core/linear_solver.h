@@ -23,6 +23,13 @@ using ZSpMat = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
 /// of the Hermitian H (n/2 by n/2). A right-hand side and a solution are always length n real.
 struct LinearSystem {
   enum class Form { Whole, Split, Complex };
+  LinearSystem() = default;
+  LinearSystem(const LinearSystem&) = default;
+  LinearSystem& operator=(const LinearSystem&) = default;
+  /// Moves hand the matrices over (Eigen 3.4's SparseMatrix has no move: a defaulted move would
+  /// copy every matrix); the source is left empty.
+  LinearSystem(LinearSystem&& o);
+  LinearSystem& operator=(LinearSystem&& o);
   Form form = Form::Whole;
   SpMat K;                 ///< Whole
   SpMat Kx, Ky;            ///< Split (Ky empty when identical)
@@ -36,6 +43,16 @@ struct LinearSystem {
   /// K z in the real unknowns (for residual checks). Needs the matrices (not yet handed to a solver).
   Eigen::VectorXd multiply(const Eigen::VectorXd& z) const;
 };
+/// to = from without copying (Eigen 3.4's SparseMatrix has no move); from is left empty.
+template <class Sparse>
+void take_matrix(Sparse& to, Sparse& from) {
+  to = Sparse();
+  to.swap(from);
+}
+template <class Sparse>
+void take_matrix(Sparse& to, Sparse&& from) {
+  take_matrix(to, from);
+}
 const char* to_string(LinearSystem::Form f);  ///< "whole", "split", "complex"
 const std::vector<LinearSystem::Form>& all_system_forms();
 template <> const NameTable<LinearSystem::Form>& name_table<LinearSystem::Form>();  ///< core/name_table.h
