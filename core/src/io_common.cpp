@@ -221,28 +221,55 @@ PolyMesh triangulate_polygons(const PolyMesh& p) {
 
 TriMesh read_mesh(const std::string& path) { return to_trimesh(read_poly_mesh(path)); }
 
-void write_binary_file_atomic(const std::string& path, const std::string& bytes) {
+AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path), tmp_(path + ".tmp") {
   namespace fs = std::filesystem;
   const fs::path parent = fs::path(path).parent_path();
   std::error_code ec;
   if (!parent.empty() && !fs::is_directory(parent, ec))
     throw IOError(path + ": cannot write: folder '" + parent.string() + "' does not exist");
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw IOError(tmp + ": cannot open for writing (" + std::strerror(errno) + ")");
-  const size_t n = bytes.empty() ? 0 : std::fwrite(bytes.data(), 1, bytes.size(), f);
-  const bool write_ok = n == bytes.size() && std::fflush(f) == 0;
+  f_ = std::fopen(tmp_.c_str(), "wb");
+  if (!f_) throw IOError(tmp_ + ": cannot open for writing (" + std::strerror(errno) + ")");
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (!f_) return;
+  std::fclose(f_);
+  std::remove(tmp_.c_str());
+}
+
+void AtomicFileWriter::write(const char* data, size_t n) {
+  ORB_ASSERT(f_, "AtomicFileWriter: write after commit");
+  if (n == 0) return;
+  if (std::fwrite(data, 1, n, f_) != n) {
+    const int err = errno;
+    std::fclose(f_);
+    f_ = nullptr;
+    std::remove(tmp_.c_str());
+    throw IOError(tmp_ + ": write failed (" + std::strerror(err) + ")");
+  }
+}
+
+void AtomicFileWriter::commit() {
+  ORB_ASSERT(f_, "AtomicFileWriter: commit twice");
+  const bool flush_ok = std::fflush(f_) == 0;
   const int err = errno;
-  const bool close_ok = std::fclose(f) == 0;
-  if (!write_ok || !close_ok) {
-    std::remove(tmp.c_str());
-    throw IOError(tmp + ": write failed (" + std::strerror(write_ok ? errno : err) + ")");
+  const bool close_ok = std::fclose(f_) == 0;
+  f_ = nullptr;
+  if (!flush_ok || !close_ok) {
+    std::remove(tmp_.c_str());
+    throw IOError(tmp_ + ": write failed (" + std::strerror(flush_ok ? errno : err) + ")");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     const int rerr = errno;
-    std::remove(tmp.c_str());
-    throw IOError(path + ": cannot rename '" + tmp + "' to it (" + std::strerror(rerr) + ")");
+    std::remove(tmp_.c_str());
+    throw IOError(path_ + ": cannot rename '" + tmp_ + "' to it (" + std::strerror(rerr) + ")");
   }
+}
+
+void write_binary_file_atomic(const std::string& path, const std::string& bytes) {
+  AtomicFileWriter out(path);
+  out.write(bytes);
+  out.commit();
 }
 
 void write_text_file_atomic(const std::string& path, const std::string& content) {

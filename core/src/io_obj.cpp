@@ -138,14 +138,20 @@ void write_obj(const std::string& path, const TriMesh& m, const RowMat2d* uv, co
           throw InputError("write_obj: uv_index(" + std::to_string(f) + "," + std::to_string(k) + ") = " +
                            std::to_string((*ti)(f, k)) + " is outside 0.." + std::to_string(uv->rows() - 1));
   }
+  // Formatted in a reused 1 MB buffer, written piece by piece (no string of the whole file).
+  AtomicFileWriter out(path);
   std::string s;
-  s.reserve(static_cast<size_t>(m.V.rows()) * 40 + static_cast<size_t>(m.F.rows()) * 24 +
-            (uv ? static_cast<size_t>(uv->rows()) * 30 + static_cast<size_t>(m.F.rows()) * 24 : 0));
-  detail::advise_huge_pages(s.data(), s.capacity());
+  s.reserve(AtomicFileWriter::kChunk + 256);
   s += "# orbifold\n";
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i) append_numbers_line(s, "v ", m.V.row(i).data(), 3);
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+    append_numbers_line(s, "v ", m.V.row(i).data(), 3);
+    out.write_if_full(s);
+  }
   if (uv)
-    for (Eigen::Index i = 0; i < uv->rows(); ++i) append_numbers_line(s, "vt ", uv->row(i).data(), 2);
+    for (Eigen::Index i = 0; i < uv->rows(); ++i) {
+      append_numbers_line(s, "vt ", uv->row(i).data(), 2);
+      out.write_if_full(s);
+    }
   for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
     s += 'f';
     for (int k = 0; k < 3; ++k) {
@@ -157,8 +163,10 @@ void write_obj(const std::string& path, const TriMesh& m, const RowMat2d* uv, co
       }
     }
     s += '\n';
+    out.write_if_full(s);
   }
-  write_text_file_atomic(path, s);
+  out.write(s);
+  out.commit();
 }
 
 

@@ -135,7 +135,7 @@ struct LinearSystemSolver::Impl {
     const auto t0 = Clock::now();
     whole_->factorize(sys_.K);
     *t_factor += seconds_since(t0);
-    if (kind_ == LinearSolver::Cholmod) sys_.K = SpMat();
+    if (kind_ == LinearSolver::Cholmod) release_matrix(sys_.K);
     return true;
   }
 
@@ -263,10 +263,10 @@ struct LinearSystemSolver::Impl {
     // the matrix, so it stays. Auto's complex AMG (zamg_) rebuilds it exactly for a fall-back
     // (fine_matrix); auto's other AMG paths keep it.
     if ((kind_ == LinearSolver::Cholmod || kind_ == LinearSolver::AmgCG) && (!auto_amg_ || zamg_)) {
-      sys_.K = SpMat();
-      sys_.Kx = SpMat();
-      sys_.Ky = SpMat();
-      sys_.H = ZMat();
+      release_matrix(sys_.K);
+      release_matrix(sys_.Kx);
+      release_matrix(sys_.Ky);
+      release_matrix(sys_.H);
     }
   }
 

@@ -225,7 +225,7 @@ LinearSystem assemble_glued_matrix(const GluedEquations& eq, const ConstraintFra
   if (both) {
     const double diff = (sys.Kx - sys.Ky).norm(), ref = sys.Kx.norm();
     sys.identical = diff <= 1e-14 * ref;
-    if (sys.identical) sys.Ky = SpMat();
+    if (sys.identical) release_matrix(sys.Ky);
   }
   return sys;
 }

@@ -18,7 +18,9 @@
 
 #include "orbifold/core/errors.h"
 #include "orbifold/core/io.h"
+#include "orbifold/core/generators.h"
 #include "orbifold/core/mesh.h"
+#include "orbifold/core/uv_obj.h"
 
 namespace fs = std::filesystem;
 
@@ -362,6 +364,40 @@ TEST_F(IoTest, WritersFailCleanlyAndAtomically) {
   bad.F(1, 2) = 4;
   EXPECT_THROW(orb::write_off(path("bad.off"), bad), orb::MeshError);
   EXPECT_FALSE(fs::exists(path("bad.off")));
+}
+
+TEST_F(IoTest, ObjWrittenInPiecesRoundTripsAndAnAbandonedWriterLeavesNothing) {
+  // A mesh whose OBJ is several 1 MB pieces: the pieces join into the exact file (coordinates and
+  // UVs read back bit for bit, faces equal).
+  const orb::TriMesh m = orb::make_icosphere(6, 0.2, 3);
+  orb::RowMat2d uv(m.V.rows(), 2);
+  for (int i = 0; i < m.V.rows(); ++i) uv.row(i) << m.V(i, 0) / 3.0, std::exp(m.V(i, 1));
+  const std::string p = path("big.obj");
+  orb::write_obj(p, m, &uv);
+  ASSERT_GT(fs::file_size(p), 4 * orb::AtomicFileWriter::kChunk);
+  const orb::TriMesh r = orb::read_mesh(p);
+  EXPECT_EQ(r.V, m.V);
+  EXPECT_EQ(r.F, m.F);
+  const orb::UvObj u = orb::read_uv_obj(p);
+  ASSERT_EQ(u.uv.rows(), uv.rows());
+  EXPECT_EQ(u.uv, uv);
+  // Destroyed before commit (an exception while formatting): the temp file goes, an existing
+  // file under the final name stays as it was.
+  orb::write_text_file_atomic(path("keep.txt"), "before");
+  {
+    orb::AtomicFileWriter w(path("keep.txt"));
+    w.write(std::string(3 * orb::AtomicFileWriter::kChunk, 'x'));
+    EXPECT_TRUE(fs::exists(path("keep.txt.tmp")));
+  }
+  EXPECT_FALSE(fs::exists(path("keep.txt.tmp")));
+  EXPECT_EQ(slurp(path("keep.txt")), "before");
+  orb::AtomicFileWriter w(path("keep.txt"));
+  std::string piece = "after";
+  w.write_if_full(piece, 10);  // below the chunk: kept in the buffer
+  EXPECT_EQ(piece, "after");
+  w.write(piece);
+  w.commit();
+  EXPECT_EQ(slurp(path("keep.txt")), "after");
 }
 
 TEST_F(IoTest, ReaderFileErrors) {

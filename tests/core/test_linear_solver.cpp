@@ -195,6 +195,13 @@ TEST(LinearSystem, MovesHandTheMatricesOverWithoutCopying) {
   EXPECT_EQ(assigned.K.valuePtr(), k);
   EXPECT_EQ(assigned.Kx.rows(), 0);  // the target's old matrices are gone, not swapped back
   EXPECT_EQ(moved.K.rows(), 0);
+  EXPECT_EQ(moved.Kx.data().allocatedSize(), 0);  // freed, not left in the source
+  // Assigning an empty Eigen matrix keeps the value buffer; release_matrix frees it.
+  SpMat big = laplacian_1d(1000, 0.1);
+  big = SpMat();
+  EXPECT_GT(big.data().allocatedSize(), 0);
+  release_matrix(big);
+  EXPECT_EQ(big.data().allocatedSize(), 0);
 }
 
 TEST(LinearSystemSolver, AutoAmgFallsBackOnTheComplexAndSplitFormsAfterReleasingTheMatrix) {

@@ -2,6 +2,7 @@
 // Mesh file readers and writers: OBJ, OFF, PLY (ascii, binary little/big endian).
 // Readers never trust counts in a header for allocation beyond what the file can hold, and throw
 // IOError("file:line: what was expected, what was found") (byte offset for binary PLY).
+#include <cstdio>
 #include <string>
 #include <string_view>
 #include "orbifold/core/mesh.h"
@@ -51,5 +52,32 @@ void write_text_file_atomic(const std::string& path, const std::string& content)
 /// Same for arbitrary bytes. Throws IOError if the folder does not exist or writing fails; no
 /// partial file is left under the final name.
 void write_binary_file_atomic(const std::string& path, const std::string& bytes);
+
+/// A file written in pieces under "<path>.tmp" and renamed onto path by commit(), so that a large
+/// output is formatted in a small reused buffer instead of one string of the whole file. Destroyed
+/// without commit() (an exception while writing), the ".tmp" it made is removed and path untouched.
+/// Throws IOError if the folder does not exist or a write fails.
+class AtomicFileWriter {
+public:
+  explicit AtomicFileWriter(const std::string& path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  void write(const char* data, size_t n);
+  void write(const std::string& s) { write(s.data(), s.size()); }
+  /// Writes s once it holds at least `chunk` bytes and clears it (keeping its capacity).
+  void write_if_full(std::string& s, size_t chunk = kChunk) {
+    if (s.size() >= chunk) {
+      write(s);
+      s.clear();
+    }
+  }
+  void commit();
+  static constexpr size_t kChunk = size_t(1) << 20;  ///< 1 MB: the buffer stays in cache
+
+private:
+  std::string path_, tmp_;
+  std::FILE* f_ = nullptr;
+};
 
 }  // namespace orb

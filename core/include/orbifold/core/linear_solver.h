@@ -43,11 +43,18 @@ struct LinearSystem {
   /// K z in the real unknowns (for residual checks). Needs the matrices (not yet handed to a solver).
   Eigen::VectorXd multiply(const Eigen::VectorXd& z) const;
 };
-/// to = from without copying (Eigen 3.4's SparseMatrix has no move); from is left empty.
+/// Frees m's arrays (assigning an empty Eigen 3.4 SparseMatrix keeps its value buffer).
+template <class Sparse>
+void release_matrix(Sparse& m) {
+  Sparse().swap(m);
+}
+/// to = from without copying (Eigen 3.4's SparseMatrix has no move); to's old arrays are freed,
+/// from is left empty.
 template <class Sparse>
 void take_matrix(Sparse& to, Sparse& from) {
-  to = Sparse();
-  to.swap(from);
+  Sparse held;
+  held.swap(from);
+  to.swap(held);
 }
 template <class Sparse>
 void take_matrix(Sparse& to, Sparse&& from) {
