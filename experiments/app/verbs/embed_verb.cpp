@@ -57,18 +57,29 @@ int cmd_embed(const EmbedArgs& a) {
     marks = marks_after_repair(marks, repair_log);
   }
   progress.stage("check mesh");
-  {
-    // Every group needs a clean mesh (check_topology); naming the file and all problems here.
+  // Every group needs a clean mesh. The embedding checks it (check_topology); a mesh it refuses
+  // is reported here naming the file and all its problems (the report made again only then).
+  // Polygons and repaired meshes are reported before any work.
+  auto name_the_problems = [&] {
     const MeshReport rep = make_report(p);
     if (!rep.clean()) throw MeshError(problems_line(a.mesh, rep, a.repair));
-  }
+  };
+  bool triangles = true;
+  for (int f = 0; f < p.num_faces() && triangles; ++f) triangles = p.face_size(f) == 3;
+  if (!triangles || a.repair) name_the_problems();
   const TriMesh m = to_trimesh(p);
-  if (marks.empty() && !g.marks().empty()) {
-    progress.stage("cones");
-    check_topology(m, g);
-    marks = suggest_marks(m, g);
+  EmbedResult r;
+  try {
+    if (marks.empty() && !g.marks().empty()) {
+      progress.stage("cones");
+      check_topology(m, g);
+      marks = suggest_marks(m, g);
+    }
+    r = embed(m, g, marks, eo);
+  } catch (const MeshError&) {
+    name_the_problems();
+    throw;
   }
-  const EmbedResult r = embed(m, g, marks, eo);
   nlohmann::json extra = {{"mesh", a.mesh}, {"marks", marks}};  // the options are in the result's record
   if (a.repair) extra["repairs"] = repair_log.actions;  // marks are ids of the repaired mesh then
   write_embedding_outputs(folder.path(), m, g, r, eo, oo, extra);
