@@ -1,11 +1,9 @@
 // `orbifold embed`: one mesh onto one orbifold, with the output folder of the default outputs.
 #include "verb.h"
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include "cli_common.h"
-#include "orbifold/apps/heap_prefault.h"
 #include "orbifold/core/io.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
@@ -43,11 +41,6 @@ int cmd_embed(const EmbedArgs& a) {
   if (!oo.valid(&why)) throw InputError(why);
   OutputFolder folder(a.out, a.force);  // refuses a folder of other files before any work
   const WallpaperGroup g = a.group_file.empty() ? find_group(a.group) : load_group_file(a.group_file);
-  // Clear the pages the run will allocate on the other core while reading, checking and cutting
-  // run on this one (apps/heap_prefault.h).
-  std::error_code size_ec;
-  const auto file_bytes = std::filesystem::file_size(a.mesh, size_ec);
-  const HeapPrefault prefault(size_ec ? 0 : embed_prefault_bytes(file_bytes));
   progress.stage("read");
   PolyMesh p = read_poly_mesh(a.mesh);
   std::vector<int> marks = parse_marks(a.cones);
