@@ -5,7 +5,8 @@
 // 37 images in the tiling), 1200 pixels wide. Prints one JSON object per case: median wall and
 // CPU seconds of write_picture (drawing + PNG encoding) over `--reps` after a warm-up, and the
 // fraction of pixels where the two PNGs agree; the old path only up to --old-max faces x images
-// (default 1.5M). Each case with the default edge rule and with fills only (draw_edges off).
+// (default 1.5M). Each case with the default edge rule and with fills only (draw_edges off);
+// up to 200K faces also tile.svg, new (the mesh written directly) and old (all Cairo).
 // Usage: orbifold_picture_bench [--reps N] [--sizes 100,200,...] [--old-max FACE_IMAGES] [--out DIR]
 #include <algorithm>
 #include <chrono>
@@ -149,6 +150,21 @@ int main(int argc, char** argv) {
                   tiling ? "tiling" : "tile", edges ? "true" : "false", static_cast<long>(F.rows()), tiling ? elements.size() : size_t{1},
                   tn.wall, tn.cpu, to.wall, to.cpu, agree);
       std::fflush(stdout);
+      // tile.svg (within the SVG face budget): the mesh written by orbifold into Cairo's
+      // document of the rest, against Cairo's drawing of the whole picture; MB per CPU second.
+      if (!tiling && edges && F.rows() <= 200000) {
+        po.cairo_reference = false;
+        const Timing sn = measure(reps, [&] { orb::write_picture(pic, po, "", stem + "_new.svg"); });
+        po.cairo_reference = true;
+        const Timing so = measure(reps, [&] { orb::write_picture(pic, po, "", stem + "_old.svg"); });
+        const double mb_new = std::filesystem::file_size(stem + "_new.svg") / 1e6;
+        const double mb_old = std::filesystem::file_size(stem + "_old.svg") / 1e6;
+        std::printf("{\"picture\": \"tile.svg\", \"faces\": %ld, \"new_wall_s\": %.4f, \"new_cpu_s\": %.4f, \"new_mb\": %.2f, "
+                    "\"new_mb_per_cpu_s\": %.0f, \"old_wall_s\": %.4f, \"old_cpu_s\": %.4f, \"old_mb\": %.2f}\n",
+                    static_cast<long>(F.rows()), sn.wall, sn.cpu, mb_new, mb_new / std::max(1e-9, sn.cpu), so.wall, so.cpu,
+                    mb_old);
+        std::fflush(stdout);
+      }
     }
   }
   std::error_code ec;

@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -732,20 +731,28 @@ void draw_scene(cairo_t* cr, const Scene& sc, bool raster, bool mesh = true) {
 // SVG: the background and the mesh (fills, edges, zero-area faces: what grows with the faces)
 // written directly, everything else drawn by Cairo's SVG surface into the same document.
 
-// x to 1/100 device unit (far below what a viewer shows), trailing zeros dropped.
+// x to 1/100 device unit (far below what a viewer shows), trailing zeros dropped: the digits of
+// the rounded integer x * 100. Precondition: |x| < 1e15.
 void put_number(std::string& out, double x) {
+  long long v = std::llround(x * 100);
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, std::round(x * 100) / 100, std::chars_format::fixed, 2);
-  char* end = r.ptr;
-  if (std::find(buf, end, '.') != end) {
-    while (end[-1] == '0') --end;
-    if (end[-1] == '.') --end;
+  char* e = buf + sizeof buf;
+  char* p = e;
+  const bool neg = v < 0;
+  if (neg) v = -v;
+  const int frac = static_cast<int>(v % 100);
+  if (frac != 0) {
+    if (frac % 10 != 0) *--p = static_cast<char>('0' + frac % 10);
+    *--p = static_cast<char>('0' + frac / 10);
+    *--p = '.';
   }
-  if (end - buf == 2 && buf[0] == '-' && buf[1] == '0') {  // -0
-    out += '0';
-    return;
-  }
-  out.append(buf, end);
+  long long ip = v / 100;
+  do {
+    *--p = static_cast<char>('0' + ip % 10);
+    ip /= 10;
+  } while (ip != 0);
+  if (neg) *--p = '-';
+  out.append(p, e);
 }
 
 void put_point(std::string& out, char cmd, const double* p) {
