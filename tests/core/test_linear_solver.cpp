@@ -29,6 +29,24 @@ Eigen::VectorXd rhs_of(int n) {
   return b;
 }
 
+/// Complex form: a Hermitian chain, diagonal 2.5 + slope i, a rotation e^{0.1 i k} on coupling k.
+LinearSystem rotated_chain(int m, double slope) {
+  std::vector<Eigen::Triplet<std::complex<double>>> t;
+  for (int i = 0; i < m; ++i) {
+    t.emplace_back(i, i, 2.5 + slope * i);
+    if (i + 1 < m) {
+      const std::complex<double> r = std::polar(1.0, 0.1 * i);
+      t.emplace_back(i, i + 1, -r);
+      t.emplace_back(i + 1, i, -std::conj(r));
+    }
+  }
+  LinearSystem s;
+  s.form = LinearSystem::Form::Complex;
+  s.H.resize(m, m);
+  s.H.setFromTriplets(t.begin(), t.end());
+  return s;
+}
+
 double rel_residual(const LinearSystem& s, const Eigen::VectorXd& z, const Eigen::VectorXd& b) {
   return (s.multiply(z) - b).norm() / b.norm();
 }
@@ -82,19 +100,7 @@ TEST(LinearSystemSolver, SplitFormSolvesBothBlocksWithAndWithoutSharedMatrix) {
 
 TEST(LinearSystemSolver, ComplexFormMatchesADenseHermitianSolve) {
   const int m = 120;
-  std::vector<Eigen::Triplet<std::complex<double>>> t;
-  for (int i = 0; i < m; ++i) {
-    t.emplace_back(i, i, 2.5);
-    if (i + 1 < m) {
-      const std::complex<double> r = std::polar(1.0, 0.1 * i);  // a rotation on each coupling
-      t.emplace_back(i, i + 1, -r);
-      t.emplace_back(i + 1, i, -std::conj(r));
-    }
-  }
-  LinearSystem s;
-  s.form = LinearSystem::Form::Complex;
-  s.H.resize(m, m);
-  s.H.setFromTriplets(t.begin(), t.end());
+  const LinearSystem s = rotated_chain(m, 0.0);
   const Eigen::VectorXd b = rhs_of(2 * m);
   const Eigen::MatrixXcd Hd = Eigen::MatrixXcd(s.H);
   Eigen::VectorXcd bc(m);
@@ -208,19 +214,7 @@ TEST(LinearSystemSolver, AutoAmgFallsBackOnTheComplexAndSplitFormsAfterReleasing
   // Auto's complex AMG does not keep the caller's matrix: the fall-back to CHOLMOD rebuilds it
   // from the hierarchy and must give the direct solution.
   const int m = 300;
-  std::vector<Eigen::Triplet<std::complex<double>>> t;
-  for (int i = 0; i < m; ++i) {
-    t.emplace_back(i, i, 2.5 + 0.01 * i);
-    if (i + 1 < m) {
-      const std::complex<double> r = std::polar(1.0, 0.1 * i);
-      t.emplace_back(i, i + 1, -r);
-      t.emplace_back(i + 1, i, -std::conj(r));
-    }
-  }
-  LinearSystem c;
-  c.form = LinearSystem::Form::Complex;
-  c.H.resize(m, m);
-  c.H.setFromTriplets(t.begin(), t.end());
+  const LinearSystem c = rotated_chain(m, 0.01);
   LinearSystem sp;
   sp.form = LinearSystem::Form::Split;
   for (int i = 0; i < m; ++i) { sp.xs.push_back(2 * i); sp.ys.push_back(2 * i + 1); }
