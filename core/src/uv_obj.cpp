@@ -96,7 +96,8 @@ enum class Statement { Other, V, Vt, F };
 /// where it ends.
 inline Statement statement(const char* p, const char* eol, const char** kw_end) {
   std::string_view kw = obj_keyword(p, eol);
-  if (const void* hash = std::memchr(kw.data(), '#', kw.size()))
+  // (an empty keyword may have no data pointer: memchr must not see it)
+  if (const void* hash = kw.empty() ? nullptr : std::memchr(kw.data(), '#', kw.size()))
     kw = kw.substr(0, static_cast<size_t>(static_cast<const char*>(hash) - kw.data()));
   *kw_end = kw.data() + kw.size();
   if (kw.size() == 1) return kw[0] == 'v' ? Statement::V : kw[0] == 'f' ? Statement::F : Statement::Other;
