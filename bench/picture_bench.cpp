@@ -24,6 +24,7 @@
 
 #include <cairo.h>
 
+#include "orbifold/analysis/image.h"
 #include "orbifold/analysis/render.h"
 #include "orbifold/apps/process_tuning.h"
 #include "orbifold/core/warped_grid.h"
@@ -53,19 +54,15 @@ struct Png {
   std::vector<std::uint32_t> px;
 };
 
+/// The PNG as 0xRRGGBB pixels, read by the library's read_png (throws IOError if unreadable).
 Png load(const std::string& path) {
+  const orb::Image im = orb::read_png(path);
   Png p;
-  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
-  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) {
-    p.w = cairo_image_surface_get_width(s);
-    p.h = cairo_image_surface_get_height(s);
-    const int stride = cairo_image_surface_get_stride(s);
-    const unsigned char* d = cairo_image_surface_get_data(s);
-    for (int y = 0; y < p.h; ++y)
-      for (int x = 0; x < p.w; ++x)
-        p.px.push_back(reinterpret_cast<const std::uint32_t*>(d + static_cast<size_t>(y) * stride)[x] & 0xffffffu);
-  }
-  cairo_surface_destroy(s);
+  p.w = im.width;
+  p.h = im.height;
+  p.px.reserve(im.rgb.size() / 3);
+  for (size_t i = 0; i + 2 < im.rgb.size(); i += 3)
+    p.px.push_back(std::uint32_t(im.rgb[i]) << 16 | std::uint32_t(im.rgb[i + 1]) << 8 | im.rgb[i + 2]);
   return p;
 }
 

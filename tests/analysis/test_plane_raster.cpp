@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "orbifold/analysis/image.h"
 #include "orbifold/core/warped_grid.h"
 #include "orbifold/analysis/colour_map.h"
 #include "orbifold/analysis/plane_raster.h"
@@ -177,20 +178,15 @@ struct Png {
   std::uint32_t at(int x, int y) const { return px[static_cast<size_t>(y) * w + x]; }
 };
 
+/// The PNG as 0xRRGGBB pixels, read by the library's read_png (throws IOError if unreadable).
 Png load(const std::string& path) {
+  const orb::Image im = orb::read_png(path);
   Png p;
-  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
-  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << path;
-  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) {
-    p.w = cairo_image_surface_get_width(s);
-    p.h = cairo_image_surface_get_height(s);
-    const int stride = cairo_image_surface_get_stride(s);
-    const unsigned char* d = cairo_image_surface_get_data(s);
-    for (int y = 0; y < p.h; ++y)
-      for (int x = 0; x < p.w; ++x)
-        p.px.push_back(reinterpret_cast<const std::uint32_t*>(d + static_cast<size_t>(y) * stride)[x] & 0xffffffu);
-  }
-  cairo_surface_destroy(s);
+  p.w = im.width;
+  p.h = im.height;
+  p.px.reserve(im.rgb.size() / 3);
+  for (size_t i = 0; i + 2 < im.rgb.size(); i += 3)
+    p.px.push_back(std::uint32_t(im.rgb[i]) << 16 | std::uint32_t(im.rgb[i + 1]) << 8 | im.rgb[i + 2]);
   return p;
 }
 
