@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 #include "mesh_fixtures.h"
@@ -90,6 +91,34 @@ TEST(AutoMarks, SameConesAsFullTreesOnGeneratedMeshes) {
       for (const char* name : {"442", "333", "632", "2222"})
         expect_reference(make_icosphere(sub, noise, 7), find_group(name),
                          "icosphere " + std::to_string(sub) + " noise " + std::to_string(noise));
+}
+
+TEST(AutoMarks, SameConesWhenVertexIdsAreUnrelatedToTheFaces) {
+  // suggest_marks works in a renumbering by the faces; a tie between far vertices must still go
+  // to the lowest mesh id. Noise-free icospheres have exact ties; shuffled ids move them around.
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const TriMesh m = make_icosphere(3, seed == 3 ? 0.2 : 0.0, 5);
+    std::vector<int> perm(m.num_vertices());
+    for (int v = 0; v < m.num_vertices(); ++v) perm[v] = v;
+    std::mt19937_64 rng(seed);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    TriMesh p = m;
+    for (int v = 0; v < m.num_vertices(); ++v) p.V.row(perm[v]) = m.V.row(v);
+    for (int f = 0; f < m.num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) p.F(f, k) = perm[m.F(f, k)];
+    for (const char* name : {"442", "333", "632", "2222", "22x"})
+      expect_reference(p, find_group(name), "shuffled icosphere seed " + std::to_string(seed));
+  }
+  // A disk with shuffled ids: corners first, then the cones away from them and the boundary.
+  const TriMesh d = test::mesh_of(find_group("*442").topology, 4);
+  std::vector<int> perm(d.num_vertices());
+  for (int v = 0; v < d.num_vertices(); ++v) perm[v] = d.num_vertices() - 1 - v;
+  TriMesh p = d;
+  for (int v = 0; v < d.num_vertices(); ++v) p.V.row(perm[v]) = d.V.row(v);
+  for (int f = 0; f < d.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) p.F(f, k) = perm[d.F(f, k)];
+  for (const WallpaperGroup& g : builtin_groups())
+    if (cone_count(g) > 0 && g.topology == find_group("*442").topology) expect_reference(p, g, "reversed disk");
 }
 
 TEST(AutoMarks, SameConesAsFullTreesOnSharedMeshes) {
