@@ -68,7 +68,6 @@ std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group) {
   }
   if (!cones_idx.empty()) {
     // Distances over graph ids; a tie between far vertices goes to the lowest mesh id.
-    const double inf = std::numeric_limits<double>::infinity();
     const auto to_graph = [&](const std::vector<int>& mesh_ids) {
       std::vector<int> r;
       for (int v : mesh_ids) r.push_back(lg.graph_vertex[v]);
@@ -76,13 +75,10 @@ std::vector<int> suggest_marks(const TriMesh& m, const WallpaperGroup& group) {
     };
     std::vector<double> dist_b;  // graph ids; only with a boundary
     DistanceLowering lower;
-    if (!bverts.empty()) {
-      dist_b.assign(nv, inf);
-      lower.lower_to_distance(lg, to_graph(bverts), dist_b);
-    }
+    if (!bverts.empty()) dist_b = lower.distances(lg, to_graph(bverts));
     // Closed mesh: start far from vertex 0; otherwise far from the chosen corners.
-    std::vector<double> dmin(nv, inf);
-    if (nv > 0) lower.lower_to_distance(lg, to_graph(chosen.empty() ? std::vector<int>{0} : chosen), dmin);
+    std::vector<double> dmin =
+        nv > 0 ? lower.distances(lg, to_graph(chosen.empty() ? std::vector<int>{0} : chosen)) : std::vector<double>();
     const int* mesh_id = lg.mesh_vertex.data();
     for (size_t j = 0; j < cones_idx.size(); ++j) {
       int best = -1;

@@ -197,23 +197,37 @@ EdgeLengthGraph edge_length_graph(int nv, const std::vector<std::pair<std::pair<
   return g;
 }
 
+std::vector<double> DistanceLowering::distances(const EdgeLengthGraph& g, const std::vector<int>& sources) {
+  std::vector<double> d(g.num_vertices(), std::numeric_limits<double>::infinity());
+  lower(g, sources, d, true);
+  return d;
+}
+
 void DistanceLowering::lower_to_distance(const EdgeLengthGraph& g, const std::vector<int>& sources,
                                          std::vector<double>& d) {
   ORB_ASSERT(static_cast<int>(d.size()) == g.num_vertices(), "distance field size differs from the graph's");
-  if (reached_.size() != d.size() || run_ == std::numeric_limits<int>::max()) {
-    reached_.assign(d.size(), 0);
-    run_ = 0;
-  }
-  ++run_;
+  lower(g, sources, d, false);
+}
+
+void DistanceLowering::lower(const EdgeLengthGraph& g, const std::vector<int>& sources, std::vector<double>& d,
+                             bool fresh) {
   if (g.bucket_count > 0) {
+    if (!fresh) {
+      if (reached_.size() != d.size() || run_ == std::numeric_limits<int>::max()) {
+        reached_.assign(d.size(), 0);
+        run_ = 0;
+      }
+      ++run_;
+    }
     if (bucket_.size() < static_cast<size_t>(g.bucket_count)) bucket_.resize(g.bucket_count);
     for (int s : sources)
       if (d[s] > 0) {
         d[s] = 0;
-        reached_[s] = run_;
+        if (!fresh) reached_[s] = run_;
         bucket_[0].push_back(s);
       }
-    lower_buckets(g, d);
+    if (fresh) lower_buckets<true>(g, d);
+    else lower_buckets<false>(g, d);
   } else {
     for (int s : sources)
       if (d[s] > 0) {
@@ -229,6 +243,8 @@ void DistanceLowering::lower_to_distance(const EdgeLengthGraph& g, const std::ve
 /// are final and are settled in any order; the fixed point d[w] = min over u of d[u] + len(u, w)
 /// is the one any label-setting order reaches. Entries are vertex ids; the key is read from d.
 /// A vertex is queued again only when its bucket changes (stale entries: d[v] left the bucket).
+/// kFresh: d was all +inf, so "queued in this run" is d[w] < inf (no reached_ stamps).
+template <bool kFresh>
 void DistanceLowering::lower_buckets(const EdgeLengthGraph& g, std::vector<double>& d) {
   const int nb = g.bucket_count;
   const double inv = g.inverse_bucket_width;
@@ -237,6 +253,7 @@ void DistanceLowering::lower_buckets(const EdgeLengthGraph& g, std::vector<doubl
   double* dist = d.data();
   int* reached = reached_.data();
   const int run = run_;
+  const double inf = std::numeric_limits<double>::infinity();
   size_t pending = bucket_[0].size();
   long long cur = 0;
   int slot = 0;  // cur % nb
@@ -249,16 +266,19 @@ void DistanceLowering::lower_buckets(const EdgeLengthGraph& g, std::vector<doubl
       for (const LengthArc *a = arc + start[v], *e = arc + start[v + 1]; a != e; ++a) {
         const double nd = dv + a->length;
         const int w = a->to;
-        if (nd < dist[w]) {
+        const double old = dist[w];
+        if (nd < old) {
           const long long k = static_cast<long long>(nd * inv);
-          if (reached[w] != run || static_cast<long long>(dist[w] * inv) != k) {
+          const bool queued = kFresh ? old != inf : reached[w] == run;
+          if (!queued || static_cast<long long>(old * inv) != k) {
             ORB_ASSERT(k > cur && k < cur + nb, "bucket queue: an arc jumped outside the bucket window");
-            if (reached[w] != run) {
+            if (!queued) {  // first reached: fetch its arcs now, they are read when w is settled
               __builtin_prefetch(arc + start[w]);
               __builtin_prefetch(arc + start[w + 1] - 1);
+              if (!kFresh) reached[w] = run;
             }
-            reached[w] = run;
-            const int ks = static_cast<int>(k % nb);
+            int ks = slot + static_cast<int>(k - cur);  // (k mod nb), as 0 < k - cur < nb
+            if (ks >= nb) ks -= nb;
             bucket_[ks].push_back(w);
             ++pending;
           }

@@ -59,17 +59,19 @@ Edges random_graph(int nv, int extra, std::mt19937_64& rng, const std::function<
   return e;
 }
 
-/// Five lowerings from random source sets; after each, d equals the min of plain Dijkstra trees.
+/// A fresh field and four lowerings from random source sets; after each, d equals the min of
+/// plain Dijkstra trees.
 void expect_same_as_dijkstra(int nv, const Edges& edges, bool bucketed, std::mt19937_64& rng, const std::string& what) {
   const EdgeLengthGraph g = edge_length_graph(nv, edges);
   ASSERT_EQ(g.bucket_count > 0, bucketed) << what << ": which queue";
   DistanceLowering lower;
-  std::vector<double> d(nv, kInf), want(nv, kInf);
+  std::vector<double> d, want(nv, kInf);
   std::uniform_int_distribution<int> pick(0, nv - 1);
   for (int step = 0; step < 5; ++step) {
     std::vector<int> src = {pick(rng)};
     if (step % 2 == 0) src.push_back(pick(rng));
-    lower.lower_to_distance(g, src, d);
+    if (step == 0) d = lower.distances(g, src);  // a fresh field first, then lowerings
+    else lower.lower_to_distance(g, src, d);
     const std::vector<double> t = plain_dijkstra(nv, edges, src);
     for (int v = 0; v < nv; ++v) want[v] = std::min(want[v], t[v]);
     ASSERT_EQ(d, want) << what << ", step " << step;  // exact doubles
@@ -140,6 +142,7 @@ void expect_mesh_graph(const TriMesh& m, const std::string& what) {
   for (int s : {0, nv / 2, nv - 1}) {
     std::vector<double> d(nv, kInf);
     lower.lower_to_distance(g, {g.graph_vertex[s]}, d);
+    ASSERT_EQ(d, lower.distances(g, {g.graph_vertex[s]})) << what;
     const std::vector<double> ref = shortest_path_tree(m, t, {s}).dist;
     for (int v = 0; v < nv; ++v) ASSERT_EQ(d[g.graph_vertex[v]], ref[v]) << what << " from " << s << " at " << v;
   }

@@ -49,8 +49,12 @@ public:
   /// +inf, itself a minimum of such distances or all +inf), visiting only the vertices where d
   /// drops. Exact: the same doubles as a full Dijkstra from the sources followed by the min.
   void lower_to_distance(const EdgeLengthGraph& g, const std::vector<int>& sources, std::vector<double>& d);
+  /// The same from a field of +inf: #V distances to the nearest source (+inf where unreached).
+  std::vector<double> distances(const EdgeLengthGraph& g, const std::vector<int>& sources);
 
 private:
+  void lower(const EdgeLengthGraph& g, const std::vector<int>& sources, std::vector<double>& d, bool fresh);
+  template <bool kFresh>
   void lower_buckets(const EdgeLengthGraph& g, std::vector<double>& d);
   void lower_radix(const EdgeLengthGraph& g, std::vector<double>& d);
   std::vector<std::vector<int>> bucket_;
