@@ -211,6 +211,7 @@ void DistanceLowering::lower_to_distance(const EdgeLengthGraph& g, const std::ve
 
 void DistanceLowering::lower(const EdgeLengthGraph& g, const std::vector<int>& sources, std::vector<double>& d,
                              bool fresh) {
+  for (int s : sources) ORB_ASSERT(s >= 0 && s < g.num_vertices(), "distance source outside the graph");
   if (g.bucket_count > 0) {
     if (!fresh) {
       if (reached_.size() != d.size() || run_ == std::numeric_limits<int>::max()) {

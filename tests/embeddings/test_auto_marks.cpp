@@ -10,6 +10,7 @@
 #include <vector>
 #include "mesh_fixtures.h"
 #include "orbifold/core/cut.h"
+#include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
 #include "orbifold/core/report.h"
@@ -119,6 +120,16 @@ TEST(AutoMarks, SameConesWhenVertexIdsAreUnrelatedToTheFaces) {
     for (int k = 0; k < 3; ++k) p.F(f, k) = perm[d.F(f, k)];
   for (const WallpaperGroup& g : builtin_groups())
     if (cone_count(g) > 0 && g.topology == find_group("*442").topology) expect_reference(p, g, "reversed disk");
+}
+
+TEST(AutoMarks, TooFewVerticesIsAMeshError) {
+  EXPECT_THROW(suggest_marks(TriMesh(), find_group("442")), MeshError);  // no vertex 0 to start from
+  TriMesh one;
+  one.V = RowMat3d::Zero(3, 3);
+  one.V(1, 0) = one.V(2, 1) = 1.0;
+  one.F.resize(1, 3);
+  one.F << 0, 1, 2;
+  EXPECT_THROW(suggest_marks(one, find_group("442")), MeshError);  // all three on the boundary
 }
 
 TEST(AutoMarks, SameConesAsFullTreesOnSharedMeshes) {

@@ -45,9 +45,10 @@ EdgeLengthGraph edge_length_graph(int num_vertices, const std::vector<std::pair<
 /// Reusable queue state for lower_to_distance (its buckets keep their memory between calls).
 class DistanceLowering {
 public:
-  /// d <- min(d, edge-length distance to the nearest source) over graph ids (d is #V, >= 0 or
-  /// +inf, itself a minimum of such distances or all +inf), visiting only the vertices where d
-  /// drops. Exact: the same doubles as a full Dijkstra from the sources followed by the min.
+  /// d <- min(d, edge-length distance to the nearest source), sources and d over graph ids (d is
+  /// #V, >= 0 or +inf, itself a minimum of such distances or all +inf), visiting only the vertices
+  /// where d drops. Exact: the same doubles as a full Dijkstra from the sources followed by the
+  /// min. A source outside [0, #V) is an InternalError (ORB_ASSERT).
   void lower_to_distance(const EdgeLengthGraph& g, const std::vector<int>& sources, std::vector<double>& d);
   /// The same from a field of +inf: #V distances to the nearest source (+inf where unreached).
   std::vector<double> distances(const EdgeLengthGraph& g, const std::vector<int>& sources);
