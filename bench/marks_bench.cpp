@@ -1,7 +1,8 @@
 // orbifold_marks_bench: `--cones auto` (suggest_marks) against the plain farthest-point sampling
 // it replaced (a full shortest-path tree per cone, plus the edge topology), on noisy icospheres
 // and given meshes, in the same run: wall and CPU seconds (median of --reps), the ratio, and
-// whether both chose the same cones. Usage: orbifold_marks_bench [--sizes 164000,655362]
+// whether both chose the same cones; also check_topology, which `orbifold embed --cones auto`
+// runs in its "cones" stage before suggest_marks. Usage: orbifold_marks_bench [--sizes 164000,655362]
 // [--group 442] [--reps 3] [--mesh FILE]...
 #include <algorithm>
 #include <chrono>
@@ -20,6 +21,7 @@
 #include "orbifold/core/generators.h"
 #include "orbifold/core/io.h"
 #include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/embed.h"
 #include "orbifold/groups/group.h"
 
 namespace {
@@ -94,8 +96,9 @@ int main(int argc, char** argv) {
     }
     ++cones;
   }
-  std::printf("| mesh | vertices | suggest_marks wall / CPU s | full trees wall / CPU s | new / old (wall) | same cones |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+  std::printf("| mesh | vertices | suggest_marks wall / CPU s | full trees wall / CPU s | new / old (wall) | same cones "
+              "| check_topology wall / CPU s |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
   std::vector<std::pair<std::string, orb::TriMesh>> cases;
   for (int n : sizes) cases.push_back({"icosphere", orb::make_icosphere_near(n, 0.2, 1)});
   for (const auto& f : files) cases.push_back({f.substr(f.find_last_of('/') + 1), orb::read_mesh(f)});
@@ -103,8 +106,9 @@ int main(int argc, char** argv) {
     std::vector<int> a, b;
     const Timing tn = median_of(reps, [&] { a = orb::suggest_marks(m, g); });
     const Timing to = median_of(reps, [&] { b = full_tree_cones(m, cones); });
-    std::printf("| %s | %d | %.3f / %.3f | %.3f / %.3f | %.2f | %s |\n", name.c_str(), m.num_vertices(), tn.wall, tn.cpu,
-                to.wall, to.cpu, tn.wall / to.wall, a == b ? "yes" : "NO");
+    const Timing tc = median_of(reps, [&] { orb::check_topology(m, g); });
+    std::printf("| %s | %d | %.3f / %.3f | %.3f / %.3f | %.2f | %s | %.3f / %.3f |\n", name.c_str(), m.num_vertices(),
+                tn.wall, tn.cpu, to.wall, to.cpu, tn.wall / to.wall, a == b ? "yes" : "NO", tc.wall, tc.cpu);
     std::fflush(stdout);
   }
   return 0;
