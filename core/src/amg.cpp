@@ -67,30 +67,6 @@ inline double imag_part(std::complex<double> a) { return a.imag(); }
 inline double times_i(double, double) { return 0; }
 inline std::complex<double> times_i(double v, std::complex<double> x) { return {-v * x.imag(), v * x.real()}; }
 
-template <class R, class S>
-SplitCsr<R> split(const Csr<S>& M) {
-  SplitCsr<R> o;
-  o.re.rows = o.re.cols = o.im.rows = o.im.cols = M.rows;
-  o.re.ptr = M.ptr;
-  o.re.col = M.col;
-  o.re.val.resize(M.val.size());
-  o.im.ptr.assign(M.rows + 1, 0);
-  o.dpos.assign(M.rows, -1);
-  for (int i = 0; i < M.rows; ++i) {
-    for (int k = M.ptr[i]; k < M.ptr[i + 1]; ++k) {
-      o.re.val[k] = static_cast<R>(real_part(M.val[k]));
-      if (M.col[k] == i) o.dpos[i] = k;
-      const double im = imag_part(M.val[k]);
-      if (im != 0) {
-        o.im.col.push_back(M.col[k]);
-        o.im.val.push_back(static_cast<R>(im));
-      }
-    }
-    o.im.ptr[i + 1] = static_cast<int>(o.im.col.size());
-  }
-  return o;
-}
-
 /// Transpose of a CSR matrix (columns sorted in each row of the result).
 Csr<double> transpose(const Csr<double>& M) {
   Csr<double> T;
@@ -109,39 +85,6 @@ Csr<double> transpose(const Csr<double>& M) {
       T.val[q] = M.val[k];
     }
   return T;
-}
-
-/// R A P for R = P^T, row by row with a dense accumulator over the coarse columns.
-template <class S>
-Csr<S> galerkin(const Csr<double>& R, const Csr<S>& A, const Csr<double>& P) {
-  Csr<S> C;
-  C.rows = C.cols = R.rows;
-  C.ptr.assign(C.rows + 1, 0);
-  C.col.reserve(static_cast<size_t>(R.rows) * 12);
-  C.val.reserve(static_cast<size_t>(R.rows) * 12);
-  std::vector<int> mark(P.cols, -1);
-  std::vector<S> acc(P.cols, S(0));
-  std::vector<int> cols;
-  for (int I = 0; I < R.rows; ++I) {
-    cols.clear();
-    for (int kr = R.ptr[I]; kr < R.ptr[I + 1]; ++kr) {
-      const int i = R.col[kr];
-      const double ri = R.val[kr];
-      for (int ka = A.ptr[i]; ka < A.ptr[i + 1]; ++ka) {
-        const int j = A.col[ka];
-        const S ra = ri * A.val[ka];
-        for (int kp = P.ptr[j]; kp < P.ptr[j + 1]; ++kp) {
-          const int J = P.col[kp];
-          if (mark[J] != I) { mark[J] = I; acc[J] = S(0); cols.push_back(J); }
-          acc[J] += ra * P.val[kp];
-        }
-      }
-    }
-    std::sort(cols.begin(), cols.end());
-    for (int J : cols) { C.col.push_back(J); C.val.push_back(acc[J]); }
-    C.ptr[I + 1] = static_cast<int>(C.col.size());
-  }
-  return C;
 }
 
 /// Rows from which the kernels split work between threads.
@@ -202,9 +145,12 @@ template <class R>
 struct SplitView {
   const int *p, *c, *ip, *ic, *dpos;
   const R *v, *iv;
-  explicit SplitView(const SplitCsr<R>& M)
-      : p(M.re.ptr.data()), c(M.re.col.data()), ip(M.im.ptr.data()), ic(M.im.col.data()), dpos(M.dpos.data()),
-        v(M.re.val.data()), iv(M.im.val.data()) {}
+  explicit SplitView(const SplitCsr<R>& M) : SplitView(M, M) {}
+  /// The pattern of `pat` with the values of `vals` (the same pattern, other precision).
+  template <class P>
+  SplitView(const SplitCsr<P>& pat, const SplitCsr<R>& vals)
+      : p(pat.re.ptr.data()), c(pat.re.col.data()), ip(pat.im.ptr.data()), ic(pat.im.col.data()),
+        dpos(pat.dpos.data()), v(vals.re.val.data()), iv(vals.im.val.data()) {}
 };
 
 /// Rows [lo, hi) of block blk when n rows are cut into nb contiguous blocks.
@@ -248,14 +194,177 @@ void spmv(const SplitCsr<R>& M, const T* x, T* y) {
   }
 }
 
+/// f(chunk, lo, hi) for rows [lo, hi) of n cut into kChunks fixed blocks, the blocks side by side
+/// on the OpenMP threads: what a block computes never depends on the thread count.
+constexpr int kSetupChunks = 8;
+template <class F>
+void for_row_chunks(int n, F&& f) {
+#pragma omp parallel for schedule(static, 1) if (n >= kParallelRows)
+  for (int c = 0; c < kSetupChunks; ++c) {
+    int lo, hi;
+    block_range(n, kSetupChunks, c, lo, hi);
+    f(c, lo, hi);
+  }
+}
+
+/// The imaginary part of entry k (column j) of row i of a split matrix, walking the row's sorted
+/// imaginary columns with the cursor q (start at M.im.ptr[i]; columns visited in increasing order).
+inline double imag_at(const SplitCsr<double>& M, int i, int j, int& q) {
+  const int qe = M.im.ptr[i + 1];
+  while (q < qe && M.im.col[q] < j) ++q;
+  return q < qe && M.im.col[q] == j ? M.im.val[q] : 0.0;
+}
+
+/// Row i of the result is column perm[i] of A, conjugated (A is Hermitian: that is row perm[i]),
+/// its columns renumbered by inv and sorted, split into real and imaginary parts. A: compressed.
+template <class S>
+SplitCsr<double> permuted_split(const Eigen::SparseMatrix<S, Eigen::ColMajor, int>& A, const std::vector<int>& perm,
+                                const std::vector<int>& inv) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const S* vals = A.valuePtr();
+  SplitCsr<double> o;
+  o.re.rows = o.re.cols = o.im.rows = o.im.cols = n;
+  o.re.ptr.resize(n + 1);
+  o.re.ptr[0] = 0;
+  for (int i = 0; i < n; ++i) o.re.ptr[i + 1] = o.re.ptr[i] + (outer[perm[i] + 1] - outer[perm[i]]);
+  o.re.col.resize(o.re.ptr.back());
+  o.re.val.resize(o.re.ptr.back());
+  o.dpos.assign(n, -1);
+  // Imaginary entries (seam couplings: few) per chunk as (column, value), rows in order.
+  std::vector<std::vector<std::pair<int, double>>> imag(kSetupChunks);
+  std::vector<int> imag_count(n, 0);
+  for_row_chunks(n, [&](int chunk, int lo, int hi) {
+    std::vector<std::pair<int, S>> row;
+    for (int i = lo; i < hi; ++i) {
+      const int j = perm[i];
+      row.clear();
+      for (int k = outer[j]; k < outer[j + 1]; ++k) row.emplace_back(inv[inner[k]], conj_(vals[k]));
+      std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      const int base = o.re.ptr[i];
+      for (size_t q = 0; q < row.size(); ++q) {
+        o.re.col[base + q] = row[q].first;
+        o.re.val[base + q] = real_part(row[q].second);
+        if (row[q].first == i) o.dpos[i] = base + static_cast<int>(q);
+        const double im = imag_part(row[q].second);
+        if (im != 0) {
+          imag[chunk].emplace_back(row[q].first, im);
+          ++imag_count[i];
+        }
+      }
+    }
+  });
+  o.im.ptr.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) o.im.ptr[i + 1] = o.im.ptr[i] + imag_count[i];
+  for (const auto& part : imag)
+    for (const auto& e : part) {
+      o.im.col.push_back(e.first);
+      o.im.val.push_back(e.second);
+    }
+  return o;
+}
+
+/// Row-by-row part of R M P for one real CSR-like operand M (ptr/col/val arrays), R = P^T, with a
+/// dense accumulator over the coarse columns: rows [lo, hi) of the product into col/val, their
+/// ends into end[I] (relative to the chunk's start). Symbolic zeros are kept when keep_zeros.
+inline void galerkin_rows(const Csr<double>& R, const int* mp, const int* mc, const double* mv, const Csr<double>& P,
+                          int lo, int hi, bool keep_zeros, std::vector<int>& mark, std::vector<double>& acc,
+                          std::vector<int>& cols, std::vector<int>& col, std::vector<double>& val, int* end) {
+  for (int I = lo; I < hi; ++I) {
+    cols.clear();
+    for (int kr = R.ptr[I]; kr < R.ptr[I + 1]; ++kr) {
+      const int i = R.col[kr];
+      const double ri = R.val[kr];
+      for (int ka = mp[i]; ka < mp[i + 1]; ++ka) {
+        const int j = mc[ka];
+        const double ra = ri * mv[ka];
+        for (int kp = P.ptr[j]; kp < P.ptr[j + 1]; ++kp) {
+          const int J = P.col[kp];
+          if (mark[J] != I) { mark[J] = I; acc[J] = 0.0; cols.push_back(J); }
+          acc[J] += ra * P.val[kp];
+        }
+      }
+    }
+    std::sort(cols.begin(), cols.end());
+    for (int J : cols)
+      if (keep_zeros || acc[J] != 0) { col.push_back(J); val.push_back(acc[J]); }
+    end[I] = static_cast<int>(col.size());
+  }
+}
+
+/// Galerkin coarse operator R A P (R = P^T, P real) of a split matrix: the real part over the
+/// whole symbolic pattern, the imaginary part R Im(A) P where it is nonzero. Because P is real this
+/// is exactly the complex product's real and imaginary parts, summed in the same order.
+SplitCsr<double> galerkin(const Csr<double>& R, const SplitCsr<double>& A, const Csr<double>& P) {
+  SplitCsr<double> C;
+  const int nc = R.rows;
+  C.re.rows = C.re.cols = C.im.rows = C.im.cols = nc;
+  for (int part = 0; part < 2; ++part) {
+    const Csr<double>& M = part == 0 ? A.re : A.im;
+    Csr<double>& out = part == 0 ? C.re : C.im;
+    if (part == 1 && M.col.empty()) {
+      out.ptr.assign(nc + 1, 0);
+      continue;
+    }
+    std::vector<std::vector<int>> ccol(kSetupChunks);
+    std::vector<std::vector<double>> cval(kSetupChunks);
+    std::vector<int> end(nc, 0);
+    for_row_chunks(nc, [&](int chunk, int lo, int hi) {
+      std::vector<int> mark(P.cols, -1), cols;
+      std::vector<double> acc(P.cols, 0.0);
+      if (part == 0) {
+        ccol[chunk].reserve(static_cast<size_t>(hi - lo) * 16);
+        cval[chunk].reserve(static_cast<size_t>(hi - lo) * 16);
+      }
+      galerkin_rows(R, M.ptr.data(), M.col.data(), M.val.data(), P, lo, hi, part == 0, mark, acc, cols, ccol[chunk],
+                    cval[chunk], end.data());
+    });
+    out.ptr.assign(nc + 1, 0);
+    size_t total = 0;
+    for (int c = 0; c < kSetupChunks; ++c) {
+      int lo, hi;
+      block_range(nc, kSetupChunks, c, lo, hi);
+      for (int I = lo; I < hi; ++I) out.ptr[I + 1] = static_cast<int>(total) + end[I];
+      total += ccol[c].size();
+    }
+    out.col.reserve(total);
+    out.val.reserve(total);
+    for (int c = 0; c < kSetupChunks; ++c) {
+      out.col.insert(out.col.end(), ccol[c].begin(), ccol[c].end());
+      out.val.insert(out.val.end(), cval[c].begin(), cval[c].end());
+      std::vector<int>().swap(ccol[c]);
+      std::vector<double>().swap(cval[c]);
+    }
+  }
+  C.dpos.assign(nc, -1);
+  for (int i = 0; i < nc; ++i)
+    for (int k = C.re.ptr[i]; k < C.re.ptr[i + 1]; ++k)
+      if (C.re.col[k] == i) C.dpos[i] = k;
+  return C;
+}
+
+/// The values of a split matrix rounded to R (the pattern is not copied).
+template <class R>
+void round_values(const SplitCsr<double>& M, SplitCsr<R>& out) {
+  out.re.rows = out.re.cols = out.im.rows = out.im.cols = M.rows();
+  out.re.val.resize(M.re.val.size());
+  out.im.val.assign(M.im.val.begin(), M.im.val.end());
+  const double* src = M.re.val.data();
+  R* dst = out.re.val.data();
+  const long nnz = static_cast<long>(M.re.val.size());
+#pragma omp parallel for schedule(static) if (nnz >= 8L * kParallelRows)
+  for (long k = 0; k < nnz; ++k) dst[k] = static_cast<R>(src[k]);
+}
+
 }  // namespace
 
 template <class T>
 struct AmgSolver<T>::Impl {
   AmgOptions opt;
   struct Level {
-    Csr<T> A;                  // during setup only
-    SplitCsr<float> S;         // the smoother's and the residual's copy
+    SplitCsr<double> A;        // coarse levels, during setup only (the fine level's is `fine`)
+    SplitCsr<float> S;         // the smoother's and the residual's copy (level 0: values only, `fine`'s pattern)
     std::vector<double> dinv;  // 1 / a_ii
     Csr<double> P, R;          // prolongator (n by nc) and its transpose
     mutable std::vector<T> x, b, r, xold;
@@ -270,13 +379,19 @@ struct AmgSolver<T>::Impl {
   SplitCsr<double> fine;       // the fine matrix for CG (in the locality order below)
   std::vector<int> perm;       // locality order: internal row i is the caller's row perm[i]
 
+  /// The smoother's view of level l: level 0's float values on `fine`'s pattern.
+  SplitView<float> smoother_view(const Level& L) const {
+    return &L == &levels.front() ? SplitView<float>(fine, L.S) : SplitView<float>(L.S);
+  }
+  long level_nnz(const Level& L) const { return &L == &levels.front() ? fine.nnz() : L.S.nnz(); }
+
   /// One Gauss-Seidel sweep (forward or backward). Large levels split their rows into
   /// opt.smoother_blocks contiguous blocks swept side by side: Gauss-Seidel inside a block, the
   /// other blocks' values from before the sweep. Backward mirrors forward, so the V-cycle stays
   /// symmetric; the result depends on the block count, never on the thread count.
   void gauss_seidel(const Level& L, const T* b, T* x, bool forward, bool zero_start) const {
     const int n = L.rows();
-    const SplitView<float> w(L.S);
+    const SplitView<float> w = smoother_view(L);
     const int *p = w.p, *c = w.c, *ip = w.ip, *ic = w.ic;
     const float *v = w.v, *iv = w.iv;
     const double* dinv = L.dinv.data();
@@ -309,7 +424,7 @@ struct AmgSolver<T>::Impl {
   /// its block: about half the matrix.
   void residual_after_forward(const Level& L, const T* x, T* r) const {
     const int n = L.rows();
-    const SplitView<float> w(L.S);
+    const SplitView<float> w = smoother_view(L);
     const int *p = w.p, *c = w.c, *ip = w.ip, *ic = w.ic, *dpos = w.dpos;
     const float *v = w.v, *iv = w.iv;
     const int nb = n >= kParallelRows ? opt.smoother_blocks : 1;
@@ -350,9 +465,14 @@ struct AmgSolver<T>::Impl {
     if (opt.sweeps == 1) {
       residual_after_forward(L, x, r);
     } else {
-      spmv(L.S, x, r);
+      const SplitView<float> w = smoother_view(L);
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
-      for (int i = 0; i < n; ++i) r[i] = b[i] - r[i];
+      for (int i = 0; i < n; ++i) {
+        T s(0);
+        for (int k = w.p[i]; k < w.p[i + 1]; ++k) s += static_cast<double>(w.v[k]) * x[w.c[k]];
+        for (int k = w.ip[i]; k < w.ip[i + 1]; ++k) s += times_i(w.iv[k], x[w.ic[k]]);
+        r[i] = b[i] - s;
+      }
     }
     const Level& C = levels[l + 1];
     spmv(L.R, r, C.b.data(), false);
@@ -361,30 +481,157 @@ struct AmgSolver<T>::Impl {
     for (int s = 0; s < opt.sweeps; ++s) gauss_seidel(L, b, x, false, false);
   }
 
+  /// Level 0 from the caller's matrix (S = double or complex): the locality order and `fine`.
+  template <class S>
+  void build_fine(const Eigen::SparseMatrix<S, Eigen::ColMajor, int>& A) {
+    note_openmp_may_have_started();  // the kernels below split rows between OpenMP threads
+    if (A.rows() != A.cols()) throw InputError("amg: the matrix must be square");
+    levels.clear();
+    fine = SplitCsr<double>();
+    perm.clear();
+    const int n0 = static_cast<int>(A.rows());
+    Eigen::SparseMatrix<S, Eigen::ColMajor, int> compressed;
+    const Eigen::SparseMatrix<S, Eigen::ColMajor, int>* Ap = &A;
+    if (!A.isCompressed()) {
+      compressed = A;
+      compressed.makeCompressed();
+      Ap = &compressed;
+    }
+    // Breadth-first (Cuthill-McKee) order: neighbours get nearby indices, so the kernels' gathers
+    // hit the cache whatever order the mesh came in, and the smoother's row blocks are two compact
+    // regions with a short interface. (The pattern of a Hermitian matrix is symmetric: its columns
+    // are its rows.)
+    std::vector<int> order = bfs_order(n0, Ap->outerIndexPtr(), Ap->innerIndexPtr());
+    std::vector<int> inv(n0);
+    for (int i = 0; i < n0; ++i) inv[order[i]] = i;
+    fine = permuted_split(*Ap, order, inv);
+    perm = std::move(order);
+    fine_nnz = fine.nnz();
+  }
+
+  /// A coarse level keeps only its smoother's copy: the pattern moves from A into S.
+  static void keep_smoother_only(Level& L) {
+    L.S.re.ptr = std::move(L.A.re.ptr);
+    L.S.re.col = std::move(L.A.re.col);
+    L.S.im.ptr = std::move(L.A.im.ptr);
+    L.S.im.col = std::move(L.A.im.col);
+    L.S.dpos = std::move(L.A.dpos);
+    L.A = SplitCsr<double>();
+  }
+
+  static T compose(double re, double im) { return T(re) + times_i(im, T(1)); }
+
+  /// The levels below `fine`, and the coarsest level's dense Cholesky factor.
+  void build_levels() {
+    levels.emplace_back();  // level 0: its matrix is `fine`
+    bool stalled = false;
+    while (true) {
+      Level& L = levels.back();
+      const bool first = levels.size() == 1;
+      const SplitCsr<double>& A = first ? fine : L.A;
+      const int n = A.rows();
+      std::vector<double> d(n, 0.0);
+      for (int i = 0; i < n; ++i)
+        if (A.dpos[i] >= 0) d[i] = A.re.val[A.dpos[i]];
+      L.dinv.resize(n);
+      for (int i = 0; i < n; ++i) {
+        if (!(d[i] > 0) || !std::isfinite(d[i]))
+          throw SolverError("amg: diagonal entry " + std::to_string(i) + " of the level-" + std::to_string(levels.size() - 1) +
+                            " matrix is not positive (" + std::to_string(d[i]) + "): the system is not positive definite");
+        L.dinv[i] = 1.0 / d[i];
+      }
+      round_values(A, L.S);
+      L.x.assign(n, T(0));
+      L.b.assign(n, T(0));
+      L.r.assign(n, T(0));
+      if (n >= kParallelRows && opt.smoother_blocks > 1) L.xold.assign(n, T(0));
+      if (stalled || n <= opt.coarse_size || static_cast<int>(levels.size()) >= opt.max_levels) break;
+      std::vector<int> sptr, scol, agg;
+      std::vector<double> sval;
+      int na = aggregate(A, d, opt.strength, sptr, scol, sval, agg);
+      // Too few strong couplings at this threshold (weights of very different sizes): every
+      // in-sheet coupling counts.
+      if (na > 0.9 * n && opt.strength > 0) na = aggregate(A, d, 0.0, sptr, scol, sval, agg);
+      if (na >= n || na == 0) break;  // nothing to coarsen (no in-sheet couplings)
+      // Poor coarsening on a level small enough to factor densely: factor it instead (a badly
+      // aggregated last level costs more iterations than the dense solve costs time).
+      if (na > n / 2 && n <= kDenseLimit) break;
+      L.P = prolongator(n, na, sptr, scol, sval, agg);
+      std::vector<int>().swap(scol);
+      std::vector<double>().swap(sval);
+      // Galerkin coarse operator R A P with R = P^T (P real, so P^T = P^H).
+      L.R = transpose(L.P);
+      Level C;
+      C.A = galerkin(L.R, A, L.P);
+      stalled = na > 0.9 * n;  // little gained: this coarse level is the last
+      if (!first) keep_smoother_only(L);
+      levels.push_back(std::move(C));
+    }
+    // Dense Cholesky of the coarsest level; if coarsening stalled above kDenseLimit unknowns, the
+    // coarsest level gets symmetric Gauss-Seidel sweeps instead (still a symmetric preconditioner).
+    Level& Lc = levels.back();
+    const bool first = levels.size() == 1;
+    const SplitCsr<double>& Ac = first ? fine : Lc.A;
+    const int nc = Ac.rows();
+    coarse_sweeps = 0;
+    if (nc > kDenseLimit) {
+      coarse_sweeps = 4;
+      if (!first) keep_smoother_only(Lc);
+      return;
+    }
+    coarse_dense = Block::Zero(nc, nc);
+    for (int i = 0; i < nc; ++i) {
+      int q = Ac.im.ptr[i];
+      for (int k = Ac.re.ptr[i]; k < Ac.re.ptr[i + 1]; ++k) {
+        const int j = Ac.re.col[k];
+        coarse_dense(i, j) = compose(Ac.re.val[k], imag_at(Ac, i, j, q));
+      }
+    }
+    coarse.compute(coarse_dense);
+    if (!first) keep_smoother_only(Lc);
+    if (coarse.info() != Eigen::Success)
+      throw SolverError("amg: the coarsest " + std::to_string(nc) + "x" + std::to_string(nc) +
+                        " matrix is not positive definite");
+    coarse_dense = Block();
+  }
+
   /// Aggregates of the strong-coupling graph (three passes: seeds with all-free neighbourhoods,
   /// then attach to the strongest aggregated neighbour, then leftovers group among themselves).
   /// Returns the number of aggregates; agg[i] is i's aggregate.
-  int aggregate(const Csr<T>& A, const std::vector<double>& d, double strength, std::vector<int>& sptr,
+  int aggregate(const SplitCsr<double>& A, const std::vector<double>& d, double strength, std::vector<int>& sptr,
                 std::vector<int>& scol, std::vector<double>& sval, std::vector<int>& agg) const {
-    const int n = A.rows;
+    const int n = A.rows();
     const double th2 = strength * strength;
-    sptr.assign(n + 1, 0);
-    scol.clear();
-    sval.clear();
-    scol.reserve(A.nnz());
-    sval.reserve(A.nnz());
-    for (int i = 0; i < n; ++i) {
-      for (int k = A.ptr[i]; k < A.ptr[i + 1]; ++k) {
-        const int j = A.col[k];
+    // The strong couplings of row i, in column order: emit(j, -a_ij). A coupling is strong when it
+    // is a negative real number (no seam rotation: imaginary part below 1e-9 of it) and
+    // |a_ij|^2 >= strength^2 a_ii a_jj.
+    auto strong_row = [&](int i, auto&& emit) {
+      int q = A.im.ptr[i];
+      for (int k = A.re.ptr[i]; k < A.re.ptr[i + 1]; ++k) {
+        const int j = A.re.col[k];
+        const double im = imag_at(A, i, j, q);
         if (j == i) continue;
-        const T a = A.val[k];
-        if (negative_real(a) && mag2(a) >= th2 * d[i] * d[j]) {
-          scol.push_back(j);
-          sval.push_back(-re(a));
-        }
+        const double a = A.re.val[k];
+        if (a < 0 && std::abs(im) <= 1e-9 * -a && a * a + im * im >= th2 * d[i] * d[j]) emit(j, -a);
       }
-      sptr[i + 1] = static_cast<int>(scol.size());
-    }
+    };
+    sptr.assign(n + 1, 0);
+    for_row_chunks(n, [&](int, int lo, int hi) {
+      for (int i = lo; i < hi; ++i) {
+        int count = 0;
+        strong_row(i, [&](int, double) { ++count; });
+        sptr[i + 1] = count;
+      }
+    });
+    for (int i = 0; i < n; ++i) sptr[i + 1] += sptr[i];
+    scol.resize(sptr[n]);
+    sval.resize(sptr[n]);
+    for_row_chunks(n, [&](int, int lo, int hi) {
+      for (int i = lo; i < hi; ++i) {
+        int q = sptr[i];
+        strong_row(i, [&](int j, double w) { scol[q] = j; sval[q] = w; ++q; });
+      }
+    });
     agg.assign(n, -1);
     int na = 0;
     for (int i = 0; i < n; ++i) {
@@ -426,18 +673,23 @@ struct AmgSolver<T>::Impl {
     }
     double lambda = 1.0;
     for (int it = 0; it < 12; ++it) {
-      double num = 0, den = 0;
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
       for (int i = 0; i < n; ++i) {
         if (dsum[i] <= 0) { y[i] = 0; continue; }
         double s = dsum[i] * x[i];
         for (int k = sptr[i]; k < sptr[i + 1]; ++k) s -= sval[k] * x[scol[k]];
         y[i] = s / dsum[i];
+      }
+      double num = 0, den = 0;  // in row order (the result does not depend on the threads)
+      for (int i = 0; i < n; ++i) {
+        if (dsum[i] <= 0) continue;
         num += y[i] * y[i];
         den += x[i] * x[i];
       }
       if (den == 0 || num == 0) return 1.0;
       lambda = std::sqrt(num / den);
       const double inv = 1.0 / std::sqrt(num);
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
       for (int i = 0; i < n; ++i) x[i] = y[i] * inv;
     }
     return std::min(2.0, std::max(lambda, 1e-3));
@@ -447,22 +699,17 @@ struct AmgSolver<T>::Impl {
   /// that its rows sum to zero (P keeps the constant vector on every aggregate).
   Csr<double> prolongator(int n, int na, const std::vector<int>& sptr, const std::vector<int>& scol,
                           const std::vector<double>& sval, const std::vector<int>& agg) const {
-    Csr<double> P;
-    P.rows = n;
-    P.cols = na;
-    P.ptr.assign(n + 1, 0);
-    P.col.reserve(static_cast<size_t>(n) * 3);
-    P.val.reserve(static_cast<size_t>(n) * 3);
     const double w = opt.jacobi_omega > 0 ? opt.jacobi_omega : 4.0 / (3.0 * filtered_lambda_max(n, sptr, scol, sval));
-    for (int i = 0; i < n; ++i) {
-      const size_t start = P.col.size();
+    // Row i into col/val (room for 1 + its strong couplings); returns its length.
+    auto row = [&](int i, int* col, double* val) {
+      int len = 0;
       double s = 0;
       for (int k = sptr[i]; k < sptr[i + 1]; ++k) s += sval[k];
       auto add = [&](int c, double v) {
-        for (size_t q = start; q < P.col.size(); ++q)
-          if (P.col[q] == c) { P.val[q] += v; return; }
-        P.col.push_back(c);
-        P.val.push_back(v);
+        for (int q = 0; q < len; ++q)
+          if (col[q] == c) { val[q] += v; return; }
+        col[len] = c;
+        val[len++] = v;
       };
       if (s <= 0 || w == 0) {
         add(agg[i], 1.0);
@@ -471,18 +718,40 @@ struct AmgSolver<T>::Impl {
         for (int k = sptr[i]; k < sptr[i + 1]; ++k) add(agg[scol[k]], w * sval[k] / s);
       }
       // Sorted columns within the row (insertion sort: a handful of entries), zeros dropped.
-      for (size_t a = start + 1; a < P.col.size(); ++a)
-        for (size_t b = a; b > start && P.col[b - 1] > P.col[b]; --b) {
-          std::swap(P.col[b - 1], P.col[b]);
-          std::swap(P.val[b - 1], P.val[b]);
+      for (int a = 1; a < len; ++a)
+        for (int b = a; b > 0 && col[b - 1] > col[b]; --b) {
+          std::swap(col[b - 1], col[b]);
+          std::swap(val[b - 1], val[b]);
         }
-      size_t keep = start;
-      for (size_t q = start; q < P.col.size(); ++q)
-        if (P.val[q] != 0) { P.col[keep] = P.col[q]; P.val[keep] = P.val[q]; ++keep; }
-      P.col.resize(keep);
-      P.val.resize(keep);
-      P.ptr[i + 1] = static_cast<int>(P.col.size());
-    }
+      int keep = 0;
+      for (int q = 0; q < len; ++q)
+        if (val[q] != 0) { col[keep] = col[q]; val[keep] = val[q]; ++keep; }
+      return keep;
+    };
+    Csr<double> P;
+    P.rows = n;
+    P.cols = na;
+    P.ptr.assign(n + 1, 0);
+    int widest = 1;
+    for (int i = 0; i < n; ++i) widest = std::max(widest, 1 + sptr[i + 1] - sptr[i]);
+    // Two passes (lengths, then entries), each row computed the same way both times.
+    for_row_chunks(n, [&](int, int lo, int hi) {
+      std::vector<int> col(widest);
+      std::vector<double> val(widest);
+      for (int i = lo; i < hi; ++i) P.ptr[i + 1] = row(i, col.data(), val.data());
+    });
+    for (int i = 0; i < n; ++i) P.ptr[i + 1] += P.ptr[i];
+    P.col.resize(P.ptr[n]);
+    P.val.resize(P.ptr[n]);
+    for_row_chunks(n, [&](int, int lo, int hi) {
+      std::vector<int> col(widest);
+      std::vector<double> val(widest);
+      for (int i = lo; i < hi; ++i) {
+        const int len = row(i, col.data(), val.data());
+        std::copy(col.begin(), col.begin() + len, P.col.begin() + P.ptr[i]);
+        std::copy(val.begin(), val.begin() + len, P.val.begin() + P.ptr[i]);
+      }
+    });
     return P;
   }
 };
@@ -499,112 +768,28 @@ template <class T> AmgSolver<T>& AmgSolver<T>::operator=(AmgSolver&&) noexcept =
 
 template <class T>
 void AmgSolver<T>::setup(const Mat& A) {
-  Impl& s = *impl_;
-  note_openmp_may_have_started();  // the kernels below split rows between OpenMP threads
-  if (A.rows() != A.cols()) throw InputError("amg: the matrix must be square");
-  s.levels.clear();
-  const int n0 = static_cast<int>(A.rows());
-  Mat compressed;
-  const Mat* Ap = &A;
-  if (!A.isCompressed()) {
-    compressed = A;
-    compressed.makeCompressed();
-    Ap = &compressed;
-  }
-  const int* outer = Ap->outerIndexPtr();
-  const int* inner = Ap->innerIndexPtr();
-  const T* vals = Ap->valuePtr();
-  // Breadth-first (Cuthill-McKee) order: neighbours get nearby indices, so the kernels' gathers
-  // hit the cache whatever order the mesh came in, and the smoother's row blocks are two compact
-  // regions with a short interface. (The pattern of a Hermitian matrix is symmetric: its columns
-  // are its rows.)
-  s.perm = bfs_order(n0, outer, inner);
-  std::vector<int> inv(n0);
-  for (int i = 0; i < n0; ++i) inv[s.perm[i]] = i;
-  // Row i of the reordered matrix is column perm[i] of A, conjugated (A is Hermitian), with the
-  // columns renumbered and sorted.
-  typename Impl::Level L0;
-  {
-    Csr<T>& c = L0.A;
-    c.rows = c.cols = n0;
-    c.ptr.assign(n0 + 1, 0);
-    for (int i = 0; i < n0; ++i) c.ptr[i + 1] = c.ptr[i] + (outer[s.perm[i] + 1] - outer[s.perm[i]]);
-    c.col.resize(c.ptr.back());
-    c.val.resize(c.ptr.back());
-    std::vector<std::pair<int, T>> row;
-    for (int i = 0; i < n0; ++i) {
-      const int j = s.perm[i];
-      row.clear();
-      for (int k = outer[j]; k < outer[j + 1]; ++k) row.emplace_back(inv[inner[k]], conj_(vals[k]));
-      std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      for (size_t q = 0; q < row.size(); ++q) {
-        c.col[c.ptr[i] + q] = row[q].first;
-        c.val[c.ptr[i] + q] = row[q].second;
-      }
-    }
-  }
-  s.levels.push_back(std::move(L0));
-  s.fine_nnz = s.levels[0].A.nnz();
-  bool stalled = false;
-  while (true) {
-    typename Impl::Level& L = s.levels.back();
-    const int n = L.A.rows;
-    std::vector<double> d(n, 0.0);
-    for (int i = 0; i < n; ++i)
-      for (int k = L.A.ptr[i]; k < L.A.ptr[i + 1]; ++k)
-        if (L.A.col[k] == i) d[i] = re(L.A.val[k]);
-    L.dinv.resize(n);
-    for (int i = 0; i < n; ++i) {
-      if (!(d[i] > 0) || !std::isfinite(d[i]))
-        throw SolverError("amg: diagonal entry " + std::to_string(i) + " of the level-" + std::to_string(s.levels.size() - 1) +
-                          " matrix is not positive (" + std::to_string(d[i]) + "): the system is not positive definite");
-      L.dinv[i] = 1.0 / d[i];
-    }
-    L.S = split<float>(L.A);
-    if (s.levels.size() == 1) s.fine = split<double>(L.A);
-    L.x.assign(n, T(0));
-    L.b.assign(n, T(0));
-    L.r.assign(n, T(0));
-    if (n >= kParallelRows && s.opt.smoother_blocks > 1) L.xold.assign(n, T(0));
-    if (stalled || n <= s.opt.coarse_size || static_cast<int>(s.levels.size()) >= s.opt.max_levels) break;
-    std::vector<int> sptr, scol, agg;
-    std::vector<double> sval;
-    int na = s.aggregate(L.A, d, s.opt.strength, sptr, scol, sval, agg);
-    // Too few strong couplings at this threshold (weights of very different sizes): every
-    // in-sheet coupling counts.
-    if (na > 0.9 * n && s.opt.strength > 0) na = s.aggregate(L.A, d, 0.0, sptr, scol, sval, agg);
-    if (na >= n || na == 0) break;  // nothing to coarsen (no in-sheet couplings)
-    // Poor coarsening on a level small enough to factor densely: factor it instead (a badly
-    // aggregated last level costs more iterations than the dense solve costs time).
-    if (na > n / 2 && n <= Impl::kDenseLimit) break;
-    L.P = s.prolongator(n, na, sptr, scol, sval, agg);
-    // Galerkin coarse operator R A P with R = P^T (P real, so P^T = P^H).
-    L.R = transpose(L.P);
-    typename Impl::Level C;
-    C.A = galerkin(L.R, L.A, L.P);
-    stalled = na > 0.9 * n;  // little gained: this coarse level is the last
-    L.A = Csr<T>();  // the level keeps its split copies only
-    s.levels.push_back(std::move(C));
-  }
-  // Dense Cholesky of the coarsest level; if coarsening stalled above kDenseLimit unknowns, the
-  // coarsest level gets symmetric Gauss-Seidel sweeps instead (still a symmetric preconditioner).
-  const typename Impl::Level& Lc = s.levels.back();
-  const int nc = Lc.A.rows;
-  s.coarse_sweeps = 0;
-  if (nc > Impl::kDenseLimit) {
-    s.coarse_sweeps = 4;
-    s.levels.back().A = Csr<T>();
-    return;
-  }
-  s.coarse_dense = Block::Zero(nc, nc);
-  for (int i = 0; i < nc; ++i)
-    for (int k = Lc.A.ptr[i]; k < Lc.A.ptr[i + 1]; ++k) s.coarse_dense(i, Lc.A.col[k]) = Lc.A.val[k];
-  s.coarse.compute(s.coarse_dense);
-  s.levels.back().A = Csr<T>();
-  if (s.coarse.info() != Eigen::Success)
-    throw SolverError("amg: the coarsest " + std::to_string(nc) + "x" + std::to_string(nc) +
-                      " matrix is not positive definite");
-  s.coarse_dense = Block();
+  impl_->build_fine(A);
+  impl_->build_levels();
+}
+
+template <class T>
+void AmgSolver<T>::setup(Mat&& A) {
+  impl_->build_fine(A);
+  Mat().swap(A);  // the hierarchy has its own copy (`fine`)
+  impl_->build_levels();
+}
+
+template <class T>
+void AmgSolver<T>::setup_real(const RealMat& A) {
+  impl_->build_fine(A);
+  impl_->build_levels();
+}
+
+template <class T>
+void AmgSolver<T>::setup_real(RealMat&& A) {
+  impl_->build_fine(A);
+  RealMat().swap(A);
+  impl_->build_levels();
 }
 
 template <class T>
@@ -728,13 +913,13 @@ template <class T> std::vector<int> AmgSolver<T>::level_sizes() const {
 }
 template <class T> double AmgSolver<T>::operator_complexity() const {
   double total = 0;
-  for (const auto& L : impl_->levels) total += static_cast<double>(L.S.nnz());
+  for (const auto& L : impl_->levels) total += static_cast<double>(impl_->level_nnz(L));
   return impl_->fine_nnz ? total / static_cast<double>(impl_->fine_nnz) : 0;
 }
 template <class T> double AmgSolver<T>::bytes() const {
   double b = impl_->fine.bytes();
   for (const auto& L : impl_->levels)
-    b += L.S.bytes() + L.P.bytes() + L.R.bytes() + L.dinv.size() * (sizeof(double) + sizeof(int)) +
+    b += (&L == &impl_->levels.front() ? (L.S.re.val.size() + L.S.im.val.size()) * sizeof(float) : L.S.bytes()) + L.P.bytes() + L.R.bytes() + L.dinv.size() * (sizeof(double) + sizeof(int)) +
          (3.0 + (L.xold.empty() ? 0 : 1)) * L.rows() * sizeof(T);
   if (!impl_->levels.empty() && impl_->coarse_sweeps == 0) {
     const double nc = impl_->levels.back().rows();

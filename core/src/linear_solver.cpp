@@ -218,12 +218,13 @@ struct LinearSystemSolver::Impl {
         if (sys_.identical && kind_ == LinearSolver::AmgCG) {
           // One hierarchy, and x + iy as one complex right-hand side: CG then solves both
           // coordinates in the same iterations, reading the (real) matrix once per iteration.
-          const ZMat H = sys_.Kx.cast<std::complex<double>>();
-          check_budget(2.5 * static_cast<double>(H.nonZeros()) * (sizeof(double) + sizeof(int)) +
-                       16.0 * H.rows() * sizeof(std::complex<double>));
+          // The complex hierarchy straight from the real matrix (no complex copy); Kx is freed
+          // once the hierarchy has its own (a fall-back rebuilds it: fine_matrix).
+          check_budget(2.5 * static_cast<double>(sys_.Kx.nonZeros()) * (sizeof(double) + sizeof(int)) +
+                       16.0 * sys_.Kx.rows() * sizeof(std::complex<double>));
           zamg_ = std::make_unique<AmgSolver<std::complex<double>>>(cfg_.amg);
           const auto t0 = Clock::now();
-          zamg_->setup(H);
+          zamg_->setup_real(std::move(sys_.Kx));
           *t_factor += seconds_since(t0);
           break;
         }
@@ -237,7 +238,7 @@ struct LinearSystemSolver::Impl {
                        16.0 * H.rows() * sizeof(std::complex<double>));
           zamg_ = std::make_unique<AmgSolver<std::complex<double>>>(cfg_.amg);
           const auto t0 = Clock::now();
-          zamg_->setup(H);
+          zamg_->setup(std::move(sys_.H));  // H is freed once the hierarchy has its own copy
           *t_factor += seconds_since(t0);
           break;
         }

@@ -234,3 +234,45 @@ TEST(Amg, FineMatrixGivesBackTheMatrixOfSetupExactly) {
   EXPECT_EQ((r.fine_matrix() - L).norm(), 0.0);
   EXPECT_EQ(r.fine_matrix().nonZeros(), L.nonZeros());
 }
+
+TEST(Amg, MovedAndRealSetupsBuildTheSameHierarchyAndFreeTheInput) {
+  // 41K unknowns: above the size from which the setup's row chunks run on several threads.
+  const auto L = pinned_laplacian(6, 5);
+  std::vector<Cplx> phase;
+  const auto H = rotated(L, phase);
+  const int n = static_cast<int>(L.rows());
+  Eigen::MatrixXcd B(n, 1);
+  B.col(0) = random_complex(n, 1);
+  CgOptions cg;
+  cg.tolerance = 1e-8;  // equal bits are asked of the solves, not a tight residual
+  auto solve = [&](const AmgSolver<Cplx>& a) {
+    Eigen::MatrixXcd X;
+    EXPECT_TRUE(a.solve(B, X, cg).converged);
+    return X;
+  };
+  // setup(H) and setup(std::move(H)): the same hierarchy, bit for bit; the moved matrix is freed.
+  AmgSolver<Cplx> kept(small_coarse()), moved(small_coarse());
+  kept.setup(H);
+  Eigen::SparseMatrix<Cplx> Hm = H;
+  moved.setup(std::move(Hm));
+  EXPECT_EQ(Hm.rows(), 0);
+  EXPECT_EQ(Hm.nonZeros(), 0);
+  EXPECT_EQ(kept.description(), moved.description());
+  EXPECT_GE(kept.levels(), 3);
+  const Eigen::MatrixXcd Xk = solve(kept);
+  EXPECT_EQ((Xk - solve(moved)).norm(), 0.0);
+  EXPECT_LT((H * Xk - B).norm(), 1e-7 * B.norm());
+  // setup_real(L) is setup(L.cast<complex>()) without the complex copy.
+  AmgSolver<Cplx> cast(small_coarse()), real(small_coarse()), real_moved(small_coarse());
+  cast.setup(Eigen::SparseMatrix<Cplx>(L.cast<Cplx>()));
+  real.setup_real(L);
+  Eigen::SparseMatrix<double> Lm = L;
+  real_moved.setup_real(std::move(Lm));
+  EXPECT_EQ(Lm.nonZeros(), 0);
+  EXPECT_EQ(cast.description(), real.description());
+  const Eigen::MatrixXcd Xc = solve(cast);
+  EXPECT_EQ((Xc - solve(real)).norm(), 0.0);
+  EXPECT_EQ((Xc - solve(real_moved)).norm(), 0.0);
+  EXPECT_LT((L.cast<Cplx>() * Xc - B).norm(), 1e-7 * B.norm());
+  EXPECT_EQ((real.fine_matrix() - L.cast<Cplx>()).norm(), 0.0);
+}

@@ -57,9 +57,17 @@ public:
   AmgSolver(AmgSolver&&) noexcept;
   AmgSolver& operator=(AmgSolver&&) noexcept;
 
+  using RealMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
   /// Builds the hierarchy. A: n by n, full storage, Hermitian with a positive diagonal.
-  /// Throws SolverError on a non-positive or non-finite diagonal, InputError on bad options.
+  /// Throws SolverError on a non-positive or non-finite diagonal, InputError on a non-square A.
   void setup(const Mat& A);
+  /// The same, and A's storage is freed (A left empty) as soon as the hierarchy has its own copy:
+  /// the caller's matrix and the hierarchy are never both held.
+  void setup(Mat&& A);
+  /// The hierarchy of a real symmetric A (for T = complex: x + iy right-hand sides, without a
+  /// complex copy of A); the same hierarchy as setup(A.cast<T>()).
+  void setup_real(const RealMat& A);
+  void setup_real(RealMat&& A);  ///< and A's storage is freed, as setup(Mat&&)
   /// Solves A X = B column by column with preconditioned CG, starting from X0 if given (n by k).
   /// The worst column's report is returned; X is filled even when a column did not converge.
   CgReport solve(const Block& B, Block& X, const CgOptions& cg, const Block* X0 = nullptr) const;
