@@ -376,6 +376,7 @@ struct AmgSolver<T>::Impl {
   int coarse_sweeps = 0;  // > 0: the coarsest level is smoothed, not solved
   static constexpr int kDenseLimit = 3000;
   long fine_nnz = 0;
+  std::string released_description;  // description() after release_levels()
   SplitCsr<double> fine;       // the fine matrix for CG (in the locality order below)
   std::vector<int> perm;       // locality order: internal row i is the caller's row perm[i]
 
@@ -487,6 +488,7 @@ struct AmgSolver<T>::Impl {
     note_openmp_may_have_started();  // the kernels below split rows between OpenMP threads
     if (A.rows() != A.cols()) throw InputError("amg: the matrix must be square");
     levels.clear();
+    released_description.clear();
     fine = SplitCsr<double>();
     perm.clear();
     const int n0 = static_cast<int>(A.rows());
@@ -905,6 +907,16 @@ typename AmgSolver<T>::Mat AmgSolver<T>::fine_matrix() const {
   return A;
 }
 
+template <class T>
+void AmgSolver<T>::release_levels() {
+  Impl& s = *impl_;
+  if (s.levels.empty()) return;
+  s.released_description = description();
+  std::vector<typename Impl::Level>().swap(s.levels);
+  s.coarse = Eigen::LLT<Block>();
+  s.coarse_dense = Block();
+}
+
 template <class T> int AmgSolver<T>::levels() const { return static_cast<int>(impl_->levels.size()); }
 template <class T> std::vector<int> AmgSolver<T>::level_sizes() const {
   std::vector<int> v;
@@ -928,6 +940,7 @@ template <class T> double AmgSolver<T>::bytes() const {
   return b;
 }
 template <class T> std::string AmgSolver<T>::description() const {
+  if (impl_->levels.empty() && !impl_->released_description.empty()) return impl_->released_description;
   std::ostringstream s;
   s << "SA-AMG " << levels() << " levels (";
   const auto sz = level_sizes();

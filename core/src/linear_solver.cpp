@@ -153,6 +153,19 @@ struct LinearSystemSolver::Impl {
 
   /// Auto chose AMG-CG and has not fallen back yet: the caller may still ask for CHOLMOD.
   bool can_fall_back() const { return auto_amg_ && !fallback_; }
+  /// The matrices a fall-back needs stay (sys_, or the hierarchy's fine copy); the rest goes.
+  void release_factorization() {
+    released_description_ = description();
+    released_ = true;
+    if (zamg_) {
+      zamg_->release_levels();
+      return;
+    }
+    whole_.reset();
+    sx_.reset();
+    sy_.reset();
+    zchol_.reset();
+  }
   /// Switch auto's AMG-CG to CHOLMOD (factors now); why goes into description().
   void use_direct(double* t_analyze, double* t_factor, const std::string& why) { fall_back(t_analyze, t_factor, why); }
   double predicted_bytes() const { return predicted_bytes_; }
@@ -160,6 +173,7 @@ struct LinearSystemSolver::Impl {
   double residual() const { return residual_; }
 
   std::string description() const {
+    if (released_) return released_description_;
     std::string d;
     if (sys_.form == LinearSystem::Form::Complex) {
       d = zamg_ ? "conjugate gradient, " + zamg_->description() + " preconditioner" : "CHOLMOD supernodal Cholesky";
@@ -189,6 +203,7 @@ struct LinearSystemSolver::Impl {
 
   void build(double* t_analyze, double* t_factor) {
     predicted_bytes_ = 0;
+    released_ = false;
     zamg_.reset();
     zchol_.reset();
     whole_.reset();
@@ -389,6 +404,8 @@ struct LinearSystemSolver::Impl {
   double residual_ = 0;
   std::unique_ptr<ZChol> zchol_;
   std::unique_ptr<AmgSolver<std::complex<double>>> zamg_;
+  bool released_ = false;  // release_factorization(): no solve until a new build()
+  std::string released_description_;
   std::unique_ptr<SparseSolve> whole_, sx_, sy_;
   Eigen::Index pattern_rows_ = -1;              // Whole: the analyzed pattern (refactor)
   std::vector<int> pattern_outer_, pattern_inner_;
@@ -440,8 +457,11 @@ Eigen::VectorXd LinearSystemSolver::solve(const Eigen::VectorXd& rhs, const Eige
     throw InputError("linear solve: right-hand side has " + std::to_string(rhs.size()) + " entries, the system " +
                      std::to_string(impl_->n_) + " unknowns");
   if (impl_->n_ == 0) return Eigen::VectorXd();
+  if (impl_->released_)
+    throw InputError("linear solve: the factorization was released (release_factorization); set up again");
   return impl_->solve(rhs, guess);
 }
+void LinearSystemSolver::release_factorization() { impl_->release_factorization(); }
 bool LinearSystemSolver::can_fall_back() const { return impl_->can_fall_back(); }
 void LinearSystemSolver::use_direct(double* t_analyze, double* t_factor, const std::string& why) {
   double ta = 0, tf = 0;

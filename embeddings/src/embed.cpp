@@ -94,6 +94,7 @@ struct OrbifoldSolver::Impl {
   LinearSystem sys;             // assembled, until handed to the solver
   LinearSystemSolver solver;
   SystemSpectrum spectrum;      // opt.conditioning: of the system last factored
+  bool single_solve = false;    // solve_once(): release the factorization after the solve
   // The last solve's reference positions and shape (warm start of the next solve).
   std::vector<Eigen::Vector2d> last_uref;
   Eigen::Matrix2d last_D = Eigen::Matrix2d::Identity();
@@ -252,6 +253,9 @@ struct OrbifoldSolver::Impl {
     r.solver = solver.description();
     r.solver_iterations = solver.iterations();
     r.solver_residual = solver.residual();
+    // solve_once(): the factorization goes before the measures (what auto's fall-back to
+    // CHOLMOD needs stays).
+    if (single_solve) solver.release_factorization();
     progress_detail(r.solver_iterations > 0 ? std::to_string(r.solver_iterations) + " CG iterations" : "direct");
     r.uv = reconstruct(z, D);
     last_D = D;
@@ -290,8 +294,6 @@ struct OrbifoldSolver::Impl {
       r.times.shape_fix = seconds_since(t0);
     }
     r.tile = mapped_tile(oc.tile, r.shape_map);
-    r.cut = oc;
-    r.uv_faces = oc.cut.F;
     progress_stage("measure");
     t0 = Clock::now();
     measure(r, r.shape_map, J);
@@ -349,6 +351,10 @@ struct OrbifoldSolver::Impl {
       last_uref.clear();
       solve_and_measure(r, D, rhs, allow_fix, t_frames);
     }
+    // The cut goes into the result last (the measures read oc); solve_once() hands it over.
+    if (single_solve) r.cut = std::move(oc);
+    else r.cut = oc;
+    r.uv_faces = r.cut.cut.F;
     r.conditioning = spectrum;
     r.times.total = r.times.validate + r.times.cut + r.times.weights + r.times.assemble + r.times.analyze +
                     r.times.factorize + r.times.solve + r.times.shape_fix + r.times.measure;
@@ -387,6 +393,10 @@ OrbifoldSolver::OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group,
 OrbifoldSolver::~OrbifoldSolver() = default;
 OrbifoldSolver::OrbifoldSolver(OrbifoldSolver&&) noexcept = default;
 namespace {
+void check_not_released(bool single_solve) {
+  if (single_solve)
+    throw InputError("OrbifoldSolver: solve_once() was called, the factorization is released (make a new solver)");
+}
 void check_shape(const Eigen::Matrix2d& D, const Tile& t, const WallpaperGroup& g) {
   std::string why;
   if (!tile_shape_valid(D, &why)) throw InputError(why);
@@ -418,6 +428,7 @@ EmbedResult solve_with_flip_fallback(std::unique_ptr<Impl>& impl, Run run) {
       return r;
     }
     next->weight_fallback = why.str();
+    next->single_solve = impl->single_solve;
     impl = std::move(next);
     r = run(*impl);
   }
@@ -427,10 +438,18 @@ EmbedResult solve_with_flip_fallback(std::unique_ptr<Impl>& impl, Run run) {
 }  // namespace
 
 EmbedResult OrbifoldSolver::solve() {
+  check_not_released(impl_->single_solve);
   check_shape(impl_->opt.tile_shape, impl_->oc.tile, impl_->group);
   return solve_with_flip_fallback(impl_, [](Impl& i) { return i.run(i.opt.tile_shape, true); });
 }
+EmbedResult OrbifoldSolver::solve_once() {
+  check_not_released(impl_->single_solve);
+  check_shape(impl_->opt.tile_shape, impl_->oc.tile, impl_->group);
+  impl_->single_solve = true;
+  return solve_with_flip_fallback(impl_, [](Impl& i) { return i.run(i.opt.tile_shape, true); });
+}
 EmbedResult OrbifoldSolver::solve_with_shape(const Eigen::Matrix2d& D) {
+  check_not_released(impl_->single_solve);
   check_shape(D, impl_->oc.tile, impl_->group);
   return solve_with_flip_fallback(impl_, [&D](Impl& i) { return i.run(D, false); });
 }
@@ -440,7 +459,7 @@ const StageTimes& OrbifoldSolver::setup_times() const { return impl_->setup; }
 EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
                   const EmbedOptions& options) {
   OrbifoldSolver s(mesh, group, marks, options);
-  return s.solve();
+  return s.solve_once();
 }
 
 }  // namespace orb

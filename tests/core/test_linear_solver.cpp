@@ -238,3 +238,43 @@ TEST(LinearSystemSolver, AutoAmgFallsBackOnTheComplexAndSplitFormsAfterReleasing
     EXPECT_LT((z1 - z2).norm() / z2.norm(), 1e-9) << to_string(s.form);
   }
 }
+
+TEST(LinearSystemSolver, ReleasedFactorizationRefusesSolvesAndStillFallsBack) {
+  // release_factorization(): no solve until a new factorization; what auto's fall-back needs
+  // stays, so use_direct() afterwards still gives the direct solution (complex, split and whole).
+  const int m = 300;
+  const LinearSystem c = rotated_chain(m, 0.01);
+  LinearSystem sp;
+  sp.form = LinearSystem::Form::Split;
+  for (int i = 0; i < m; ++i) { sp.xs.push_back(2 * i); sp.ys.push_back(2 * i + 1); }
+  sp.Kx = laplacian_1d(m, 0.3);
+  sp.identical = true;
+  LinearSystem wh;
+  take_matrix(wh.K, laplacian_1d(2 * m, 0.3));
+  const Eigen::VectorXd b = rhs_of(2 * m);
+  for (const LinearSystem& s : {c, sp, wh}) {
+    LinearSystemSolverOptions o;
+    o.amg_min_unknowns = 100;
+    LinearSystemSolver ls;
+    ls.setup(LinearSystem(s), o);
+    ASSERT_TRUE(ls.can_fall_back()) << ls.description();
+    const Eigen::VectorXd z1 = ls.solve(b);
+    const std::string before = ls.description();
+    ls.release_factorization();
+    EXPECT_EQ(ls.description(), before);  // still names what ran
+    EXPECT_THROW(ls.solve(b), InputError) << to_string(s.form);
+    double ta = 0, tf = 0;
+    ls.use_direct(&ta, &tf, "test asked");
+    const Eigen::VectorXd z2 = ls.solve(b);
+    EXPECT_LT(rel_residual(s, z2, b), 1e-12) << to_string(s.form);
+    EXPECT_LT((z1 - z2).norm() / z2.norm(), 1e-9) << to_string(s.form);
+  }
+  // A direct factor is freed too: no solve after it.
+  LinearSystemSolverOptions o;
+  o.kind = LinearSolver::Cholmod;
+  LinearSystemSolver direct;
+  direct.setup(laplacian_1d(m, 0.3), o);
+  EXPECT_EQ(direct.solve(rhs_of(m)).size(), m);
+  direct.release_factorization();
+  EXPECT_THROW(direct.solve(rhs_of(m)), InputError);
+}

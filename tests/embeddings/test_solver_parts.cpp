@@ -198,3 +198,33 @@ TEST(SolverParts, ResultJsonAndBriefReportCarryTheRun) {
 }
 
 }  // namespace
+
+TEST(SolverParts, SolveOnceIsTheSolveAndThenRefusesToSolveAgain) {
+  // embed() = solve_once(): the factorization is freed right after the solve (before the
+  // measures), which must not change the map; the solver then refuses further solves. Both the
+  // direct path and auto's multigrid (which keeps only what a fall-back needs) are checked.
+  for (const WallpaperGroup& g : builtin_groups()) {
+    const TriMesh m = test::mesh_of(g.topology, 4);
+    const auto marks = suggest_marks(m, g);
+    for (int amg_min : {0, 50}) {
+      EmbedOptions eo;
+      eo.amg_min_unknowns = amg_min;
+      const EmbedResult ref = OrbifoldSolver(m, g, marks, eo).solve();
+      ASSERT_TRUE(ref.usable()) << g.conway << ": " << ref.message;
+      const EmbedResult once = embed(m, g, marks, eo);
+      EXPECT_EQ(once.solver, ref.solver) << g.conway;
+      ASSERT_EQ(once.uv.rows(), ref.uv.rows()) << g.conway;
+      EXPECT_EQ((once.uv - ref.uv).norm(), 0.0) << g.conway << " " << ref.solver;
+      EXPECT_EQ(once.distortion, ref.distortion) << g.conway;
+      // The cut is handed over to the result, the same cut.
+      EXPECT_TRUE(once.cut.cut.F == ref.cut.cut.F && once.uv_faces == ref.uv_faces) << g.conway;
+      EXPECT_EQ(once.cut.cut.orig, ref.cut.cut.orig) << g.conway;
+      EXPECT_EQ(once.cut.mark_roles, ref.cut.mark_roles) << g.conway;
+      OrbifoldSolver s(m, g, marks, eo);
+      EXPECT_TRUE(s.solve_once().usable()) << g.conway;
+      EXPECT_EQ(s.cut().cut.F.rows(), 0) << g.conway;
+      EXPECT_THROW(s.solve_once(), InputError) << g.conway;
+      EXPECT_THROW(s.solve(), InputError) << g.conway;
+    }
+  }
+}

@@ -77,6 +77,9 @@ public:
   /// The matrix given to setup(), rebuilt exactly from the hierarchy's own double copy (n by n,
   /// compressed), so a caller need not keep it for a fall-back. Empty before setup().
   Mat fine_matrix() const;
+  /// Frees the levels (the preconditioner and its work vectors) once no solve will follow;
+  /// fine_matrix() and description() stay. solve()/apply() need a new setup() after it.
+  void release_levels();
 
   int levels() const;
   std::vector<int> level_sizes() const;

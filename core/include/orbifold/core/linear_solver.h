@@ -119,6 +119,9 @@ public:
   /// rhs: length n. guess (length n, or null): a starting point for the iterative paths.
   /// Throws SolverError; auto's AMG-CG falls back to CHOLMOD once if it does not converge.
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs, const Eigen::VectorXd* guess = nullptr);
+  /// No further solve will be asked: frees the factorization (or the multigrid levels), keeping
+  /// what use_direct() needs. solve() then throws InputError until use_direct() factors anew.
+  void release_factorization();
   /// Auto chose AMG-CG and has not fallen back yet: the caller may still ask for CHOLMOD.
   bool can_fall_back() const;
   /// Switches auto's AMG-CG to CHOLMOD (factors now); why goes into description().

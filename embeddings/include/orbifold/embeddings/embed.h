@@ -131,6 +131,10 @@ public:
   /// Solves with the matched tile mapped by the linear map D (must commute with the point group,
   /// e.g. diag(s1,s2) for rectangular groups); reuses the factorization.
   EmbedResult solve_with_shape(const Eigen::Matrix2d& D);
+  /// solve(), freeing the factorization as soon as it is no longer needed and handing the cut
+  /// over to the result (lower peak memory; what embed() does). Later solves then throw
+  /// InputError, and cut() is empty (the result has it).
+  EmbedResult solve_once();
   const OrbifoldCut& cut() const;
   const StageTimes& setup_times() const;
 private:
