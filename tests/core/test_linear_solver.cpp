@@ -47,6 +47,16 @@ LinearSystem rotated_chain(int m, double slope) {
   return s;
 }
 
+/// The split form with one real m by m chain Laplacian for both coordinates (x_i = 2i, y_i = 2i+1).
+LinearSystem split_identical_chain(int m) {
+  LinearSystem sp;
+  sp.form = LinearSystem::Form::Split;
+  for (int i = 0; i < m; ++i) { sp.xs.push_back(2 * i); sp.ys.push_back(2 * i + 1); }
+  sp.Kx = laplacian_1d(m, 0.3);
+  sp.identical = true;
+  return sp;
+}
+
 double rel_residual(const LinearSystem& s, const Eigen::VectorXd& z, const Eigen::VectorXd& b) {
   return (s.multiply(z) - b).norm() / b.norm();
 }
@@ -215,11 +225,7 @@ TEST(LinearSystemSolver, AutoAmgFallsBackOnTheComplexAndSplitFormsAfterReleasing
   // from the hierarchy and must give the direct solution.
   const int m = 300;
   const LinearSystem c = rotated_chain(m, 0.01);
-  LinearSystem sp;
-  sp.form = LinearSystem::Form::Split;
-  for (int i = 0; i < m; ++i) { sp.xs.push_back(2 * i); sp.ys.push_back(2 * i + 1); }
-  sp.Kx = laplacian_1d(m, 0.3);
-  sp.identical = true;
+  const LinearSystem sp = split_identical_chain(m);
   const Eigen::VectorXd b = rhs_of(2 * m);
   for (const LinearSystem& s : {c, sp}) {
     LinearSystemSolverOptions o;
@@ -244,11 +250,7 @@ TEST(LinearSystemSolver, ReleasedFactorizationRefusesSolvesAndStillFallsBack) {
   // stays, so use_direct() afterwards still gives the direct solution (complex, split and whole).
   const int m = 300;
   const LinearSystem c = rotated_chain(m, 0.01);
-  LinearSystem sp;
-  sp.form = LinearSystem::Form::Split;
-  for (int i = 0; i < m; ++i) { sp.xs.push_back(2 * i); sp.ys.push_back(2 * i + 1); }
-  sp.Kx = laplacian_1d(m, 0.3);
-  sp.identical = true;
+  const LinearSystem sp = split_identical_chain(m);
   LinearSystem wh;
   take_matrix(wh.K, laplacian_1d(2 * m, 0.3));
   const Eigen::VectorXd b = rhs_of(2 * m);
