@@ -57,6 +57,15 @@ LinearSystem split_identical_chain(int m) {
   return sp;
 }
 
+/// Auto with the multigrid threshold below s's size: AMG-CG, with CHOLMOD as its fall-back.
+LinearSystemSolver auto_amg_solver(const LinearSystem& s) {
+  LinearSystemSolverOptions o;
+  o.amg_min_unknowns = 100;
+  LinearSystemSolver ls;
+  ls.setup(LinearSystem(s), o);
+  return ls;
+}
+
 double rel_residual(const LinearSystem& s, const Eigen::VectorXd& z, const Eigen::VectorXd& b) {
   return (s.multiply(z) - b).norm() / b.norm();
 }
@@ -228,10 +237,7 @@ TEST(LinearSystemSolver, AutoAmgFallsBackOnTheComplexAndSplitFormsAfterReleasing
   const LinearSystem sp = split_identical_chain(m);
   const Eigen::VectorXd b = rhs_of(2 * m);
   for (const LinearSystem& s : {c, sp}) {
-    LinearSystemSolverOptions o;
-    o.amg_min_unknowns = 100;
-    LinearSystemSolver ls;
-    ls.setup(LinearSystem(s), o);
+    LinearSystemSolver ls = auto_amg_solver(s);
     ASSERT_TRUE(ls.can_fall_back()) << ls.description();
     const Eigen::VectorXd z1 = ls.solve(b);
     EXPECT_GT(ls.iterations(), 0) << ls.description();
@@ -255,10 +261,7 @@ TEST(LinearSystemSolver, ReleasedFactorizationRefusesSolvesAndStillFallsBack) {
   take_matrix(wh.K, laplacian_1d(2 * m, 0.3));
   const Eigen::VectorXd b = rhs_of(2 * m);
   for (const LinearSystem& s : {c, sp, wh}) {
-    LinearSystemSolverOptions o;
-    o.amg_min_unknowns = 100;
-    LinearSystemSolver ls;
-    ls.setup(LinearSystem(s), o);
+    LinearSystemSolver ls = auto_amg_solver(s);
     ASSERT_TRUE(ls.can_fall_back()) << ls.description();
     const Eigen::VectorXd z1 = ls.solve(b);
     const std::string before = ls.description();
