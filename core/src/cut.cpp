@@ -127,25 +127,58 @@ void for_each_face_crossing(const TriMesh& m, const EdgeTopology& topo, const st
 CutMesh cut_along_edges(const TriMesh& m, const EdgeTopology& topo, const std::vector<char>& is_cut, bool orient) {
   const int nf = m.num_faces();
   ORB_ASSERT(static_cast<int>(is_cut.size()) == topo.num_edges(), "cut flags size");
-  DSU dsu(3 * nf);
-  for (int e = 0; e < topo.num_edges(); ++e) {
-    if (is_cut[e] || topo.is_boundary(e)) continue;
-    const int f1 = topo.edge_face[e][0], f2 = topo.edge_face[e][1];
-    for (int v : topo.edge_v[e]) dsu.unite(corner_of(m, f1, v), corner_of(m, f2, v));
-  }
+  // The copies of a vertex are the classes of its corners joined across uncut interior edges.
+  // Each corner has two sides at its vertex, each joining at most one other corner, so a class
+  // is a path or a cycle of corners: walked in both directions from its first corner (in corner
+  // order, which numbers the copies), writing the copy id straight into the cut faces.
   CutMesh cm;
-  std::vector<int> id(3 * nf, -1);
   cm.F.resize(nf, 3);
+  int* const copy = cm.F.data();  // row-major: corner c = 3f + k
+  const int* const fv = m.F.data();
+  std::fill(copy, copy + 3 * static_cast<size_t>(nf), -1);
+  cm.orig.reserve(static_cast<size_t>(m.num_vertices()));  // one copy per vertex, more on the cut
+  const int* const face_edge = topo.face_edge.data();
   for (int c = 0; c < 3 * nf; ++c) {
-    const int r = dsu.find(c);
-    if (id[r] < 0) {
-      id[r] = cm.num_vertices();
-      cm.orig.push_back(m.F(c / 3, c % 3));
+    if (copy[c] >= 0) continue;
+    const int id = cm.num_vertices();
+    const int v = fv[c];
+    cm.orig.push_back(v);
+    copy[c] = id;
+    for (int dir = 0; dir < 2; ++dir) {
+      // Leave the face through the side starting at v (dir 0) or ending at v (dir 1).
+      int f = c / 3, k = c % 3;
+      int side = dir == 0 ? k : (k + 2) % 3;
+      for (;;) {
+        const int e = face_edge[3 * f + side];
+        if (is_cut[static_cast<size_t>(e)] || topo.is_boundary(e)) break;
+        const int g = topo.edge_face[static_cast<size_t>(e)][0] == f ? topo.edge_face[static_cast<size_t>(e)][1]
+                                                                     : topo.edge_face[static_cast<size_t>(e)][0];
+        const int kg = fv[3 * g] == v ? 0 : fv[3 * g + 1] == v ? 1 : 2;
+        ORB_ASSERT(fv[3 * g + kg] == v, "vertex not in face");
+        if (copy[3 * g + kg] >= 0) break;  // the fan closed
+        copy[3 * g + kg] = id;
+        side = face_edge[3 * g + kg] == e ? (kg + 2) % 3 : kg;  // the other side of g at v
+        f = g;
+      }
     }
-    cm.F(c / 3, c % 3) = id[r];
   }
   cm.flipped.assign(nf, 0);
-  if (orient) {
+  // If every uncut interior edge is used in opposite directions by its two faces (an oriented
+  // input), the walk below would reverse no face and find no conflict: it is skipped.
+  bool consistent = true;
+  for (int f = 0; f < nf && orient && consistent; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int e = face_edge[3 * f + k];
+      if (is_cut[static_cast<size_t>(e)] || topo.is_boundary(e) || topo.edge_face[static_cast<size_t>(e)][0] != f) continue;
+      const int g = topo.edge_face[static_cast<size_t>(e)][1];
+      const int a = fv[3 * f + k], b = fv[3 * f + (k + 1) % 3];
+      const int kg = corner_of(m, g, a) % 3;
+      if (fv[3 * g + (kg + 1) % 3] == b) {  // g also runs a -> b
+        consistent = false;
+        break;
+      }
+    }
+  if (orient && !consistent) {
     for_each_face_crossing(m, topo, is_cut, [&](int f, int k, int, int g, bool g_seen) {
       const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
       const int kg = corner_of(m, g, a) % 3;
@@ -171,8 +204,8 @@ CutMesh cut_along_edges(const TriMesh& m, const EdgeTopology& topo, const std::v
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = cm.F(f, k), b = cm.F(f, (k + 1) % 3);
-      const int e = topo.find_edge(cm.orig[a], cm.orig[b]);
-      ORB_ASSERT(e >= 0, "face side without edge");
+      // A reversed face (a, c, b) has the sides of (a, b, c) in the order 2, 1, 0.
+      const int e = topo.face_edge[3 * static_cast<size_t>(f) + (cm.flipped[f] ? 2 - k : k)];
       if (is_cut[e] || topo.is_boundary(e)) {
         if (next[a] >= 0) {
           std::ostringstream s;
