@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "edge_sort.h"
 #include "huge_pages.h"
 #include "orbifold/core/errors.h"
 
@@ -42,37 +43,39 @@ EdgeTopology::EdgeTopology(const TriMesh& m) {
     key[static_cast<size_t>(--start[static_cast<size_t>(std::min(u, w))])] =
         (static_cast<std::uint64_t>(std::max(u, w)) << 32) | static_cast<std::uint32_t>(c);
   }
-  detail::assign_huge(face_edge, static_cast<size_t>(nc), -1);
-  {
-    // Sort each bucket and count the edges first, so that the edge arrays are allocated once.
-    size_t count = 0;
-    for (int v = 0; v < nv; ++v) {
-      auto b = key.begin() + start[static_cast<size_t>(v)], e = key.begin() + start[static_cast<size_t>(v) + 1];
-      std::sort(b, e);
-      for (auto i = b; i != e; ++i) count += i == b || (*i >> 32) != (*(i - 1) >> 32);
-    }
-    detail::reserve_huge(edge_v, count);
-    detail::reserve_huge(edge_face, count);
-  }
+  for (int v = 0; v < nv; ++v) std::sort(key.begin() + start[static_cast<size_t>(v)], key.begin() + start[static_cast<size_t>(v) + 1]);
+  detail::build_edge_topology(*this, nv, nf, start.data(), key.data());
+}
+
+namespace detail {
+
+void build_edge_topology(EdgeTopology& t, int nv, int nf, const int* start, const std::uint64_t* key) {
+  const size_t nc = 3 * static_cast<size_t>(nf);
+  size_t count = 0;  // edges, so that the edge arrays are allocated once
+  for (int v = 0; v < nv; ++v)
+    for (int i = start[v]; i < start[v + 1]; ++i) count += i == start[v] || (key[i] >> 32) != (key[i - 1] >> 32);
+  assign_huge(t.face_edge, nc, -1);
+  reserve_huge(t.edge_v, count);
+  reserve_huge(t.edge_face, count);
   int bad = 0;
   std::string first_bad;
   for (int v = 0; v < nv; ++v) {
-    auto b = key.begin() + start[static_cast<size_t>(v)], e = key.begin() + start[static_cast<size_t>(v) + 1];
-    for (auto i = b; i != e;) {
-      const std::uint32_t w = static_cast<std::uint32_t>(*i >> 32);
-      auto j = i;
-      while (j != e && static_cast<std::uint32_t>(*j >> 32) == w) ++j;
-      const int id = static_cast<int>(edge_v.size());
-      const long n = j - i;
+    const int e = start[v + 1];
+    for (int i = start[v]; i < e;) {
+      const std::uint32_t w = static_cast<std::uint32_t>(key[i] >> 32);
+      int j = i;
+      while (j < e && static_cast<std::uint32_t>(key[j] >> 32) == w) ++j;
+      const int id = static_cast<int>(t.edge_v.size());
+      const int n = j - i;
       if (n > 2) {
         if (bad++ == 0)
           first_bad = std::to_string(v) + "-" + std::to_string(w) + " is shared by " + std::to_string(n) + " faces";
       }
-      std::array<int, 2> faces{static_cast<int>(static_cast<std::uint32_t>(*i) / 3), -1};
-      if (n >= 2) faces[1] = static_cast<int>(static_cast<std::uint32_t>(*(i + 1)) / 3);
-      edge_v.push_back({v, static_cast<int>(w)});
-      edge_face.push_back(faces);
-      for (auto q = i; q != j; ++q) face_edge[static_cast<std::uint32_t>(*q)] = id;
+      std::array<int, 2> faces{static_cast<int>(static_cast<std::uint32_t>(key[i]) / 3), -1};
+      if (n >= 2) faces[1] = static_cast<int>(static_cast<std::uint32_t>(key[i + 1]) / 3);
+      t.edge_v.push_back({v, static_cast<int>(w)});
+      t.edge_face.push_back(faces);
+      for (int q = i; q < j; ++q) t.face_edge[static_cast<std::uint32_t>(key[q])] = id;
       i = j;
     }
   }
@@ -80,19 +83,21 @@ EdgeTopology::EdgeTopology(const TriMesh& m) {
     throw MeshError("non-manifold edge: edge " + first_bad + " (" + std::to_string(bad) +
                     (bad == 1 ? " edge has" : " edges have") + " more than two faces)");
   // Vertex -> edge CSR, edges of each vertex in increasing id.
-  const int ne = num_edges();
-  detail::assign_huge(vert_edge_start, static_cast<size_t>(nv) + 1, 0);
-  for (const auto& ev : edge_v) {
-    ++vert_edge_start[static_cast<size_t>(ev[0])];
-    ++vert_edge_start[static_cast<size_t>(ev[1])];
+  const int ne = t.num_edges();
+  assign_huge(t.vert_edge_start, static_cast<size_t>(nv) + 1, 0);
+  for (const auto& ev : t.edge_v) {
+    ++t.vert_edge_start[static_cast<size_t>(ev[0])];
+    ++t.vert_edge_start[static_cast<size_t>(ev[1])];
   }
-  for (int v = 1; v <= nv; ++v) vert_edge_start[static_cast<size_t>(v)] += vert_edge_start[static_cast<size_t>(v) - 1];
-  detail::assign_huge(vert_edge, static_cast<size_t>(2) * static_cast<size_t>(ne), -1);
+  for (int v = 1; v <= nv; ++v) t.vert_edge_start[static_cast<size_t>(v)] += t.vert_edge_start[static_cast<size_t>(v) - 1];
+  assign_huge(t.vert_edge, static_cast<size_t>(2) * static_cast<size_t>(ne), -1);
   for (int e = ne - 1; e >= 0; --e) {  // backwards, so that each vertex lists its edges in increasing id
-    vert_edge[static_cast<size_t>(--vert_edge_start[static_cast<size_t>(edge_v[static_cast<size_t>(e)][0])])] = e;
-    vert_edge[static_cast<size_t>(--vert_edge_start[static_cast<size_t>(edge_v[static_cast<size_t>(e)][1])])] = e;
+    t.vert_edge[static_cast<size_t>(--t.vert_edge_start[static_cast<size_t>(t.edge_v[static_cast<size_t>(e)][0])])] = e;
+    t.vert_edge[static_cast<size_t>(--t.vert_edge_start[static_cast<size_t>(t.edge_v[static_cast<size_t>(e)][1])])] = e;
   }
 }
+
+}  // namespace detail
 
 int EdgeTopology::find_edge(int u, int v) const {
   const int nv = static_cast<int>(vert_edge_start.size()) - 1;

@@ -8,8 +8,11 @@
 #include <cstring>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <sstream>
+#include <thread>
 
+#include "edge_sort.h"
 #include "huge_pages.h"
 #include "orbifold/core/errors.h"
 
@@ -29,6 +32,7 @@ constexpr NameEntry<SurfaceType> kSurfaceNames[] = {
 };
 
 constexpr size_t kFirst = 5;  // offending items kept per problem
+constexpr int kThreadedFaces = 20000;  // from this many faces the report uses a second thread
 
 struct UnionFind {
   std::vector<int> parent;
@@ -79,7 +83,8 @@ std::string plural(int n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, int nf, const std::string& source) {
+MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, int nf, const std::string& source,
+                       EdgeTopology* topology) {
   MeshReport r;
   r.source = source;
   const int nv = static_cast<int>(V.rows());
@@ -135,6 +140,153 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
     const int f = face_of_table[static_cast<size_t>(c)];
     return c + 1 == fstart[f + 1] ? fstart[f] : c + 1;
   };
+
+  // The checks that do not need the edges (components, degenerate and duplicate faces, duplicate
+  // vertices) run beside the edge sort on a second thread for large meshes: each writes its own
+  // fields of r, so the report is the same either way.
+  UnionFind comp(static_cast<size_t>(nv));
+  auto vertex_and_face_checks = [&] {
+    // Components through shared vertices.
+    for (int f = 0; f < nf; ++f)
+      for (int c = fstart[f] + 1; c < fstart[f + 1]; ++c) comp.unite(fidx[fstart[f]], fidx[c]);
+    for (int v = 0; v < nv; ++v)
+      if (referenced[static_cast<size_t>(v)] && comp.find(v) == v) ++r.components;
+
+    // Degenerate faces: repeated index, or |vector area| <= 1e-14 * (longest side)^2.
+    std::vector<int> tmp;
+    for (int f = 0; f < nf; ++f) {
+      const int b = fstart[f], n = fstart[f + 1] - b;
+      bool degenerate = n < 3;
+      if (!degenerate && n == 3) {
+        degenerate = fidx[b] == fidx[b + 1] || fidx[b] == fidx[b + 2] || fidx[b + 1] == fidx[b + 2];
+      } else if (!degenerate) {
+        tmp.assign(fidx + b, fidx + b + n);
+        std::sort(tmp.begin(), tmp.end());
+        degenerate = std::adjacent_find(tmp.begin(), tmp.end()) != tmp.end();
+      }
+      if (!degenerate) {
+        const Eigen::Vector3d p0 = V.row(fidx[b]).transpose();
+        Eigen::Vector3d area2 = Eigen::Vector3d::Zero();
+        double lmax2 = 0;
+        for (int k = 0; k < n; ++k) {
+          const Eigen::Vector3d a = V.row(fidx[b + k]).transpose(), c = V.row(fidx[b + (k + 1) % n]).transpose();
+          lmax2 = std::max(lmax2, (c - a).squaredNorm());
+          if (k >= 1 && k + 1 < n) area2 += (a - p0).cross(c - p0);
+        }
+        degenerate = 0.5 * area2.norm() <= 1e-14 * lmax2;  // false if anything is NaN
+      }
+      if (degenerate) {
+        ++r.degenerate_faces;
+        keep_first(r.first_degenerate_faces, f);
+      }
+    }
+
+    // Duplicate faces: same vertex set. Sorted unique sets, bucketed by their smallest vertex.
+    {
+      std::vector<int> sstart = detail::make_huge(static_cast<size_t>(nf) + 1, 0), sidx;
+      detail::reserve_huge(sidx, static_cast<size_t>(nc));
+      for (int f = 0; f < nf; ++f) {
+        const size_t b = sidx.size();
+        if (fstart[f + 1] - fstart[f] == 3) {
+          // Triangles: a three-element sorting network.
+          int a = fidx[fstart[f]], c = fidx[fstart[f] + 1], d = fidx[fstart[f] + 2];
+          if (a > c) std::swap(a, c);
+          if (c > d) std::swap(c, d);
+          if (a > c) std::swap(a, c);
+          sidx.push_back(a);
+          if (c != a) sidx.push_back(c);
+          if (d != c) sidx.push_back(d);
+        } else {
+          sidx.insert(sidx.end(), fidx + fstart[f], fidx + fstart[f + 1]);
+          std::sort(sidx.begin() + static_cast<long>(b), sidx.end());
+          sidx.erase(std::unique(sidx.begin() + static_cast<long>(b), sidx.end()), sidx.end());
+        }
+        sstart[static_cast<size_t>(f) + 1] = static_cast<int>(sidx.size());
+      }
+      std::vector<int> fb = detail::make_huge(static_cast<size_t>(nv) + 1, 0);
+      std::vector<int> order = detail::make_huge(static_cast<size_t>(nf), 0);
+      for (int f = 0; f < nf; ++f)
+        if (sstart[static_cast<size_t>(f) + 1] > sstart[static_cast<size_t>(f)])
+          ++fb[static_cast<size_t>(sidx[static_cast<size_t>(sstart[static_cast<size_t>(f)])])];
+      for (int v = 1; v <= nv; ++v) fb[static_cast<size_t>(v)] += fb[static_cast<size_t>(v) - 1];
+      for (int f = nf - 1; f >= 0; --f)
+        if (sstart[static_cast<size_t>(f) + 1] > sstart[static_cast<size_t>(f)])
+          order[static_cast<size_t>(--fb[static_cast<size_t>(sidx[static_cast<size_t>(sstart[static_cast<size_t>(f)])])])] = f;
+      auto set_of = [&](int f) {
+        return std::make_pair(sidx.begin() + sstart[static_cast<size_t>(f)], sidx.begin() + sstart[static_cast<size_t>(f) + 1]);
+      };
+      auto less = [&](int a, int b) {
+        auto [a0, a1] = set_of(a);
+        auto [b0, b1] = set_of(b);
+        if (a1 - a0 != b1 - b0) return a1 - a0 < b1 - b0;
+        if (std::lexicographical_compare(a0, a1, b0, b1)) return true;
+        if (std::lexicographical_compare(b0, b1, a0, a1)) return false;
+        return a < b;
+      };
+      auto equal = [&](int a, int b) {
+        auto [a0, a1] = set_of(a);
+        auto [b0, b1] = set_of(b);
+        return a1 - a0 == b1 - b0 && std::equal(a0, a1, b0);
+      };
+      std::vector<int> dups;
+      for (int v = 0; v < nv; ++v) {
+        const int b = fb[static_cast<size_t>(v)], e = fb[static_cast<size_t>(v) + 1];
+        if (e - b < 2) continue;
+        std::sort(order.begin() + b, order.begin() + e, less);
+        for (int i = b + 1; i < e; ++i)
+          if (equal(order[static_cast<size_t>(i) - 1], order[static_cast<size_t>(i)])) dups.push_back(order[static_cast<size_t>(i)]);
+      }
+      r.duplicate_faces = static_cast<int>(dups.size());
+      std::sort(dups.begin(), dups.end());
+      for (size_t i = 0; i < dups.size() && i < kFirst; ++i) r.first_duplicate_faces.push_back(dups[i]);
+    }
+
+    // Duplicate vertices: exact coordinate equality among finite vertices, by an open-addressing
+    // hash of the coordinates (-0 counted equal to 0, as == does): each vertex equal to an earlier
+    // one counts once.
+    {
+      auto bits = [](double x) {
+        if (x == 0) x = 0;  // -0 -> +0
+        std::uint64_t u;
+        std::memcpy(&u, &x, sizeof u);
+        return u;
+      };
+      size_t cap = 16;
+      while (cap < 2 * static_cast<size_t>(nv)) cap *= 2;
+      std::vector<int> slot = detail::make_huge<int>(cap, -1);
+      for (int v = 0; v < nv; ++v) {
+        if (!finite[static_cast<size_t>(v)]) continue;
+        std::uint64_t h = bits(V(v, 0)) * 0x9E3779B97F4A7C15ull;
+        h ^= bits(V(v, 1)) + 0xBF58476D1CE4E5B9ull + (h << 6) + (h >> 2);
+        h ^= bits(V(v, 2)) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+        h ^= h >> 31;
+        for (size_t q = h & (cap - 1);; q = (q + 1) & (cap - 1)) {
+          const int w = slot[q];
+          if (w < 0) { slot[q] = v; break; }
+          if (V(w, 0) == V(v, 0) && V(w, 1) == V(v, 1) && V(w, 2) == V(v, 2)) { ++r.duplicate_vertices; break; }
+        }
+      }
+    }
+  };
+  std::exception_ptr side_error;
+  std::thread side;
+  if (nf >= kThreadedFaces) {
+    side = std::thread([&] {
+      try {
+        vertex_and_face_checks();
+      } catch (...) {
+        side_error = std::current_exception();
+      }
+    });
+  } else {
+    vertex_and_face_checks();
+  }
+  struct Join {  // also when the edge checks throw
+    std::thread& t;
+    ~Join() {
+      if (t.joinable()) t.join();
+    }
+  } join{side};
 
   // Undirected edges: half-edge c goes fidx[c] -> fidx[next(c)]; self-loops (repeated consecutive
   // index) are not edges. Bucket on the smaller endpoint, sort (larger endpoint, half-edge).
@@ -204,16 +356,13 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
     }
   }
   r.edge_manifold = r.nonmanifold_edges == 0;
+  // A triangle mesh without repeated vertices in a face has no self-loop side (nhe == nc): its
+  // sorted sides are exactly those EdgeTopology sorts.
+  if (topology && tri && r.edge_manifold && nhe == nc)
+    detail::build_edge_topology(*topology, nv, nf, bstart.data(), key.data());
   r.oriented = r.edge_manifold && r.misoriented_edges == 0;
   for (int v = 0; v < nv; ++v)
     if (on_boundary[static_cast<size_t>(v)] && loops.find(v) == v) ++r.boundary_loops;
-
-  // Components through shared vertices.
-  UnionFind comp(static_cast<size_t>(nv));
-  for (int f = 0; f < nf; ++f)
-    for (int c = fstart[f] + 1; c < fstart[f + 1]; ++c) comp.unite(fidx[fstart[f]], fidx[c]);
-  for (int v = 0; v < nv; ++v)
-    if (referenced[static_cast<size_t>(v)] && comp.find(v) == v) ++r.components;
 
   // Fans: corners at a vertex joined through edges with exactly two faces.
   {
@@ -279,122 +428,8 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
   }
 
   r.euler_characteristic = vref - ne + nf;
-
-  // Degenerate faces: repeated index, or |vector area| <= 1e-14 * (longest side)^2.
-  std::vector<int> tmp;
-  for (int f = 0; f < nf; ++f) {
-    const int b = fstart[f], n = fstart[f + 1] - b;
-    bool degenerate = n < 3;
-    if (!degenerate && n == 3) {
-      degenerate = fidx[b] == fidx[b + 1] || fidx[b] == fidx[b + 2] || fidx[b + 1] == fidx[b + 2];
-    } else if (!degenerate) {
-      tmp.assign(fidx + b, fidx + b + n);
-      std::sort(tmp.begin(), tmp.end());
-      degenerate = std::adjacent_find(tmp.begin(), tmp.end()) != tmp.end();
-    }
-    if (!degenerate) {
-      const Eigen::Vector3d p0 = V.row(fidx[b]).transpose();
-      Eigen::Vector3d area2 = Eigen::Vector3d::Zero();
-      double lmax2 = 0;
-      for (int k = 0; k < n; ++k) {
-        const Eigen::Vector3d a = V.row(fidx[b + k]).transpose(), c = V.row(fidx[b + (k + 1) % n]).transpose();
-        lmax2 = std::max(lmax2, (c - a).squaredNorm());
-        if (k >= 1 && k + 1 < n) area2 += (a - p0).cross(c - p0);
-      }
-      degenerate = 0.5 * area2.norm() <= 1e-14 * lmax2;  // false if anything is NaN
-    }
-    if (degenerate) {
-      ++r.degenerate_faces;
-      keep_first(r.first_degenerate_faces, f);
-    }
-  }
-
-  // Duplicate faces: same vertex set. Sorted unique sets, bucketed by their smallest vertex.
-  {
-    std::vector<int> sstart = detail::make_huge(static_cast<size_t>(nf) + 1, 0), sidx;
-    detail::reserve_huge(sidx, static_cast<size_t>(nc));
-    for (int f = 0; f < nf; ++f) {
-      const size_t b = sidx.size();
-      if (fstart[f + 1] - fstart[f] == 3) {
-        // Triangles: a three-element sorting network.
-        int a = fidx[fstart[f]], c = fidx[fstart[f] + 1], d = fidx[fstart[f] + 2];
-        if (a > c) std::swap(a, c);
-        if (c > d) std::swap(c, d);
-        if (a > c) std::swap(a, c);
-        sidx.push_back(a);
-        if (c != a) sidx.push_back(c);
-        if (d != c) sidx.push_back(d);
-      } else {
-        sidx.insert(sidx.end(), fidx + fstart[f], fidx + fstart[f + 1]);
-        std::sort(sidx.begin() + static_cast<long>(b), sidx.end());
-        sidx.erase(std::unique(sidx.begin() + static_cast<long>(b), sidx.end()), sidx.end());
-      }
-      sstart[static_cast<size_t>(f) + 1] = static_cast<int>(sidx.size());
-    }
-    std::vector<int> fb = detail::make_huge(static_cast<size_t>(nv) + 1, 0);
-    std::vector<int> order = detail::make_huge(static_cast<size_t>(nf), 0);
-    for (int f = 0; f < nf; ++f)
-      if (sstart[static_cast<size_t>(f) + 1] > sstart[static_cast<size_t>(f)])
-        ++fb[static_cast<size_t>(sidx[static_cast<size_t>(sstart[static_cast<size_t>(f)])])];
-    for (int v = 1; v <= nv; ++v) fb[static_cast<size_t>(v)] += fb[static_cast<size_t>(v) - 1];
-    for (int f = nf - 1; f >= 0; --f)
-      if (sstart[static_cast<size_t>(f) + 1] > sstart[static_cast<size_t>(f)])
-        order[static_cast<size_t>(--fb[static_cast<size_t>(sidx[static_cast<size_t>(sstart[static_cast<size_t>(f)])])])] = f;
-    auto set_of = [&](int f) {
-      return std::make_pair(sidx.begin() + sstart[static_cast<size_t>(f)], sidx.begin() + sstart[static_cast<size_t>(f) + 1]);
-    };
-    auto less = [&](int a, int b) {
-      auto [a0, a1] = set_of(a);
-      auto [b0, b1] = set_of(b);
-      if (a1 - a0 != b1 - b0) return a1 - a0 < b1 - b0;
-      if (std::lexicographical_compare(a0, a1, b0, b1)) return true;
-      if (std::lexicographical_compare(b0, b1, a0, a1)) return false;
-      return a < b;
-    };
-    auto equal = [&](int a, int b) {
-      auto [a0, a1] = set_of(a);
-      auto [b0, b1] = set_of(b);
-      return a1 - a0 == b1 - b0 && std::equal(a0, a1, b0);
-    };
-    std::vector<int> dups;
-    for (int v = 0; v < nv; ++v) {
-      const int b = fb[static_cast<size_t>(v)], e = fb[static_cast<size_t>(v) + 1];
-      if (e - b < 2) continue;
-      std::sort(order.begin() + b, order.begin() + e, less);
-      for (int i = b + 1; i < e; ++i)
-        if (equal(order[static_cast<size_t>(i) - 1], order[static_cast<size_t>(i)])) dups.push_back(order[static_cast<size_t>(i)]);
-    }
-    r.duplicate_faces = static_cast<int>(dups.size());
-    std::sort(dups.begin(), dups.end());
-    for (size_t i = 0; i < dups.size() && i < kFirst; ++i) r.first_duplicate_faces.push_back(dups[i]);
-  }
-
-  // Duplicate vertices: exact coordinate equality among finite vertices, by an open-addressing
-  // hash of the coordinates (-0 counted equal to 0, as == does): each vertex equal to an earlier
-  // one counts once.
-  {
-    auto bits = [](double x) {
-      if (x == 0) x = 0;  // -0 -> +0
-      std::uint64_t u;
-      std::memcpy(&u, &x, sizeof u);
-      return u;
-    };
-    size_t cap = 16;
-    while (cap < 2 * static_cast<size_t>(nv)) cap *= 2;
-    std::vector<int> slot = detail::make_huge<int>(cap, -1);
-    for (int v = 0; v < nv; ++v) {
-      if (!finite[static_cast<size_t>(v)]) continue;
-      std::uint64_t h = bits(V(v, 0)) * 0x9E3779B97F4A7C15ull;
-      h ^= bits(V(v, 1)) + 0xBF58476D1CE4E5B9ull + (h << 6) + (h >> 2);
-      h ^= bits(V(v, 2)) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
-      h ^= h >> 31;
-      for (size_t q = h & (cap - 1);; q = (q + 1) & (cap - 1)) {
-        const int w = slot[q];
-        if (w < 0) { slot[q] = v; break; }
-        if (V(w, 0) == V(v, 0) && V(w, 1) == V(v, 1) && V(w, 2) == V(v, 2)) { ++r.duplicate_vertices; break; }
-      }
-    }
-  }
+  if (side.joinable()) side.join();
+  if (side_error) std::rethrow_exception(side_error);
 
   // Genus and surface type (manifold only).
   if (r.edge_manifold && r.vertex_manifold && r.components >= 1) {
@@ -452,14 +487,16 @@ MeshReport make_report(const PolyMesh& m) {
     throw MeshError((m.source.empty() ? "mesh" : m.source) + ": face_start ends at " +
                     std::to_string(m.face_start.back()) + ", past face_index (" +
                     std::to_string(m.face_index.size()) + ")");
-  return report_impl(m.V, m.face_start.data(), m.face_index.data(), nf, m.source);
+  return report_impl(m.V, m.face_start.data(), m.face_index.data(), nf, m.source, nullptr);
 }
 
-MeshReport make_report(const TriMesh& m) {
+MeshReport make_report(const TriMesh& m) { return make_report(m, nullptr); }
+
+MeshReport make_report(const TriMesh& m, EdgeTopology* topology) {
   const int nf = m.num_faces();
   std::vector<int> fs = detail::make_huge(static_cast<size_t>(nf) + 1, 0);
   for (int f = 0; f <= nf; ++f) fs[static_cast<size_t>(f)] = 3 * f;
-  return report_impl(m.V, fs.data(), m.F.data(), nf, "");
+  return report_impl(m.V, fs.data(), m.F.data(), nf, "", topology);
 }
 
 std::vector<std::string> MeshReport::problems() const {

@@ -61,8 +61,10 @@ bool EmbedOptions::valid(std::string* why) const {
   return true;
 }
 
-MeshReport check_topology(const TriMesh& mesh, const WallpaperGroup& group) {
-  MeshReport r = make_report(mesh);
+MeshReport check_topology(const TriMesh& mesh, const WallpaperGroup& group) { return check_topology(mesh, group, nullptr); }
+
+MeshReport check_topology(const TriMesh& mesh, const WallpaperGroup& group, EdgeTopology* topology) {
+  MeshReport r = make_report(mesh, topology);
   require_clean(r, "mesh");
   if (r.surface != group.topology) {
     std::ostringstream s;
@@ -128,9 +130,11 @@ struct OrbifoldSolver::Impl {
       mesh.V.rowwise() -= center.transpose();
       mesh.V /= unit;
     }
-    const MeshReport rep = check_topology(mesh, group);
+    topo = std::make_unique<EdgeTopology>();
+    const MeshReport rep = check_topology(mesh, group, topo.get());  // a clean mesh: topo built too
     if (opt.split_boundary_chords && rep.boundary_edges > 0) added_vertices = split_boundary_chords(mesh);
-    topo = std::make_unique<EdgeTopology>(mesh);
+    if (added_vertices > 0 || topo->face_edge.size() != 3 * static_cast<size_t>(mesh.num_faces()))
+      topo = std::make_unique<EdgeTopology>(mesh);
     setup.validate = seconds_since(t0);
     progress_stage("cut");
     t0 = Clock::now();

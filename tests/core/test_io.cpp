@@ -680,3 +680,72 @@ TEST(IoBuffer, BufferReadersMatchFileReaders) {
                                     "o.obj"),
                orb::IOError);
 }
+
+namespace {
+/// The mesh of read_obj_buffer(text, name, pieces), or the message it threw.
+std::string obj_in_pieces(const std::string& text, int pieces, orb::PolyMesh* out) {
+  try {
+    *out = orb::read_obj_buffer(text, "p.obj", pieces);
+    return "";
+  } catch (const orb::IOError& e) {
+    return e.what();
+  }
+}
+}  // namespace
+
+TEST(IoBuffer, ObjInPiecesIsTheSerialMeshAndTheSerialError) {
+  // Every statement kind, relative and absolute indices, polygons, comments, CRLF, blank lines,
+  // a byte order mark and no final newline, with vertices between faces.
+  std::string good = "\xEF\xBB\xBF# header\r\nmtllib x.mtl\n";
+  std::mt19937 rng(7);
+  int nv = 0;
+  for (int i = 0; i < 400; ++i) {
+    for (int k = 0; k < 3; ++k, ++nv)
+      good += "v " + std::to_string(i) + ".5 " + std::to_string(k) + "e-3 -" + std::to_string(rng() % 1000) + "\n";
+    good += i % 7 == 0 ? "\n" : "vt 0.1 0.2\r\n";
+    if (i % 5 == 0) good += "f -1 -2 -3 # relative\n";
+    else if (i % 5 == 1) good += "f " + std::to_string(nv) + "/1/1 " + std::to_string(nv - 1) + "//2 " + std::to_string(nv - 2) + "/3\n";
+    else if (i % 5 == 2 && nv >= 6) good += "f 1 2 " + std::to_string(nv) + " " + std::to_string(nv - 3) + "\n";  // quad
+    else good += "f\t" + std::to_string(nv - 2) + "  " + std::to_string(nv - 1) + " " + std::to_string(nv) + "\r\n";
+  }
+  good += "f 1 2 3";  // no final newline
+  orb::PolyMesh serial;
+  ASSERT_EQ(obj_in_pieces(good, 1, &serial), "");
+  EXPECT_EQ(serial.V.rows(), nv);
+  EXPECT_EQ(serial.num_faces(), 401);
+  for (int pieces = 2; pieces <= 7; ++pieces) {
+    orb::PolyMesh m;
+    ASSERT_EQ(obj_in_pieces(good, pieces, &m), "") << pieces;
+    EXPECT_EQ(m.source, serial.source);
+    EXPECT_TRUE(m.V == serial.V) << pieces;
+    EXPECT_EQ(m.face_start, serial.face_start) << pieces;
+    EXPECT_EQ(m.face_index, serial.face_index) << pieces;
+  }
+  // Malformed files: an error early, in the middle and at the end, two errors (the first one is
+  // named), a relative index reaching back across a piece boundary, the largest index out of
+  // range on two lines (the first is named), no faces.
+  const size_t mid = good.find('\n', good.size() / 2) + 1, late = good.find('\n', good.size() * 9 / 10) + 1;
+  auto at = [&](size_t pos, const std::string& line) { return good.substr(0, pos) + line + good.substr(pos); };
+  const std::vector<std::string> bad = {
+      at(40, "v 1 abc 0\n"),
+      at(mid, "f 1 2\n"),
+      at(late, "v 0 0 nan\n"),
+      good + "\nf 1 0 2\n",
+      at(mid, "123 x\n").substr(0, late) + "f 1 2 x\n" + good.substr(late),
+      at(40, "f 1 2 3/q\n").substr(0, mid) + "f 1 2\n" + good.substr(mid),
+      at(mid, "f -1 -2 -" + std::to_string(nv + 5) + "\n"),
+      at(mid, "f 1 2 " + std::to_string(nv + 9) + "\n").substr(0, late) + "f 3 2 " + std::to_string(nv + 9) + "\n" +
+          good.substr(late),
+      at(mid, "f 1 2 " + std::to_string(nv + 2) + "\n").substr(0, late) + "f 3 2 " + std::to_string(nv + 9) + "\n" +
+          good.substr(late),
+      std::string("v 0 0 0\n# only vertices\n").append(20000, '#') + "\nv 1 1 1\n",
+      good.substr(0, mid) + std::string("\0", 1) + good.substr(mid),
+  };
+  for (size_t i = 0; i < bad.size(); ++i) {
+    orb::PolyMesh m;
+    const std::string want = obj_in_pieces(bad[i], 1, &m);
+    ASSERT_NE(want, "") << "case " << i << " was read";
+    EXPECT_NE(want.find("p.obj"), std::string::npos) << want;
+    for (int pieces = 2; pieces <= 7; ++pieces) EXPECT_EQ(obj_in_pieces(bad[i], pieces, &m), want) << "case " << i << ", " << pieces << " pieces";
+  }
+}

@@ -544,6 +544,38 @@ TEST(EdgeTopology, AgreesWithReportOnLargerMeshes) {
   }
 }
 
+TEST(EdgeTopology, FromTheReportEqualsItsOwn) {
+  // make_report(m, &t) builds t from the report's sort: the same arrays as EdgeTopology(m).
+  orb::TriMesh pinched = mesh({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 0, 0}, {-1, -1, 0}, {0, -1, 0}},
+                              {{0, 1, 2}, {0, 2, 3}, {0, 4, 5}, {0, 5, 6}});
+  for (const orb::TriMesh& m : {tet(), grid(Glue::Torus, 30, 20), grid(Glue::Moebius, 25, 6), pinched}) {
+    const orb::EdgeTopology own(m);
+    orb::EdgeTopology t;
+    const orb::MeshReport r = orb::make_report(m, &t);
+    EXPECT_EQ(r.edges, own.num_edges());
+    EXPECT_EQ(t.edge_v, own.edge_v);
+    EXPECT_EQ(t.edge_face, own.edge_face);
+    EXPECT_EQ(t.face_edge, own.face_edge);
+    EXPECT_EQ(t.vert_edge_start, own.vert_edge_start);
+    EXPECT_EQ(t.vert_edge, own.vert_edge);
+    const orb::MeshReport plain = orb::make_report(m);
+    EXPECT_EQ(r.text(), plain.text());
+  }
+  // Where EdgeTopology(m) would throw (a non-manifold edge, a repeated vertex), t stays empty and
+  // the report is the same as without it.
+  orb::TriMesh book = mesh({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}}, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
+  orb::TriMesh repeated = tet();
+  repeated.F(1, 2) = repeated.F(1, 0);
+  for (const orb::TriMesh& m : {book, repeated}) {
+    EXPECT_THROW(orb::EdgeTopology{m}, orb::MeshError);
+    orb::EdgeTopology t;
+    const orb::MeshReport r = orb::make_report(m, &t);
+    EXPECT_EQ(t.num_edges(), 0);
+    EXPECT_TRUE(t.face_edge.empty());
+    EXPECT_EQ(r.text(), orb::make_report(m).text());
+  }
+}
+
 // ---------------------------------------------------------------------------------- shared meshes
 
 namespace {

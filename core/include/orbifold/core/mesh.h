@@ -35,6 +35,7 @@ struct PolyMesh {
 /// Corner (f,k) is the k-th vertex of face f; the edge "of" corner (f,k) is F(f,k)->F(f,(k+1)%3).
 /// Throws MeshError if an edge has more than two faces (names the edge).
 struct EdgeTopology {
+  EdgeTopology() = default;  ///< no mesh (0 edges); see make_report(const TriMesh&, EdgeTopology*)
   explicit EdgeTopology(const TriMesh& m);
   int num_edges() const { return static_cast<int>(edge_v.size()); }
   std::vector<std::array<int, 2>> edge_v;     ///< #E: endpoints, edge_v[e][0] < edge_v[e][1]

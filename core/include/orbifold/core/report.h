@@ -67,6 +67,10 @@ struct MeshReport {
 /// Throws MeshError on vertex indices out of range or an inconsistent face_start.
 MeshReport make_report(const PolyMesh& m);
 MeshReport make_report(const TriMesh& m);
+/// The same report; also sets *topology (if given) to EdgeTopology(m), built from the report's own
+/// edge sort, when m is edge-manifold and no face repeats a vertex (what EdgeTopology needs);
+/// otherwise *topology is left as it was.
+MeshReport make_report(const TriMesh& m, EdgeTopology* topology);
 
 /// Throws MeshError with the first problem of the report (one line), if any. `what` names the caller.
 void require_clean(const MeshReport& r, const std::string& what);

@@ -145,5 +145,8 @@ private:
 /// Checks the mesh (report) against the group's topology; throws MeshError naming both.
 /// Returns the report.
 MeshReport check_topology(const TriMesh& mesh, const WallpaperGroup& group);
+/// The same check; also sets *topology (if given) to EdgeTopology(mesh) from the report's edge
+/// sort when the mesh is edge-manifold without repeated face vertices (always when it passes).
+MeshReport check_topology(const TriMesh& mesh, const WallpaperGroup& group, EdgeTopology* topology);
 
 }  // namespace orb
