@@ -135,17 +135,12 @@ void on_threads(int n, Fn&& fn) {
   for (auto& t : threads) t.join();
 }
 
-/// Pieces for a file of this size: 2 from 8 MB on (below, a thread costs more than it saves)
-/// when there are two cores; 1 from 2 GB on (the count limits are checked by a single piece).
-int obj_reader_pieces(size_t bytes) {
-  if (bytes < (size_t(8) << 20) || bytes >= (size_t(1) << 31)) return 1;
-  return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
-}
-
 }  // namespace
 
 PolyMesh read_obj_buffer(std::string_view bytes, const std::string& name) {
-  return read_obj_buffer(bytes, name, obj_reader_pieces(bytes.size()));
+  // One piece: two (2 threads) measured slower on this project's 2-core VM, 0.11-0.13 s of CPU
+  // against 0.085 for the 70 MB 655K OBJ under load 4, the second thread's page faults contending.
+  return read_obj_buffer(bytes, name, 1);
 }
 
 PolyMesh read_obj_buffer(std::string_view bytes, const std::string& name, int pieces) {

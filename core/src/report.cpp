@@ -8,9 +8,7 @@
 #include <cstring>
 #include <cmath>
 #include <cstdint>
-#include <exception>
 #include <sstream>
-#include <thread>
 
 #include "edge_sort.h"
 #include "huge_pages.h"
@@ -32,7 +30,6 @@ constexpr NameEntry<SurfaceType> kSurfaceNames[] = {
 };
 
 constexpr size_t kFirst = 5;  // offending items kept per problem
-constexpr int kThreadedFaces = 20000;  // from this many faces the report uses a second thread
 
 struct UnionFind {
   std::vector<int> parent;
@@ -141,9 +138,10 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
     return c + 1 == fstart[f + 1] ? fstart[f] : c + 1;
   };
 
-  // The checks that do not need the edges (components, degenerate and duplicate faces, duplicate
-  // vertices) run beside the edge sort on a second thread for large meshes: each writes its own
-  // fields of r, so the report is the same either way.
+  // The checks that do not need the edges: components, degenerate and duplicate faces, duplicate
+  // vertices. (Run on a second thread beside the edge sort they were not faster on this project's
+  // 2-core VM: 0.21 s either way at 655K under load, and slower on fresh memory, the two threads'
+  // page faults contending.)
   UnionFind comp(static_cast<size_t>(nv));
   auto vertex_and_face_checks = [&] {
     // Components through shared vertices.
@@ -268,25 +266,7 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
       }
     }
   };
-  std::exception_ptr side_error;
-  std::thread side;
-  if (nf >= kThreadedFaces) {
-    side = std::thread([&] {
-      try {
-        vertex_and_face_checks();
-      } catch (...) {
-        side_error = std::current_exception();
-      }
-    });
-  } else {
-    vertex_and_face_checks();
-  }
-  struct Join {  // also when the edge checks throw
-    std::thread& t;
-    ~Join() {
-      if (t.joinable()) t.join();
-    }
-  } join{side};
+  vertex_and_face_checks();
 
   // Undirected edges: half-edge c goes fidx[c] -> fidx[next(c)]; self-loops (repeated consecutive
   // index) are not edges. Bucket on the smaller endpoint, sort (larger endpoint, half-edge).
@@ -428,8 +408,6 @@ MeshReport report_impl(const RowMat3d& V, const int* fstart, const int* fidx, in
   }
 
   r.euler_characteristic = vref - ne + nf;
-  if (side.joinable()) side.join();
-  if (side_error) std::rethrow_exception(side_error);
 
   // Genus and surface type (manifold only).
   if (r.edge_manifold && r.vertex_manifold && r.components >= 1) {

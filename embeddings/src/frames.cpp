@@ -1,5 +1,6 @@
 #include "orbifold/embeddings/frames.h"
 #include <cmath>
+#include <map>
 #include <string>
 #include "orbifold/core/errors.h"
 
@@ -48,7 +49,7 @@ ConstraintFrames orbifold_frames(const OrbifoldCut& oc, int nv, const Eigen::Mat
   ConstraintFrames fr = fixed_at_origin(nv);
   const Tile t = mapped_tile(oc.tile, D);
   // Pins by mesh vertex.
-  std::vector<std::vector<Eigen::Vector2d>> pin_dirs(nv);
+  std::map<int, std::vector<Eigen::Vector2d>> pin_dirs;  // the few pinned vertices
   for (const Pin& p : t.pins) {
     auto it = oc.role_vertex.find(p.role);
     ORB_ASSERT(it != oc.role_vertex.end(), "pin role has no vertex");
@@ -67,10 +68,10 @@ ConstraintFrames orbifold_frames(const OrbifoldCut& oc, int nv, const Eigen::Mat
       rows.push_back(nrm);
       vals.push_back(nrm.dot(p));
     }
-    if (!pin_dirs[v].empty()) {
+    if (const auto pd = pin_dirs.find(v); pd != pin_dirs.end() && !pd->second.empty()) {
       ORB_ASSERT(oc.tile_vertex[r] >= 0, "pinned reference copy is not at a tile vertex");
       const Eigen::Vector2d pos = t.vertices[oc.tile_vertex[r]].pos;
-      for (const auto& e : pin_dirs[v]) { rows.push_back(e); vals.push_back(e.dot(pos)); }
+      for (const auto& e : pd->second) { rows.push_back(e); vals.push_back(e.dot(pos)); }
     }
     if (rows.empty()) {
       fr.k[v] = 2;

@@ -72,41 +72,56 @@ void neighbourhoods(const EdgeTopology& topo, int nv, Has&& has, std::vector<int
 }
 
 /// A scalar system over the vertices with idx[v] >= 0 (one unknown each, idx increasing with v):
-/// column idx[w] holds rows idx[x] for x in {w} and w's neighbours. Each contribution (a, b, w)
-/// adds w coef(a, a) at (va, va) and -w coef(a, b) at (va, vb).
+/// column idx[w] holds rows idx[x] for x in {w} and w's neighbours, sorted, written straight into
+/// the matrix. Each contribution (a, b, w) adds w coef(a, a) at (va, va) and -w coef(a, b) at (va, vb).
 template <class S, class Coef>
 Eigen::SparseMatrix<S, Eigen::ColMajor, int> assemble_scalar(const GluedEquations& eq, const CopyMaps& copies,
                                                              const std::vector<int>& idx, int m, Coef&& coef) {
   const int nv = static_cast<int>(idx.size());
-  std::vector<int> nb_start, nb_vert;
-  neighbourhoods(eq.topo, nv, [&](int x) { return idx[x] >= 0; }, nb_start, nb_vert);
+  const EdgeTopology& topo = eq.topo;
+  auto other = [&](int e, int w) { return topo.edge_v[e][0] == w ? topo.edge_v[e][1] : topo.edge_v[e][0]; };
   Eigen::SparseMatrix<S, Eigen::ColMajor, int> M(m, m);
-  M.resizeNonZeros(static_cast<Eigen::Index>(nb_vert.size()));
   int* outer = M.outerIndexPtr();
-  int* inner = M.innerIndexPtr();
-  S* val = M.valuePtr();
   outer[0] = 0;
   for (int w = 0; w < nv; ++w) {
     if (idx[w] < 0) continue;
-    outer[idx[w] + 1] = nb_start[w + 1] - nb_start[w];
-    for (int q = nb_start[w]; q < nb_start[w + 1]; ++q) inner[q] = idx[nb_vert[q]];
+    int n = 1;
+    for (int i = topo.vert_edge_start[w]; i < topo.vert_edge_start[w + 1]; ++i) n += idx[other(topo.vert_edge[i], w)] >= 0;
+    outer[idx[w] + 1] = n;
   }
   for (int c = 0; c < m; ++c) outer[c + 1] += outer[c];
-  std::fill(val, val + nb_vert.size(), S(0));
-  auto slot = [&](int row_vertex, int col_vertex) {
-    const int* b = nb_vert.data() + nb_start[col_vertex];
-    const int* e = nb_vert.data() + nb_start[col_vertex + 1];
-    const int* it = std::lower_bound(b, e, row_vertex);
-    ORB_ASSERT(it != e && *it == row_vertex, "matrix pattern misses a mesh edge");
-    return static_cast<int>(it - nb_vert.data());
+  M.resizeNonZeros(static_cast<Eigen::Index>(outer[m]));
+  int* inner = M.innerIndexPtr();
+  S* val = M.valuePtr();
+  std::vector<int> diag(static_cast<size_t>(m));  // position of (c, c)
+  for (int w = 0; w < nv; ++w) {
+    if (idx[w] < 0) continue;
+    int* const b = inner + outer[idx[w]];
+    int* e = b;
+    *e++ = idx[w];
+    for (int i = topo.vert_edge_start[w]; i < topo.vert_edge_start[w + 1]; ++i) {
+      const int x = other(topo.vert_edge[i], w);
+      if (idx[x] >= 0) *e++ = idx[x];
+    }
+    std::sort(b, e);
+    diag[static_cast<size_t>(idx[w])] = static_cast<int>(std::lower_bound(b, e, idx[w]) - inner);
+  }
+  std::fill(val, val + outer[m], S(0));
+  auto slot = [&](int row, int col) {
+    const int* b = inner + outer[col];
+    const int* e = inner + outer[col + 1];
+    const int* it = std::lower_bound(b, e, row);
+    ORB_ASSERT(it != e && *it == row, "matrix pattern misses a mesh edge");
+    return static_cast<int>(it - inner);
   };
   const std::vector<int>& orig = copies.vertex;
   for_each_contribution(eq.W, eq.corner_copy, [&](int a, int b, double w) {
-    const int va = orig[a], vb = orig[b];
-    if (idx[va] < 0) return;
-    val[slot(va, va)] += w * coef(a, a);
-    if (idx[vb] < 0) return;
-    val[slot(va, vb)] -= w * coef(a, b);
+    const int ra = idx[orig[a]];
+    if (ra < 0) return;
+    val[diag[static_cast<size_t>(ra)]] += w * coef(a, a);
+    const int rb = idx[orig[b]];
+    if (rb < 0) return;
+    val[slot(ra, rb)] -= w * coef(a, b);
   });
   return M;
 }

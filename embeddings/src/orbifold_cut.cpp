@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include "orbifold/core/errors.h"
@@ -259,13 +260,28 @@ struct Cutter {
   }
 };
 
+/// The role name of every mesh vertex ("" if none): a flag per vertex and the few names.
+struct VertexRoles {
+  std::vector<char> has;
+  std::map<int, std::string> names;
+  explicit VertexRoles(int nv) : has(static_cast<size_t>(nv), 0) {}
+  void set(int v, const std::string& name) {
+    has[static_cast<size_t>(v)] = 1;
+    names[v] = name;
+  }
+  const std::string& operator[](int v) const {
+    static const std::string none;
+    return has[static_cast<size_t>(v)] ? names.at(v) : none;
+  }
+};
+
 /// Matches the disk boundary against a tile. Returns false (with a reason) if it does not fit.
 struct Matcher {
   const TriMesh& m;
   const EdgeTopology& topo;
   const WallpaperGroup& group;
   const OrbifoldCut& oc;
-  std::vector<std::string> vertex_role;  // per mesh vertex, "" if none
+  VertexRoles vertex_role;
 
   bool try_tile(const Tile& t, std::vector<int>& corner_pos, std::string& why) const {
     const auto& L = oc.cut.boundary_loops[0];
@@ -337,7 +353,7 @@ void reverse_orientation(CutMesh& cm) {
 /// "" if the cut boundary meets the marks in the cyclic order of some tile (either direction);
 /// otherwise a sentence saying in which order it meets them and which order the tile needs.
 std::string mark_order_problem(const WallpaperGroup& group, const OrbifoldCut& oc,
-                               const std::vector<std::string>& vertex_role) {
+                               const VertexRoles& vertex_role) {
   auto marks_only = [&](const std::vector<std::string>& names) {
     std::vector<std::string> out;
     for (const auto& n : names)
@@ -423,8 +439,8 @@ OrbifoldCut make_orbifold_cut(const TriMesh& m, const EdgeTopology& topo, const 
   // Match a tile: by role names, in the cut's orientation or, failing that, with the cut disk's
   // orientation reversed (the map then reverses the mesh's orientation; the tile and every role's
   // point stay those of the table, where a mirrored tile would move the marks).
-  Matcher mt{m, topo, group, oc, std::vector<std::string>(m.num_vertices())};
-  for (const auto& [name, v] : oc.role_vertex) mt.vertex_role[v] = name;
+  Matcher mt{m, topo, group, oc, VertexRoles(m.num_vertices())};
+  for (const auto& [name, v] : oc.role_vertex) mt.vertex_role.set(v, name);
   std::string why, all_why;
   bool matched = false;
   for (size_t ti = 0; ti < group.tiles.size() && !matched; ++ti) {

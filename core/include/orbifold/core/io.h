@@ -25,7 +25,7 @@ PolyMesh read_ply(const std::string& path);
 PolyMesh read_obj_buffer(std::string_view bytes, const std::string& name);
 /// read_obj_buffer in `pieces` parts split at line starts, each on its own thread (1..16; 1 =
 /// one pass on this thread; files from 2 GB on are read as one piece). The mesh and every error
-/// message are those of pieces = 1; the overload above uses 2 pieces from 8 MB on (2 cores).
+/// message are those of pieces = 1; the overload above reads in one piece.
 PolyMesh read_obj_buffer(std::string_view bytes, const std::string& name, int pieces);
 PolyMesh read_off_buffer(std::string_view bytes, const std::string& name);
 PolyMesh read_ply_buffer(std::string_view bytes, const std::string& name);
