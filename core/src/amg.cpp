@@ -194,6 +194,22 @@ void spmv(const SplitCsr<R>& M, const T* x, T* y) {
   }
 }
 
+/// y = M x for a split matrix, and the sum over i of re(conj(x_i) y_i) in chunked_sum's fixed
+/// chunks (the same value chunked_sum would give, for any number of threads).
+template <class R, class T>
+double spmv_dot(const SplitCsr<R>& M, const T* x, T* y) {
+  const SplitView<R> w(M);
+  const int *p = w.p, *c = w.c, *ip = w.ip, *ic = w.ic;
+  const R *v = w.v, *iv = w.iv;
+  return chunked_sum(M.rows(), [&](int i) {
+    T s(0);
+    for (int k = p[i]; k < p[i + 1]; ++k) s += static_cast<double>(v[k]) * x[c[k]];
+    for (int k = ip[i]; k < ip[i + 1]; ++k) s += times_i(iv[k], x[ic[k]]);
+    y[i] = s;
+    return re(conj_(x[i]) * s);
+  });
+}
+
 /// f(chunk, lo, hi) for rows [lo, hi) of n cut into kChunks fixed blocks, the blocks side by side
 /// on the OpenMP threads: what a block computes never depends on the thread count.
 constexpr int kSetupChunks = 8;
@@ -368,7 +384,14 @@ struct AmgSolver<T>::Impl {
     std::vector<double> dinv;  // 1 / a_ii
     Csr<double> P, R;          // prolongator (n by nc) and its transpose
     mutable std::vector<T> x, b, r, xold;
+    // The smoother's row blocks (levels of kParallelRows+ rows; one block otherwise): block b is
+    // rows [bound[b], bound[b+1]); iface[b] its rows with a column outside it; reach the
+    // out-of-block column ranges [from, to) the blocks read (what a sweep keeps in xold).
+    std::vector<int> bound;
+    std::vector<std::vector<int>> iface;
+    std::vector<std::pair<int, int>> reach;
     int rows() const { return static_cast<int>(dinv.size()); }
+    int blocks() const { return static_cast<int>(bound.size()) - 1; }
   };
   std::vector<Level> levels;
   Block coarse_dense;
@@ -396,14 +419,15 @@ struct AmgSolver<T>::Impl {
     const int *p = w.p, *c = w.c, *ip = w.ip, *ic = w.ic;
     const float *v = w.v, *iv = w.iv;
     const double* dinv = L.dinv.data();
-    const int nb = n >= kParallelRows ? opt.smoother_blocks : 1;
+    const int nb = L.blocks();
     if (zero_start) std::fill(x, x + n, T(0));
     T* xold = L.xold.data();
-    if (nb > 1 && !zero_start) std::copy(x, x + n, xold);
+    // Only the columns some block reads from outside itself.
+    if (nb > 1 && !zero_start)
+      for (const auto& g : L.reach) std::copy(x + g.first, x + g.second, xold + g.first);
 #pragma omp parallel for schedule(static, 1) if (nb > 1)
     for (int blk = 0; blk < nb; ++blk) {
-      int lo, hi;
-      block_range(n, nb, blk, lo, hi);
+      const int lo = L.bound[blk], hi = L.bound[blk + 1];
       // Inside the block the newest values; outside it the values from before the sweep (0 from a zero start).
       auto value = [&](int j) -> T { return (j >= lo && j < hi) ? x[j] : (zero_start ? T(0) : xold[j]); };
       auto row = [&](int i) {
@@ -420,27 +444,86 @@ struct AmgSolver<T>::Impl {
     }
   }
 
-  /// r = b - A x right after one forward sweep from x = 0: the sweep solved (D + L_block) x = b,
-  /// so r = -(U_block + off-block) x, i.e. row i's entries right of the diagonal and those left of
-  /// its block: about half the matrix.
-  void residual_after_forward(const Level& L, const T* x, T* r) const {
-    const int n = L.rows();
+  /// One forward sweep from x = 0 and the residual r = b - A x of its result, in one pass over
+  /// the matrix. The sweep solves (D + L_block) x = b, so r = -(U_block + off-block) x. Row i's
+  /// in-block upper part is the conjugate of the lower parts of the rows after it (A is
+  /// Hermitian), so each row, once its x_i is known, subtracts conj(a_ij) x_i from r_j for its
+  /// in-block lower entries j; the off-block columns are added afterwards over the interface
+  /// rows. Reads only the rows' lower parts for the sweep: the matrix is streamed once, not twice.
+  void forward_with_residual(const Level& L, const T* b, T* x, T* r) const {
     const SplitView<float> w = smoother_view(L);
     const int *p = w.p, *c = w.c, *ip = w.ip, *ic = w.ic, *dpos = w.dpos;
     const float *v = w.v, *iv = w.iv;
-    const int nb = n >= kParallelRows ? opt.smoother_blocks : 1;
-#pragma omp parallel for schedule(static, 1) if (nb > 1)
-    for (int blk = 0; blk < nb; ++blk) {
-      int lo, hi;
-      block_range(n, nb, blk, lo, hi);
-      for (int i = lo; i < hi; ++i) {
-        T s(0);
-        for (int k = p[i]; k < p[i + 1] && c[k] < lo; ++k) s += static_cast<double>(v[k]) * x[c[k]];
-        for (int k = dpos[i] + 1; k < p[i + 1]; ++k) s += static_cast<double>(v[k]) * x[c[k]];
-        for (int k = ip[i]; k < ip[i + 1]; ++k)
-          if (ic[k] < lo || ic[k] > i) s += times_i(iv[k], x[ic[k]]);
-        r[i] = -s;
+    const double* dinv = L.dinv.data();
+    const int nb = L.blocks();
+#pragma omp parallel if (nb > 1)
+    {
+#pragma omp for schedule(static, 1)
+      for (int blk = 0; blk < nb; ++blk) {
+        const int lo = L.bound[blk], hi = L.bound[blk + 1];
+        for (int i = lo; i < hi; ++i) {
+          T s = b[i];
+          const int d = dpos[i];
+          int k0 = p[i];
+          while (k0 < d && c[k0] < lo) ++k0;  // left of the block: x is 0 there (zero start)
+          for (int k = k0; k < d; ++k) s -= static_cast<double>(v[k]) * x[c[k]];
+          int q0 = ip[i], q1;
+          const int qe = ip[i + 1];
+          while (q0 < qe && ic[q0] < lo) ++q0;
+          for (q1 = q0; q1 < qe && ic[q1] < i; ++q1) s -= times_i(iv[q1], x[ic[q1]]);
+          const T xi = s * dinv[i];
+          x[i] = xi;
+          r[i] = T(0);
+          for (int k = k0; k < d; ++k) r[c[k]] -= static_cast<double>(v[k]) * xi;
+          for (int q = q0; q < q1; ++q) r[ic[q]] += times_i(iv[q], xi);  // conj: the imaginary part flips
+        }
       }
+#pragma omp for schedule(static, 1)
+      for (int blk = 0; blk < nb; ++blk) {
+        const int lo = L.bound[blk], hi = L.bound[blk + 1];
+        for (int i : L.iface[blk]) {
+          T s(0);
+          for (int k = p[i]; k < p[i + 1]; ++k)
+            if (c[k] < lo || c[k] >= hi) s += static_cast<double>(v[k]) * x[c[k]];
+          for (int k = ip[i]; k < ip[i + 1]; ++k)
+            if (ic[k] < lo || ic[k] >= hi) s += times_i(iv[k], x[ic[k]]);
+          r[i] -= s;
+        }
+      }
+    }
+  }
+
+  /// The smoother's row blocks of level L, whose matrix is A (see Level::bound).
+  void build_blocks(Level& L, const SplitCsr<double>& A) const {
+    const int n = L.rows();
+    const int nb = n >= kParallelRows ? opt.smoother_blocks : 1;
+    L.bound.resize(nb + 1);
+    for (int b = 0; b < nb; ++b) block_range(n, nb, b, L.bound[b], L.bound[b + 1]);
+    L.iface.assign(nb, {});
+    L.reach.clear();
+    if (nb == 1) return;
+    const int* ptr = A.re.ptr.data();
+    const int* col = A.re.col.data();
+    std::vector<int> lo_col(nb), hi_col(nb);
+    // Columns are sorted within a row and the imaginary pattern lies inside the real one, so a
+    // row's first and last real columns bound all it reads.
+#pragma omp parallel for schedule(static, 1)
+    for (int b = 0; b < nb; ++b) {
+      const int lo = L.bound[b], hi = L.bound[b + 1];
+      int mn = lo, mx = hi;
+      for (int i = lo; i < hi; ++i) {
+        if (ptr[i] == ptr[i + 1]) continue;
+        const int first = col[ptr[i]], last = col[ptr[i + 1] - 1];
+        if (first < lo || last >= hi) L.iface[b].push_back(i);
+        mn = std::min(mn, first);
+        mx = std::max(mx, last + 1);
+      }
+      lo_col[b] = mn;
+      hi_col[b] = mx;
+    }
+    for (int b = 0; b < nb; ++b) {
+      if (lo_col[b] < L.bound[b]) L.reach.emplace_back(lo_col[b], L.bound[b]);
+      if (hi_col[b] > L.bound[b + 1]) L.reach.emplace_back(L.bound[b + 1], hi_col[b]);
     }
   }
 
@@ -460,12 +543,12 @@ struct AmgSolver<T>::Impl {
       xx = coarse.solve(bb);
       return;
     }
-    for (int s = 0; s < opt.sweeps; ++s) gauss_seidel(L, b, x, true, s == 0);
-    // r = b - A x; coarse rhs = R r
+    // Pre-smoothing and r = b - A x; coarse rhs = R r
     T* r = L.r.data();
     if (opt.sweeps == 1) {
-      residual_after_forward(L, x, r);
+      forward_with_residual(L, b, x, r);
     } else {
+      for (int s = 0; s < opt.sweeps; ++s) gauss_seidel(L, b, x, true, s == 0);
       const SplitView<float> w = smoother_view(L);
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
       for (int i = 0; i < n; ++i) {
@@ -547,6 +630,7 @@ struct AmgSolver<T>::Impl {
       L.b.assign(n, T(0));
       L.r.assign(n, T(0));
       if (n >= kParallelRows && opt.smoother_blocks > 1) L.xold.assign(n, T(0));
+      build_blocks(L, A);
       if (stalled || n <= opt.coarse_size || static_cast<int>(levels.size()) >= opt.max_levels) break;
       std::vector<int> sptr, scol, agg;
       std::vector<double> sval;
@@ -839,17 +923,20 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
         s.vcycle(0, r.data(), z.data());
         p = z;
         double rz = re(r.dot(z));
+        // x += alpha p is done in the pass that updates p (or at the end): one pass less.
         for (; it < cg.max_iterations; ++it) {
-          spmv(A, p.data(), q.data());
-          const double pq = chunked_sum(n, [&](int i) { return re(conj_(p[i]) * q[i]); });
+          const double pq = spmv_dot(A, p.data(), q.data());  // q = A p and p^H q in one pass
           if (!(pq > 0)) break;  // breakdown: not positive definite (or exactly converged)
           const double alpha = rz / pq;
-          // x += alpha p; r -= alpha q; |r|^2, in one pass
+          // r -= alpha q; |r|^2, in one pass
           const double rr = chunked_sum(n, [&](int i) {
-            x[i] += alpha * p[i];
             r[i] -= alpha * q[i];
             return mag2(r[i]);
           });
+          auto advance_x = [&] {
+#pragma omp parallel for schedule(static) if (n >= kParallelRows)
+            for (int i = 0; i < n; ++i) x[i] += alpha * p[i];
+          };
           rnorm = std::sqrt(rr);
           if (progress_installed()) {
             // Done so far: the share of the residual reduction to the target (log scale), over
@@ -858,12 +945,20 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
             progress_fraction((col + std::clamp(std::isfinite(f) ? f : 0.0, 0.0, 1.0)) / B.cols());
             progress_detail("AMG-CG iteration " + std::to_string(it + 1));
           }
-          if (rnorm <= target) { ++it; break; }
+          if (rnorm <= target || it + 1 == cg.max_iterations) {
+            advance_x();
+            if (rnorm <= target) { ++it; break; }
+            continue;
+          }
           s.vcycle(0, r.data(), z.data());
           const double rz2 = chunked_sum(n, [&](int i) { return re(conj_(r[i]) * z[i]); });
           const double beta = rz2 / rz;
+          // x += alpha p with the old p, then p = z + beta p
 #pragma omp parallel for schedule(static) if (n >= kParallelRows)
-          for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+          for (int i = 0; i < n; ++i) {
+            x[i] += alpha * p[i];
+            p[i] = z[i] + beta * p[i];
+          }
           rz = rz2;
         }
       }
