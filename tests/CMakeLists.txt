@@ -11,6 +11,9 @@ foreach(layer core groups embeddings analysis experiments)
     target_link_libraries(test_${layer} PRIVATE orb_${layer} GTest::gtest_main)
     target_compile_definitions(test_${layer} PRIVATE ORB_SHARED_DIR="${ORB_SHARED_DIR}"
       ORB_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ORB_CLI="$<TARGET_FILE:orbifold>")
+    if(layer STREQUAL "core" AND OpenMP_CXX_FOUND)
+      target_link_libraries(test_core PRIVATE OpenMP::OpenMP_CXX)  # test_amg.cpp: thread counts
+    endif()
     if(layer STREQUAL "experiments")
       add_dependencies(test_${layer} orbifold)  # CLI tests run the binary
       target_link_libraries(test_${layer} PRIVATE orb_process)  # test_process_tuning.cpp

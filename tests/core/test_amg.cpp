@@ -2,12 +2,16 @@
 // positive preconditioner, coarsens across in-sheet couplings only, and reports bad input.
 #include <gtest/gtest.h>
 #include <Eigen/SparseCholesky>
+#include <cmath>
 #include <complex>
 #include <random>
 #include "orbifold/core/amg.h"
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/core/mesh.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 using namespace orb;
 using Cplx = std::complex<double>;
@@ -39,18 +43,38 @@ Eigen::SparseMatrix<double> pinned_laplacian(int subdivisions, unsigned seed) {
   return L;
 }
 
-/// H = D^* L D with D a diagonal of quarter turns (1, i, -1, -i) constant on large patches: the
+/// H = D^* L D for the given diagonal D (phase: one entry per row of L).
+Eigen::SparseMatrix<Cplx> rotated_by(const Eigen::SparseMatrix<double>& L, const std::vector<Cplx>& phase) {
+  const int n = static_cast<int>(L.rows());
+  Eigen::SparseMatrix<Cplx> H = L.cast<Cplx>();
+  for (int c = 0; c < n; ++c)
+    for (Eigen::SparseMatrix<Cplx>::InnerIterator it(H, c); it; ++it)
+      it.valueRef() = std::conj(phase[it.row()]) * it.value() * phase[c];
+  return H;
+}
+
+/// rotated_by with D a diagonal of quarter turns (1, i, -1, -i) constant on large patches: the
 /// shape of a 442 system, whose seam entries carry a rotation.
 Eigen::SparseMatrix<Cplx> rotated(const Eigen::SparseMatrix<double>& L, std::vector<Cplx>& phase) {
   const int n = static_cast<int>(L.rows());
   phase.resize(n);
   const Cplx quarter[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   for (int i = 0; i < n; ++i) phase[i] = quarter[(i / 97) % 4];
-  Eigen::SparseMatrix<Cplx> H = L.cast<Cplx>();
-  for (int c = 0; c < n; ++c)
-    for (Eigen::SparseMatrix<Cplx>::InnerIterator it(H, c); it; ++it)
-      it.valueRef() = std::conj(phase[it.row()]) * it.value() * phase[c];
-  return H;
+  return rotated_by(L, phase);
+}
+
+/// Quarter turns constant on the four longitude wedges of the unit sphere around the z axis
+/// (seams along four meridians, as a 442 cut's few seams), for pinned_laplacian(subdivisions,
+/// seed)'s unknowns (vertex v is unknown v - 1).
+std::vector<Cplx> wedge_phases(int subdivisions, unsigned seed) {
+  const TriMesh m = make_icosphere(subdivisions, 0.2, seed);
+  const Cplx quarter[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  std::vector<Cplx> phase(m.num_vertices() - 1);
+  for (int v = 1; v < m.num_vertices(); ++v) {
+    const double a = std::atan2(m.V(v, 1), m.V(v, 0)) + M_PI;  // [0, 2 pi]
+    phase[v - 1] = quarter[std::min(3, static_cast<int>(a / (M_PI / 2)))];
+  }
+  return phase;
 }
 
 Eigen::VectorXcd random_complex(int n, unsigned seed) {
@@ -276,3 +300,73 @@ TEST(Amg, MovedAndRealSetupsBuildTheSameHierarchyAndFreeTheInput) {
   EXPECT_LT((L.cast<Cplx>() * Xc - B).norm(), 1e-7 * B.norm());
   EXPECT_EQ((real.fine_matrix() - L.cast<Cplx>()).norm(), 0.0);
 }
+
+TEST(Amg, RowBlocksOfLargeLevelsSolveToTheToleranceAndKeepTheCycleSymmetric) {
+  // 41K unknowns, above the size from which a level's smoother sweeps row blocks side by side
+  // (one pass for the forward sweep and its residual, interface rows added after it). Rotated
+  // seam-like couplings put imaginary entries into the blocks and across their borders.
+  const auto L = pinned_laplacian(6, 8);
+  const std::vector<Cplx> phase = wedge_phases(6, 8);
+  const auto H = rotated_by(L, phase);
+  const int n = static_cast<int>(H.rows());
+  const Eigen::VectorXcd b = random_complex(n, 4);
+  Eigen::VectorXcd Db(n);
+  for (int i = 0; i < n; ++i) Db[i] = phase[i] * b[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(L);
+  const Eigen::VectorXd yr = direct.solve(Db.real()), yi = direct.solve(Db.imag());
+  for (int blocks : {1, 2, 3, 5}) {
+    AmgOptions o;
+    o.smoother_blocks = blocks;
+    AmgSolver<Cplx> amg(o);
+    amg.setup(H);
+    Eigen::MatrixXcd X;
+    const CgReport r = amg.solve(b, X, CgOptions{});
+    ASSERT_TRUE(r.converged) << blocks << " blocks: " << r.relative_residual;
+    EXPECT_LE(r.iterations, 40) << blocks << " blocks";
+    EXPECT_LE((b - H * X.col(0)).norm(), 1e-11 * b.norm()) << blocks << " blocks";
+    double err = 0, ref = 0;  // H x = b  <=>  L (D x) = D b
+    for (int i = 0; i < n; ++i) {
+      const Cplx x = std::conj(phase[i]) * Cplx(yr[i], yi[i]);
+      err += std::norm(x - X(i, 0));
+      ref += std::norm(x);
+    }
+    EXPECT_LT(std::sqrt(err / ref), 1e-9) << blocks << " blocks";
+    const Eigen::VectorXcd r1 = random_complex(n, 20 + blocks), r2 = random_complex(n, 40 + blocks);
+    Eigen::VectorXcd z1, z2;
+    amg.apply(r1, z1);
+    amg.apply(r2, z2);
+    const Cplx a = r2.dot(z1), c = z2.dot(r1);
+    EXPECT_LT(std::abs(a - c), 1e-10 * std::abs(a)) << blocks << " blocks";
+    EXPECT_GT(r1.dot(z1).real(), 0.0);
+  }
+  // The real form through the same kernels.
+  AmgSolver<double> real;
+  real.setup(L);
+  Eigen::MatrixXd X;
+  const CgReport r = real.solve(Db.real(), X, CgOptions{});
+  ASSERT_TRUE(r.converged);
+  EXPECT_LT((X.col(0) - yr).norm(), 1e-9 * yr.norm());
+}
+
+#ifdef _OPENMP
+TEST(Amg, SolutionDoesNotDependOnTheThreadCount) {
+  // The row blocks and the CG's sums are fixed pieces: one thread or two give the same bits.
+  const auto L = pinned_laplacian(6, 9);
+  const auto H = rotated_by(L, wedge_phases(6, 9));
+  const Eigen::MatrixXcd B = random_complex(static_cast<int>(H.rows()), 6);
+  const int threads = omp_get_max_threads();
+  auto run = [&](int t) {
+    omp_set_num_threads(t);
+    AmgSolver<Cplx> amg;
+    amg.setup(H);
+    Eigen::MatrixXcd X;
+    const CgReport r = amg.solve(B, X, CgOptions{});
+    EXPECT_TRUE(r.converged);
+    return std::make_pair(X, r.iterations);
+  };
+  const auto one = run(1), two = run(2);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.second, two.second);
+  EXPECT_EQ((one.first - two.first).norm(), 0.0);
+}
+#endif
