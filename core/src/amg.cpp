@@ -99,9 +99,21 @@ void spmv(const Csr<S>& M, const T* x, T* y, bool add) {
 #pragma omp parallel for schedule(static) if (M.rows >= kParallelRows)
   for (int i = 0; i < M.rows; ++i) {
     T s = add ? y[i] : T(0);
-    for (int k = p[i]; k < p[i + 1]; ++k) s += v[k] * x[c[k]];
+    for (int k = p[i]; k < p[i + 1]; ++k) s += static_cast<double>(v[k]) * x[c[k]];
     y[i] = s;
   }
+}
+
+/// M with its values rounded to float (the pattern moved, not copied).
+inline Csr<float> rounded(Csr<double>&& M) {
+  Csr<float> F;
+  F.rows = M.rows;
+  F.cols = M.cols;
+  F.ptr = std::move(M.ptr);
+  F.col = std::move(M.col);
+  F.val.assign(M.val.begin(), M.val.end());
+  M = Csr<double>();
+  return F;
 }
 
 /// Cuthill-McKee order of a square matrix's graph: breadth-first from a far vertex of each
@@ -382,14 +394,22 @@ struct AmgSolver<T>::Impl {
     SplitCsr<double> A;        // coarse levels, during setup only (the fine level's is `fine`)
     SplitCsr<float> S;         // the smoother's and the residual's copy (level 0: values only, `fine`'s pattern)
     std::vector<double> dinv;  // 1 / a_ii
-    Csr<double> P, R;          // prolongator (n by nc) and its transpose
+    // Prolongator (n by nc) and its transpose, rounded to float (the Galerkin product used the
+    // double ones; R is still exactly P^T, so the V-cycle stays symmetric).
+    Csr<float> P, R;
+    // Work vectors: x and b are the coarse problem of the level above (none on level 0: the
+    // caller's), r the residual (none on the coarsest level).
     mutable std::vector<T> x, b, r, xold;
     // The smoother's row blocks (levels of kParallelRows+ rows; one block otherwise): block b is
-    // rows [bound[b], bound[b+1]); iface[b] its rows with a column outside it; reach the
-    // out-of-block column ranges [from, to) the blocks read (what a sweep keeps in xold).
+    // rows [bound[b], bound[b+1]); iface[b] its rows with a column outside it. Block b reads the
+    // columns [reach[b].left, bound[b]) and [bound[b+1], reach[b].right) of other blocks, which a
+    // sweep keeps in xold from reach[b].left_at and reach[b].right_at on (only those).
+    struct Reach {
+      int left, right, left_at, right_at;
+    };
     std::vector<int> bound;
     std::vector<std::vector<int>> iface;
-    std::vector<std::pair<int, int>> reach;
+    std::vector<Reach> reach;
     int rows() const { return static_cast<int>(dinv.size()); }
     int blocks() const { return static_cast<int>(bound.size()) - 1; }
   };
@@ -424,19 +444,38 @@ struct AmgSolver<T>::Impl {
     T* xold = L.xold.data();
     // Only the columns some block reads from outside itself.
     if (nb > 1 && !zero_start)
-      for (const auto& g : L.reach) std::copy(x + g.first, x + g.second, xold + g.first);
+      for (int blk = 0; blk < nb; ++blk) {
+        const typename Level::Reach& g = L.reach[blk];
+        std::copy(x + g.left, x + L.bound[blk], xold + g.left_at);
+        std::copy(x + L.bound[blk + 1], x + g.right, xold + g.right_at);
+      }
 #pragma omp parallel for schedule(static, 1) if (nb > 1)
     for (int blk = 0; blk < nb; ++blk) {
       const int lo = L.bound[blk], hi = L.bound[blk + 1];
       // Inside the block the newest values; outside it the values from before the sweep (0 from a zero start).
-      auto value = [&](int j) -> T { return (j >= lo && j < hi) ? x[j] : (zero_start ? T(0) : xold[j]); };
+      const typename Level::Reach& g = L.reach[nb > 1 ? blk : 0];
+      auto value = [&](int j) -> T {
+        if (j >= lo && j < hi) return x[j];
+        if (zero_start) return T(0);
+        return j < lo ? xold[g.left_at + (j - g.left)] : xold[g.right_at + (j - hi)];
+      };
       auto row = [&](int i) {
         T s = b[i];
-        for (int k = p[i]; k < p[i + 1]; ++k) {
-          const int j = c[k];
-          if (j != i) s -= static_cast<double>(v[k]) * (nb == 1 ? x[j] : value(j));
+        // Rows away from the block's borders (sorted columns, the imaginary ones among the real
+        // ones: the first and last column tell) read x directly.
+        if (nb == 1 || (p[i] < p[i + 1] && c[p[i]] >= lo && c[p[i + 1] - 1] < hi)) {
+          for (int k = p[i]; k < p[i + 1]; ++k) {
+            const int j = c[k];
+            if (j != i) s -= static_cast<double>(v[k]) * x[j];
+          }
+          for (int k = ip[i]; k < ip[i + 1]; ++k) s -= times_i(iv[k], x[ic[k]]);
+        } else {
+          for (int k = p[i]; k < p[i + 1]; ++k) {
+            const int j = c[k];
+            if (j != i) s -= static_cast<double>(v[k]) * value(j);
+          }
+          for (int k = ip[i]; k < ip[i + 1]; ++k) s -= times_i(iv[k], value(ic[k]));
         }
-        for (int k = ip[i]; k < ip[i + 1]; ++k) s -= times_i(iv[k], nb == 1 ? x[ic[k]] : value(ic[k]));
         x[i] = s * dinv[i];
       };
       if (forward) for (int i = lo; i < hi; ++i) row(i);
@@ -500,7 +539,7 @@ struct AmgSolver<T>::Impl {
     L.bound.resize(nb + 1);
     for (int b = 0; b < nb; ++b) block_range(n, nb, b, L.bound[b], L.bound[b + 1]);
     L.iface.assign(nb, {});
-    L.reach.clear();
+    L.reach.assign(nb, {0, n, 0, 0});
     if (nb == 1) return;
     const int* ptr = A.re.ptr.data();
     const int* col = A.re.col.data();
@@ -521,10 +560,17 @@ struct AmgSolver<T>::Impl {
       lo_col[b] = mn;
       hi_col[b] = mx;
     }
+    int at = 0;
     for (int b = 0; b < nb; ++b) {
-      if (lo_col[b] < L.bound[b]) L.reach.emplace_back(lo_col[b], L.bound[b]);
-      if (hi_col[b] > L.bound[b + 1]) L.reach.emplace_back(L.bound[b + 1], hi_col[b]);
+      typename Level::Reach& g = L.reach[b];
+      g.left = lo_col[b];
+      g.right = hi_col[b];
+      g.left_at = at;
+      at += L.bound[b] - g.left;
+      g.right_at = at;
+      at += g.right - L.bound[b + 1];
     }
+    L.xold.assign(at, T(0));
   }
 
   void vcycle(size_t l, const T* b, T* x) const {
@@ -615,40 +661,41 @@ struct AmgSolver<T>::Impl {
       const bool first = levels.size() == 1;
       const SplitCsr<double>& A = first ? fine : L.A;
       const int n = A.rows();
-      std::vector<double> d(n, 0.0);
-      for (int i = 0; i < n; ++i)
-        if (A.dpos[i] >= 0) d[i] = A.re.val[A.dpos[i]];
       L.dinv.resize(n);
       for (int i = 0; i < n; ++i) {
-        if (!(d[i] > 0) || !std::isfinite(d[i]))
+        const double d = A.dpos[i] >= 0 ? A.re.val[A.dpos[i]] : 0.0;
+        if (!(d > 0) || !std::isfinite(d))
           throw SolverError("amg: diagonal entry " + std::to_string(i) + " of the level-" + std::to_string(levels.size() - 1) +
-                            " matrix is not positive (" + std::to_string(d[i]) + "): the system is not positive definite");
-        L.dinv[i] = 1.0 / d[i];
+                            " matrix is not positive (" + std::to_string(d) + "): the system is not positive definite");
+        L.dinv[i] = 1.0 / d;
       }
       round_values(A, L.S);
-      L.x.assign(n, T(0));
-      L.b.assign(n, T(0));
-      L.r.assign(n, T(0));
-      if (n >= kParallelRows && opt.smoother_blocks > 1) L.xold.assign(n, T(0));
+      if (!first) {
+        L.x.assign(n, T(0));
+        L.b.assign(n, T(0));
+      }
       build_blocks(L, A);
       if (stalled || n <= opt.coarse_size || static_cast<int>(levels.size()) >= opt.max_levels) break;
       std::vector<int> sptr, scol, agg;
       std::vector<double> sval;
-      int na = aggregate(A, d, opt.strength, sptr, scol, sval, agg);
+      int na = aggregate(A, opt.strength, sptr, scol, sval, agg);
       // Too few strong couplings at this threshold (weights of very different sizes): every
       // in-sheet coupling counts.
-      if (na > 0.9 * n && opt.strength > 0) na = aggregate(A, d, 0.0, sptr, scol, sval, agg);
+      if (na > 0.9 * n && opt.strength > 0) na = aggregate(A, 0.0, sptr, scol, sval, agg);
       if (na >= n || na == 0) break;  // nothing to coarsen (no in-sheet couplings)
       // Poor coarsening on a level small enough to factor densely: factor it instead (a badly
       // aggregated last level costs more iterations than the dense solve costs time).
       if (na > n / 2 && n <= kDenseLimit) break;
-      L.P = prolongator(n, na, sptr, scol, sval, agg);
+      L.r.assign(n, T(0));
+      Csr<double> P = prolongator(n, na, sptr, scol, sval, agg);
       std::vector<int>().swap(scol);
       std::vector<double>().swap(sval);
       // Galerkin coarse operator R A P with R = P^T (P real, so P^T = P^H).
-      L.R = transpose(L.P);
+      Csr<double> R = transpose(P);
       Level C;
-      C.A = galerkin(L.R, A, L.P);
+      C.A = galerkin(R, A, P);
+      L.P = rounded(std::move(P));
+      L.R = rounded(std::move(R));
       stalled = na > 0.9 * n;  // little gained: this coarse level is the last
       if (!first) keep_smoother_only(L);
       levels.push_back(std::move(C));
@@ -684,7 +731,7 @@ struct AmgSolver<T>::Impl {
   /// Aggregates of the strong-coupling graph (three passes: seeds with all-free neighbourhoods,
   /// then attach to the strongest aggregated neighbour, then leftovers group among themselves).
   /// Returns the number of aggregates; agg[i] is i's aggregate.
-  int aggregate(const SplitCsr<double>& A, const std::vector<double>& d, double strength, std::vector<int>& sptr,
+  int aggregate(const SplitCsr<double>& A, double strength, std::vector<int>& sptr,
                 std::vector<int>& scol, std::vector<double>& sval, std::vector<int>& agg) const {
     const int n = A.rows();
     const double th2 = strength * strength;
@@ -693,12 +740,13 @@ struct AmgSolver<T>::Impl {
     // |a_ij|^2 >= strength^2 a_ii a_jj.
     auto strong_row = [&](int i, auto&& emit) {
       int q = A.im.ptr[i];
+      const double di = A.re.val[A.dpos[i]];
       for (int k = A.re.ptr[i]; k < A.re.ptr[i + 1]; ++k) {
         const int j = A.re.col[k];
         const double im = imag_at(A, i, j, q);
         if (j == i) continue;
         const double a = A.re.val[k];
-        if (a < 0 && std::abs(im) <= 1e-9 * -a && a * a + im * im >= th2 * d[i] * d[j]) emit(j, -a);
+        if (a < 0 && std::abs(im) <= 1e-9 * -a && a * a + im * im >= th2 * di * A.re.val[A.dpos[j]]) emit(j, -a);
       }
     };
     sptr.assign(n + 1, 0);
@@ -749,34 +797,34 @@ struct AmgSolver<T>::Impl {
   }
 
   /// Largest eigenvalue of D_f^-1 A_f (the lumped strong-coupling matrix), by 12 power steps
-  /// from a fixed pseudo-random start; in (0, 2].
+  /// from a fixed pseudo-random start; in [1e-3, 2]. One pass per step: y = D_f^-1 A_f x and
+  /// |y|^2 together (in chunked_sum's fixed chunks: the same for any number of threads), and no
+  /// normalization (|y| / |x| is what is asked; 12 steps of a factor in [0, 2] cannot overflow).
   static double filtered_lambda_max(int n, const std::vector<int>& sptr, const std::vector<int>& scol,
                                     const std::vector<double>& sval) {
-    std::vector<double> x(n), y(n), dsum(n, 0.0);
-    for (int i = 0; i < n; ++i) {
-      for (int k = sptr[i]; k < sptr[i + 1]; ++k) dsum[i] += sval[k];
+    std::vector<double> xv(n), yv(n), dsum(n, 0.0);
+    double* x = xv.data();
+    double* y = yv.data();
+    const double den0 = chunked_sum(n, [&](int i) {
+      double d = 0;
+      for (int k = sptr[i]; k < sptr[i + 1]; ++k) d += sval[k];
+      dsum[i] = d;
       x[i] = 1.0 + 0.5 * std::sin(12.9898 * i + 0.5);  // deterministic, not constant (A_f 1 = 0)
-    }
-    double lambda = 1.0;
+      return d > 0 ? x[i] * x[i] : 0.0;
+    });
+    double den = den0, lambda = 1.0;
     for (int it = 0; it < 12; ++it) {
-#pragma omp parallel for schedule(static) if (n >= kParallelRows)
-      for (int i = 0; i < n; ++i) {
-        if (dsum[i] <= 0) { y[i] = 0; continue; }
+      const double num = chunked_sum(n, [&](int i) {
+        if (dsum[i] <= 0) { y[i] = 0; return 0.0; }
         double s = dsum[i] * x[i];
         for (int k = sptr[i]; k < sptr[i + 1]; ++k) s -= sval[k] * x[scol[k]];
         y[i] = s / dsum[i];
-      }
-      double num = 0, den = 0;  // in row order (the result does not depend on the threads)
-      for (int i = 0; i < n; ++i) {
-        if (dsum[i] <= 0) continue;
-        num += y[i] * y[i];
-        den += x[i] * x[i];
-      }
+        return y[i] * y[i];
+      });
       if (den == 0 || num == 0) return 1.0;
       lambda = std::sqrt(num / den);
-      const double inv = 1.0 / std::sqrt(num);
-#pragma omp parallel for schedule(static) if (n >= kParallelRows)
-      for (int i = 0; i < n; ++i) x[i] = y[i] * inv;
+      den = num;
+      std::swap(x, y);
     }
     return std::min(2.0, std::max(lambda, 1e-3));
   }
@@ -901,21 +949,23 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
   X.resize(n, B.cols());
   CgReport worst;
   worst.converged = true;
-  Vec r(n), z(n), p(n), q(n), b(n), x(n);
+  Vec r(n), z(n), p(n), q(n), x(n);  // no copy of b: r starts as b, the caller's B gives it back
   const std::vector<int>& perm = s.perm;
   for (int col = 0; col < B.cols(); ++col) {
     // Work in the internal order; the caller's order on the way in and out.
-    for (int i = 0; i < n; ++i) b[i] = B(perm[i], col);
+    for (int i = 0; i < n; ++i) r[i] = B(perm[i], col);
     if (X0) for (int i = 0; i < n; ++i) x[i] = (*X0)(perm[i], col);
     else x.setZero();
-    const double bnorm = b.norm();
+    const double bnorm = r.norm();
     CgReport rep;
     if (bnorm == 0) {
       x.setZero();
       rep.converged = true;
     } else {
-      spmv(A, x.data(), q.data());
-      r = b - q;
+      if (X0) {
+        spmv(A, x.data(), q.data());
+        r -= q;
+      }
       const double target = cg.tolerance * bnorm;
       double rnorm = r.norm();
       int it = 0;
@@ -963,8 +1013,9 @@ CgReport AmgSolver<T>::solve(const Block& B, Block& X, const CgOptions& cg, cons
         }
       }
       spmv(A, x.data(), q.data());
+      for (int i = 0; i < n; ++i) q[i] = B(perm[i], col) - q[i];
       rep.iterations = it;
-      rep.relative_residual = (b - q).norm() / bnorm;
+      rep.relative_residual = q.norm() / bnorm;
       // The recurrence can drift below the true residual; allow the true one a factor of 10.
       rep.converged = std::isfinite(rep.relative_residual) && rep.relative_residual <= 10 * cg.tolerance;
     }
@@ -1027,7 +1078,7 @@ template <class T> double AmgSolver<T>::bytes() const {
   double b = impl_->fine.bytes();
   for (const auto& L : impl_->levels)
     b += (&L == &impl_->levels.front() ? (L.S.re.val.size() + L.S.im.val.size()) * sizeof(float) : L.S.bytes()) + L.P.bytes() + L.R.bytes() + L.dinv.size() * (sizeof(double) + sizeof(int)) +
-         (3.0 + (L.xold.empty() ? 0 : 1)) * L.rows() * sizeof(T);
+         static_cast<double>(L.x.size() + L.b.size() + L.r.size() + L.xold.size()) * sizeof(T);
   if (!impl_->levels.empty() && impl_->coarse_sweeps == 0) {
     const double nc = impl_->levels.back().rows();
     b += nc * nc * sizeof(T);
