@@ -110,7 +110,15 @@ struct OrbifoldSolver::Impl {
   std::vector<int> input_marks;
   std::string weight_fallback;  // why kFlipFreePolicy replaced the requested policy
 
-  Impl(const TriMesh& m, const WallpaperGroup& g, const std::vector<int>& marks, const EmbedOptions& o)
+  // The mesh the result refers to: mesh in the input's units (only needed with added vertices).
+  TriMesh output_mesh() const {
+    TriMesh out = mesh;
+    out.V = ((mesh.V * unit).rowwise() + center.transpose()).eval();
+    return out;
+  }
+
+  Impl(const TriMesh& m, const WallpaperGroup& g, const std::vector<int>& marks, const EmbedOptions& o,
+       const CutReadyHook& on_cut = nullptr)
       : mesh(m), group(g), opt(o) {
     if (opt.flip_fallback && can_flip(opt.negative_weights)) {
       input = m;
@@ -140,6 +148,12 @@ struct OrbifoldSolver::Impl {
     t0 = Clock::now();
     oc = make_orbifold_cut(mesh, *topo, group, marks, opt.cut_seed);
     setup.cut = seconds_since(t0);
+    if (on_cut) {
+      if (added_vertices > 0)
+        on_cut(output_mesh(), oc);
+      else
+        on_cut(m, oc);  // the caller's mesh itself (a conditional expression would copy it)
+    }
     progress_stage("weights");
     t0 = Clock::now();
     W = compute_face_weights(mesh, *topo, opt.weights, opt.negative_weights, &wstats, &oc.is_cut_edge);
@@ -317,10 +331,7 @@ struct OrbifoldSolver::Impl {
     r.weight_stats = wstats;
     r.weights_symmetrized = symmetrized;
     r.added_vertices = added_vertices;
-    if (added_vertices > 0) {
-      r.refined_mesh = mesh;
-      r.refined_mesh.V = ((mesh.V * unit).rowwise() + center.transpose()).eval();
-    }
+    if (added_vertices > 0) r.refined_mesh = output_mesh();
     r.unknowns = frames.n;
     r.predicted_factor_mb = solver.predicted_bytes() / 1048576.0;
     auto t0 = Clock::now();
@@ -381,15 +392,20 @@ struct OrbifoldSolver::Impl {
 };
 
 OrbifoldSolver::OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
-                               const EmbedOptions& options) {
+                               const EmbedOptions& options, const CutReadyHook& on_cut) {
+  bool cut_reported = false;  // a rebuild makes the same cut: reported once
+  const CutReadyHook once = [&](const TriMesh& m, const OrbifoldCut& c) {
+    cut_reported = true;
+    if (on_cut) on_cut(m, c);
+  };
   try {
-    impl_.reset(new Impl(mesh, group, marks, options));
+    impl_.reset(new Impl(mesh, group, marks, options, on_cut ? once : CutReadyHook()));
   } catch (const SolverError& e) {
     // Kept negative weights can make the glued system indefinite.
     if (!(options.flip_fallback && can_flip(options.negative_weights))) throw;
     EmbedOptions o = options;
     o.negative_weights = kFlipFreePolicy;
-    impl_.reset(new Impl(mesh, group, marks, o));
+    impl_.reset(new Impl(mesh, group, marks, o, on_cut && !cut_reported ? once : CutReadyHook()));
     impl_->weight_fallback = std::string("the system with ") + to_string(options.negative_weights) +
                              " negative weights could not be solved (" + e.what() + ")";
   }
@@ -461,8 +477,8 @@ const OrbifoldCut& OrbifoldSolver::cut() const { return impl_->oc; }
 const StageTimes& OrbifoldSolver::setup_times() const { return impl_->setup; }
 
 EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
-                  const EmbedOptions& options) {
-  OrbifoldSolver s(mesh, group, marks, options);
+                  const EmbedOptions& options, const CutReadyHook& on_cut) {
+  OrbifoldSolver s(mesh, group, marks, options, on_cut);
   return s.solve_once();
 }
 

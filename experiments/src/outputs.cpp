@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <future>
 #include <system_error>
-#include "orbifold/analysis/cut_decorations.h"
 #include "orbifold/analysis/embedding_picture.h"
 #include "orbifold/analysis/render.h"
 #include "orbifold/analysis/render3d.h"
@@ -14,6 +13,7 @@
 #include "orbifold/core/progress.h"
 #include "orbifold/groups/mark_label.h"
 #include "orbifold/groups/verify.h"
+#include "orbifold/experiments/embedding_render.h"
 #include "orbifold/experiments/version.h"
 
 namespace fs = std::filesystem;
@@ -65,7 +65,7 @@ bool svg_within_budget(long long faces_drawn, const OutputOptions& oo, std::stri
 
 void write_embedding_outputs(const std::string& dir, const TriMesh& input, const WallpaperGroup& g,
                              const EmbedResult& r, const EmbedOptions& eo, const OutputOptions& oo,
-                             const nlohmann::json& extra) {
+                             const nlohmann::json& extra, EarlyRender* early) {
   const TriMesh& mesh = r.mesh(input);
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -105,6 +105,32 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
   EmbeddingPicture ep = embedding_picture(r, g, eo, false, oo.image_width);
   const Picture& pic = ep.picture;
   const PictureOptions& po = ep.options;
+  // render.png and render_uv.png are shaded and written on another thread while the tile picture
+  // is drawn, from the raster drawn during the solve (EarlyRender) when there is one.
+  const long long nf = mesh.num_faces();
+  const bool render = oo.render && oo.png;
+  EmbeddingRenderSetup fresh_setup;
+  const EmbeddingRenderSetup* setup = nullptr;
+  const SceneRaster* early_raster = nullptr;
+  std::future<void> renders;  // after what it refers to: a throwing picture waits for it (~future)
+  if (render && !draws_render(oo, nf)) {
+    const std::string note = "not written: the mesh has " + std::to_string(nf) + " faces, above render_face_budget " +
+                             std::to_string(oo.render_face_budget);
+    skipped["render.png"] = note;
+    skipped["render_uv.png"] = note;
+  } else if (render) {
+    if (!early || !early->take(mesh, r.cut, &setup, &early_raster)) {
+      fresh_setup = embedding_render_setup(mesh, r.cut, g, oo);
+      setup = &fresh_setup;
+    }
+    renders = std::async(std::launch::async, [&dir, setup, early_raster, &r, cap = po.distortion_cap] {
+      if (early_raster) {
+        write_embedding_renders(dir, *setup, *early_raster, r, cap);
+      } else {
+        write_embedding_renders(dir, *setup, rasterize_scene(setup->scene, setup->options), r, cap);
+      }
+    });
+  }
   auto picture = [&](const std::string& stem, long long faces_drawn) {
     std::string note;
     const bool svg = oo.svg && svg_within_budget(faces_drawn, oo, &note);
@@ -120,43 +146,11 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
     ep = embedding_picture(r, g, eo, true, oo.image_width);
     picture("tiling", static_cast<long long>(pic.elements.size()) * r.cut.cut.F.rows());
   }
-  if (oo.render && oo.png) {
-    const long long nf = mesh.num_faces();
-    if (nf > oo.render_face_budget) {
-      const std::string note = "not written: the mesh has " + std::to_string(nf) + " faces, above render_face_budget " +
-                               std::to_string(oo.render_face_budget);
-      skipped["render.png"] = note;
-      skipped["render_uv.png"] = note;
-    } else {
-      const CutDecorations3d deco = cut_decorations_3d(mesh.V, r.cut);
-      Scene3d sc;
-      sc.V = &mesh.V;
-      sc.F = &mesh.F;
-      sc.spheres = deco.spheres;
-      sc.tubes = deco.tubes;
-      const ApplicationView view = application_view(oo, nf, oo.image_width);
-      Render3dOptions ro = view.render;
-      if (view.auto_view) ro.view_dir = view_towards(deco, mesh.V, ro.up);
-      ro.value_lo = 1;
-      ro.value_hi = po.distortion_cap;  // the tile picture's colour scale
-      // Embedded meshes are closed spheres or tori seen from outside: faces turned away are hidden.
-      ro.closed_surface = g.topology == SurfaceType::Sphere || g.topology == SurfaceType::Torus;
-      sc.face_value = r.distortion;
-      progress_stage("draw render");
-      // One raster of the mesh, the marks and the cuts, shaded twice (the same camera).
-      const SceneRaster raster = rasterize_scene(sc, ro);
-      write_png(shade_scene(raster, sc, ro), dir + "/render.png");
-      written.push_back("render.png");
-      // The UVs as a checkerboard: about 8 cells across the tile.
-      const double diam = tile_diameter(r.tile);
-      sc.face_value.resize(0);
-      sc.uv = &r.uv;
-      sc.uv_faces = &r.cut.cut.F;
-      ro.checker_cells = diam > 0 ? 8.0 / diam : 8.0;
-      progress_stage("draw render_uv");
-      write_png(shade_scene(raster, sc, ro), dir + "/render_uv.png");
-      written.push_back("render_uv.png");
-    }
+  if (renders.valid()) {
+    progress_stage("draw render");  // the wait for the render thread
+    renders.get();
+    written.push_back("render.png");
+    written.push_back("render_uv.png");
   }
   if (obj_writer.valid()) {
     progress_stage("write obj");

@@ -21,6 +21,7 @@ TEST(ProcessTuning, FreshProcessGetsTunablesAndPassiveOpenMPWaiting) {
   ASSERT_NE(t, nullptr);
   EXPECT_EQ(t->value.rfind("glibc.malloc.hugetlb=1:", 0), 0u) << t->value;
   EXPECT_NE(t->value.find("glibc.malloc.trim_threshold="), std::string::npos);
+  EXPECT_NE(t->value.find("glibc.malloc.arena_max=1"), std::string::npos);
   const EnvSetting* w = find(s, "OMP_WAIT_POLICY");
   ASSERT_NE(w, nullptr);
   EXPECT_EQ(w->value, "passive");
@@ -31,6 +32,7 @@ TEST(ProcessTuning, KeepsTheUsersWaitPolicyAndTunables) {
   ASSERT_EQ(s.size(), 1u);
   EXPECT_EQ(s[0].name, "GLIBC_TUNABLES");
   EXPECT_EQ(s[0].value.rfind("glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1", 0), 0u) << s[0].value;
+  EXPECT_EQ(s[0].value.find("arena_max=1"), std::string::npos) << s[0].value;  // the user's arena count stands
   EXPECT_EQ(find(s, "OMP_WAIT_POLICY"), nullptr);
 }
 

@@ -14,7 +14,10 @@ std::vector<EnvSetting> tuned_environment(const char* glibc_tunables, const char
   if (cur.find("glibc.malloc.hugetlb") != std::string::npos) return {};  // already tuned (or the user chose)
   const std::string ours =
       "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=68719476736";
-  std::vector<EnvSetting> out = {{"GLIBC_TUNABLES", cur.empty() ? ours : cur + ":" + ours}};
+  // One arena for all threads (unless the user chose): the output threads (OBJ, renders) then
+  // reuse the blocks the solve freed instead of faulting in fresh pages of arenas of their own.
+  const std::string arena = cur.find("glibc.malloc.arena_max") == std::string::npos ? ":glibc.malloc.arena_max=1" : "";
+  std::vector<EnvSetting> out = {{"GLIBC_TUNABLES", (cur.empty() ? ours : cur + ":" + ours) + arena}};
   if (!omp_wait_policy) out.push_back({"OMP_WAIT_POLICY", "passive"});
   return out;
 }

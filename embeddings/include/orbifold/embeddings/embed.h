@@ -5,6 +5,7 @@
 // equation holds on the glued mesh at every non-pinned vertex (7, 9a); mirror vertices stay on
 // their line and are harmonic w.r.t. their reflected star. Twin and pinned variables are
 // eliminated, so for symmetric weights the matrix is the SPD glued Laplacian.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -112,18 +113,27 @@ struct EmbedResult : ParameterizationResult {
   nlohmann::json to_json() const override;
 };
 
+/// Called once the cut is made, before the weights, the assembly and the solve, so that work
+/// needing only the mesh and the cut (e.g. the 3D render's raster) can start on another thread.
+/// `mesh`: the mesh the result will refer to (EmbedResult::mesh(input): the input itself, or the
+/// refined mesh in the input's units), valid during the call only; `cut`: equal to the result's
+/// cut. Called once per embed() / OrbifoldSolver (not again when a fall-back rebuilds the system:
+/// its mesh and cut are the same). Runs on the calling thread: it should return quickly.
+using CutReadyHook = std::function<void(const TriMesh& mesh, const OrbifoldCut& cut)>;
+
 /// One-off embedding. mesh: as read (its topology must be the group's); marks: vertex ids in the
 /// group's mark order (e.g. 442: order-4, order-4, order-2 cone). Throws MeshError / InputError /
 /// SolverError; a solved-but-suspicious result comes back with status != Ok and a message.
+/// on_cut (may be empty): see CutReadyHook.
 EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
-                  const EmbedOptions& options = {});
+                  const EmbedOptions& options = {}, const CutReadyHook& on_cut = nullptr);
 
 /// Factors once, re-solves: new tiles of the same group shape (e.g. other moduli) reuse the
 /// factorization, since only right-hand sides change.
 class OrbifoldSolver {
 public:
   OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
-                 const EmbedOptions& options = {});
+                 const EmbedOptions& options = {}, const CutReadyHook& on_cut = nullptr);
   ~OrbifoldSolver();
   OrbifoldSolver(OrbifoldSolver&&) noexcept;
   /// Solves with the matched tile.

@@ -6,8 +6,10 @@
 // on free, so the same pages fault again and again (measured: a third of a 164K-vertex embedding
 // was kernel time). glibc reads its tunables only at start-up, so tune_allocator() re-executes
 // the program once with GLIBC_TUNABLES extended by: transparent huge pages for the heap
-// (glibc.malloc.hugetlb=1), large blocks from the heap (mmap_threshold) and freed memory kept
-// (trim_threshold). Call it first thing in main(). It does nothing when the variable already holds
+// (glibc.malloc.hugetlb=1), large blocks from the heap (mmap_threshold), freed memory kept
+// (trim_threshold) and, unless the user set it, one arena for all threads (arena_max=1: the
+// output threads reuse what the solve freed; measured at 655K vertices: peak RSS 975 MB instead
+// of 1065 MB with the pictures drawn on threads). Call it first thing in main(). It does nothing when the variable already holds
 // those settings, when ORB_NO_ALLOCATOR_TUNING is set, or off Linux; if the re-exec fails the
 // program simply goes on with the defaults. Under valgrind, set ORB_NO_ALLOCATOR_TUNING=1 (or use
 // --trace-children=yes): the re-executed program would otherwise run outside the tool.
