@@ -689,6 +689,8 @@ void draw_colour_bar(cairo_t* cr, const Scene& sc) {
   if (sc.cls.nan) swatch(kNaN, "NaN " + std::to_string(sc.cls.nan));
 }
 
+constexpr const char* kFontFamily = "sans-serif";  // Cairo's toy font of every text
+
 // mesh == false: neither the white background nor the mesh (the SVG writes them itself).
 void draw_scene(cairo_t* cr, const Scene& sc, bool raster, bool mesh = true) {
   const View& v = sc.view;
@@ -696,7 +698,7 @@ void draw_scene(cairo_t* cr, const Scene& sc, bool raster, bool mesh = true) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
   }
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 
   if (mesh && sc.pic->F && sc.pic->F->rows() > 0) {
     if (raster && !sc.opt->cairo_reference) {
@@ -868,6 +870,15 @@ std::string svg_document(const Scene& sc, const std::string& path) {
 }
 
 }  // namespace
+
+void preload_picture_fonts() {
+  SurfacePtr surf(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 16, 16));
+  ContextPtr cr(cairo_create(surf.get()));
+  cairo_select_font_face(cr.get(), kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr.get(), 12);
+  cairo_move_to(cr.get(), 0, 12);
+  cairo_show_text(cr.get(), "0123456789.");
+}
 
 void write_picture(const Picture& pic, const PictureOptions& opt, const std::string& png_path,
                    const std::string& svg_path) {

@@ -13,6 +13,7 @@
 #include "orbifold/core/progress.h"
 #include "orbifold/groups/mark_label.h"
 #include "orbifold/groups/verify.h"
+#include "orbifold/experiments/early_pictures.h"
 #include "orbifold/experiments/embedding_render.h"
 #include "orbifold/experiments/version.h"
 
@@ -65,7 +66,7 @@ bool svg_within_budget(long long faces_drawn, const OutputOptions& oo, std::stri
 
 void write_embedding_outputs(const std::string& dir, const TriMesh& input, const WallpaperGroup& g,
                              const EmbedResult& r, const EmbedOptions& eo, const OutputOptions& oo,
-                             const nlohmann::json& extra, EarlyRender* early) {
+                             const nlohmann::json& extra, EarlyPictures* early) {
   const TriMesh& mesh = r.mesh(input);
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -106,7 +107,7 @@ void write_embedding_outputs(const std::string& dir, const TriMesh& input, const
   const Picture& pic = ep.picture;
   const PictureOptions& po = ep.options;
   // render.png and render_uv.png are shaded and written on another thread while the tile picture
-  // is drawn, from the raster drawn during the solve (EarlyRender) when there is one.
+  // is drawn, from the raster drawn during the solve (EarlyPictures) when there is one.
   const long long nf = mesh.num_faces();
   const bool render = oo.render && oo.png;
   EmbeddingRenderSetup fresh_setup;

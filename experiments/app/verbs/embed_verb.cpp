@@ -7,7 +7,7 @@
 #include "orbifold/core/io.h"
 #include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
-#include "orbifold/experiments/embedding_render.h"
+#include "orbifold/experiments/early_pictures.h"
 #include "orbifold/experiments/output_folder.h"
 #include "orbifold/experiments/outputs.h"
 #include "orbifold/groups/group_json.h"
@@ -62,8 +62,8 @@ int cmd_embed(const EmbedArgs& a) {
   for (int f = 0; f < p.num_faces() && triangles; ++f) triangles = p.face_size(f) == 3;
   if (!triangles || a.repair) name_the_problems();
   const TriMesh m = to_trimesh(p);
-  // render.png's raster is drawn on another thread from the moment the cut is known.
-  EarlyRender early_render(m, g, oo);
+  // The pictures begin on another thread once the cut is known (the renders' raster, the font).
+  EarlyPictures early_pictures(m, g, oo);
   EmbedResult r;
   try {
     if (marks.empty() && !g.marks().empty()) {
@@ -71,14 +71,14 @@ int cmd_embed(const EmbedArgs& a) {
       check_topology(m, g);
       marks = suggest_marks(m, g);
     }
-    r = embed(m, g, marks, eo, early_render.hook());
+    r = embed(m, g, marks, eo, early_pictures.hook());
   } catch (const MeshError&) {
     name_the_problems();
     throw;
   }
   nlohmann::json extra = {{"mesh", a.mesh}, {"marks", marks}};  // the options are in the result's record
   if (a.repair) extra["repairs"] = repair_log.actions;  // marks are ids of the repaired mesh then
-  write_embedding_outputs(folder.path(), m, g, r, eo, oo, extra, &early_render);
+  write_embedding_outputs(folder.path(), m, g, r, eo, oo, extra, &early_pictures);
   if (!folder.notice().empty()) std::fprintf(stderr, "orbifold: %s\n", folder.notice().c_str());
   progress.stage("commit");
   folder.commit();

@@ -54,6 +54,11 @@ struct Picture {
   std::vector<Rgb> mark_colours;
 };
 
+/// Loads the font the pictures' text is drawn in (fontconfig's first use costs about 30 ms), so
+/// that a picture drawn later does not wait for it; e.g. on another thread while a solve runs.
+/// Thread-safe; without effect on any picture's pixels.
+void preload_picture_fonts();
+
 /// Writes PNG and/or SVG (either path may be empty) atomically (temp name + rename).
 /// Throws IOError if a file cannot be written, InputError on inconsistent sizes.
 void write_picture(const Picture& pic, const PictureOptions& opt, const std::string& png_path,

@@ -1,11 +1,8 @@
 #pragma once
 // render.png and render_uv.png of an embedding (the mesh in 3D coloured by conformal distortion,
-// then through its UVs as a checkerboard; the marks as spheres, the cut as tubes): their scene,
-// and their raster drawn early, while the embedding is solved. The raster needs only the mesh and
-// the cut (render3d.h: the geometry is rasterized once and shaded per colouring), which embed()
-// hands to its CutReadyHook before the weights, the assembly and the solve.
-#include <future>
-#include <memory>
+// then through its UVs as a checkerboard; the marks as spheres, the cut as tubes): their scene
+// (which needs only the mesh and the cut) and their shading from its raster (render3d.h: the
+// geometry is rasterized once and shaded per colouring).
 #include <string>
 #include "orbifold/analysis/render3d.h"
 #include "orbifold/embeddings/embed.h"
@@ -35,30 +32,5 @@ EmbeddingRenderSetup embedding_render_setup(const TriMesh& mesh, const OrbifoldC
 /// or InputError when the raster is not the setup's.
 void write_embedding_renders(const std::string& dir, const EmbeddingRenderSetup& setup, const SceneRaster& raster,
                              const EmbedResult& r, double distortion_cap);
-
-/// The renders' raster started on another thread from embed()'s CutReadyHook, so that it
-/// overlaps the weights, the assembly and the solve; write_embedding_outputs takes it.
-class EarlyRender {
- public:
-  /// `input`: the mesh given to embed(), by reference (keep it alive while this lives); g and oo
-  /// are copied. Draws nothing when the options draw no render.
-  EarlyRender(const TriMesh& input, const WallpaperGroup& g, const OutputOptions& oo);
-  ~EarlyRender();  ///< waits for the raster thread
-  EarlyRender(const EarlyRender&) = delete;
-  EarlyRender& operator=(const EarlyRender&) = delete;
-  /// For embed(..., on_cut): the first call computes the scene (on the calling thread; a copy of
-  /// the mesh if it is not `input`, i.e. refined) and starts its raster on a thread of its own.
-  CutReadyHook hook();
-  /// After the solve: waits for the raster and gives it with its setup when it was drawn for this
-  /// mesh (equal positions and faces) and cut (equal spheres, tubes and view); else false (nothing
-  /// started, options that draw no render, another mesh or cut, or the raster threw: the caller
-  /// draws it again and meets the same error). The pointers stay valid while this lives.
-  bool take(const TriMesh& mesh, const OrbifoldCut& cut, const EmbeddingRenderSetup** setup,
-            const SceneRaster** raster);
-
- private:
-  struct State;
-  std::unique_ptr<State> s_;
-};
 
 }  // namespace orb

@@ -45,16 +45,16 @@ nlohmann::json result_to_json(const EmbedResult& r, const WallpaperGroup& g, con
 /// from the shape fix). `eo`: the options of the solve (eo.tile_shape: the shape requested).
 nlohmann::json embedding_summary_json(const EmbedResult& r, const EmbedOptions& eo);
 
-class EarlyRender;  // embedding_render.h
+class EarlyPictures;  // early_pictures.h
 
 /// Writes the outputs into `dir` (created if missing): embedding.obj (cut mesh; one `v` per cut
 /// vertex with the exact input position, `vt` i = UV of cut vertex i), cut_vertices.csv (each
 /// cut vertex's mesh vertex and whether refinement added it), summary.json, pictures. Throws IOError.
 /// The files are written on three threads (the OBJ and CSV; the 3D renders; the tile picture).
-/// early (optional): the renders' raster drawn during the solve (EarlyRender given to embed()).
+/// early (optional): the renders' raster drawn during the solve (EarlyPictures given to embed()).
 void write_embedding_outputs(const std::string& dir, const TriMesh& mesh, const WallpaperGroup& g,
                              const EmbedResult& r, const EmbedOptions& eo, const OutputOptions& oo,
-                             const nlohmann::json& extra = nlohmann::json::object(), EarlyRender* early = nullptr);
+                             const nlohmann::json& extra = nlohmann::json::object(), EarlyPictures* early = nullptr);
 
 
 /// summary.json of a run that failed: status "error", the message and the exit code it stands for.

@@ -1,4 +1,4 @@
-// render.png / render_uv.png drawn from the raster started during the solve (EarlyRender, fed by
+// render.png / render_uv.png drawn from the raster started during the solve (EarlyPictures, fed by
 // embed()'s CutReadyHook) are the pictures drawn after it, pixel for pixel; a raster made for
 // another mesh or cut is not used; a failing picture leaves no file half-written.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include "orbifold/core/errors.h"
 #include "orbifold/core/generators.h"
 #include "orbifold/embeddings/auto_marks.h"
-#include "orbifold/experiments/embedding_render.h"
+#include "orbifold/experiments/early_pictures.h"
 #include "orbifold/experiments/outputs.h"
 #include "test_helpers.h"
 
@@ -33,18 +33,18 @@ void expect_same_png(const fs::path& a, const fs::path& b) {
 
 // Writes the outputs with `early` and without, and compares the renders.
 void expect_same_renders(const TriMesh& m, const WallpaperGroup& g, const EmbedResult& r, const OutputOptions& oo,
-                         EarlyRender& early) {
+                         EarlyPictures& early) {
   const test::TempDir with("orb_early_with", false), without("orb_early_without", false);
   write_embedding_outputs(with.path().string(), m, g, r, EmbedOptions{}, oo, {}, &early);
   write_embedding_outputs(without.path().string(), m, g, r, EmbedOptions{}, oo);
   for (const char* f : {"render.png", "render_uv.png", "tile.png"}) expect_same_png(with.path() / f, without.path() / f);
 }
 
-TEST(EarlyRender, TheRasterDrawnDuringTheSolveGivesTheSamePictures) {
+TEST(EarlyPictures, TheRasterDrawnDuringTheSolveGivesTheSamePictures) {
   const TriMesh m = make_bumpy_blob(2, 0.3);
   const WallpaperGroup& g = find_group("442");
   const OutputOptions oo = small_pictures();
-  EarlyRender early(m, g, oo);
+  EarlyPictures early(m, g, oo);
   const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{}, early.hook());
   const EmbeddingRenderSetup* setup = nullptr;
   const SceneRaster* raster = nullptr;
@@ -56,11 +56,11 @@ TEST(EarlyRender, TheRasterDrawnDuringTheSolveGivesTheSamePictures) {
 
 // Mirror groups refine the mesh: the raster is drawn on a copy of the refined mesh, equal to the
 // result's.
-TEST(EarlyRender, RefinedMeshGivesTheSamePictures) {
+TEST(EarlyPictures, RefinedMeshGivesTheSamePictures) {
   const TriMesh m = make_annulus(24, 1);
   const WallpaperGroup& g = find_group("**");
   const OutputOptions oo = small_pictures();
-  EarlyRender early(m, g, oo);
+  EarlyPictures early(m, g, oo);
   const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{}, early.hook());
   ASSERT_GT(r.added_vertices, 0);
   const EmbeddingRenderSetup* setup = nullptr;
@@ -72,12 +72,12 @@ TEST(EarlyRender, RefinedMeshGivesTheSamePictures) {
 }
 
 // A raster of another cut (or mesh) is not taken; the pictures are those of the result's cut.
-TEST(EarlyRender, ARasterOfAnotherCutIsNotUsed) {
+TEST(EarlyPictures, ARasterOfAnotherCutIsNotUsed) {
   const TriMesh m = make_bumpy_blob(2, 0.3);
   const WallpaperGroup& g = find_group("442");
   const std::vector<int> marks = suggest_marks(m, g);
   const OutputOptions oo = small_pictures();
-  EarlyRender early(m, g, oo);
+  EarlyPictures early(m, g, oo);
   (void)embed(m, g, marks, EmbedOptions{}, early.hook());
   EmbedOptions other;
   other.cut_seed = 7;
@@ -94,7 +94,7 @@ TEST(EarlyRender, ARasterOfAnotherCutIsNotUsed) {
   expect_same_renders(m, g, r, oo, early);
 }
 
-TEST(EarlyRender, NothingStartedWhenNoRenderIsDrawn) {
+TEST(EarlyPictures, NothingStartedWhenNoRenderIsDrawn) {
   const TriMesh m = make_icosphere(2);
   const WallpaperGroup& g = find_group("442");
   for (int variant = 0; variant < 3; ++variant) {
@@ -103,7 +103,7 @@ TEST(EarlyRender, NothingStartedWhenNoRenderIsDrawn) {
     if (variant == 1) oo.png = false;
     if (variant == 2) oo.render_face_budget = m.num_faces() - 1;
     EXPECT_FALSE(draws_render(oo, m.num_faces())) << variant;
-    EarlyRender early(m, g, oo);
+    EarlyPictures early(m, g, oo);
     const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{}, early.hook());
     const EmbeddingRenderSetup* setup = nullptr;
     const SceneRaster* raster = nullptr;
@@ -113,12 +113,12 @@ TEST(EarlyRender, NothingStartedWhenNoRenderIsDrawn) {
 
 // The pictures are drawn on two threads and the OBJ on a third: a picture that cannot be written
 // throws, every thread is joined and no temporary or partial file is left.
-TEST(EarlyRender, AFailingPictureLeavesNoPartialFile) {
+TEST(EarlyPictures, AFailingPictureLeavesNoPartialFile) {
   const TriMesh m = make_bumpy_blob(2, 0.3);
   const WallpaperGroup& g = find_group("442");
   const OutputOptions oo = small_pictures();
   for (const char* blocked : {"tile.png", "render.png", "render_uv.png"}) {
-    EarlyRender early(m, g, oo);
+    EarlyPictures early(m, g, oo);
     const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{}, early.hook());
     const test::TempDir d("orb_early_fail");
     fs::create_directories(d.path() / blocked);  // a folder where the picture goes
