@@ -2,6 +2,7 @@
 #include "orbifold/experiments/early_pictures.h"
 
 #include <future>
+#include <thread>
 #include "orbifold/analysis/render.h"
 
 namespace orb {
@@ -32,6 +33,7 @@ struct EarlyPictures::State {
   const TriMesh* input = nullptr;
   WallpaperGroup group;
   OutputOptions oo;
+  bool early_raster = true;
   bool started = false, render = false;
   std::unique_ptr<TriMesh> own_mesh;  // the refined mesh (the hook's is valid during the call only)
   const TriMesh* mesh = nullptr;      // input or own_mesh
@@ -41,8 +43,12 @@ struct EarlyPictures::State {
   bool taken = false, ok = false;
 };
 
-EarlyPictures::EarlyPictures(const TriMesh& input, const WallpaperGroup& g, const OutputOptions& oo)
+bool EarlyPictures::spare_core_for_raster() { return std::thread::hardware_concurrency() > 2; }
+
+EarlyPictures::EarlyPictures(const TriMesh& input, const WallpaperGroup& g, const OutputOptions& oo,
+                             bool early_raster)
     : s_(std::make_unique<State>()) {
+  s_->early_raster = early_raster;
   s_->input = &input;
   s_->group = g;
   s_->oo = oo;
@@ -57,7 +63,7 @@ CutReadyHook EarlyPictures::hook() {
   return [st](const TriMesh& mesh, const OrbifoldCut& cut) {
     if (st->started || !st->oo.png) return;
     st->started = true;
-    st->render = draws_render(st->oo, mesh.num_faces());
+    st->render = st->early_raster && draws_render(st->oo, mesh.num_faces());
     if (st->render) {
       if (&mesh == st->input) {
         st->mesh = st->input;

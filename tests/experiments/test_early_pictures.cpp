@@ -44,7 +44,7 @@ TEST(EarlyPictures, TheRasterDrawnDuringTheSolveGivesTheSamePictures) {
   const TriMesh m = make_bumpy_blob(2, 0.3);
   const WallpaperGroup& g = find_group("442");
   const OutputOptions oo = small_pictures();
-  EarlyPictures early(m, g, oo);
+  EarlyPictures early(m, g, oo, true);
   const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{}, early.hook());
   const EmbeddingRenderSetup* setup = nullptr;
   const SceneRaster* raster = nullptr;
@@ -60,7 +60,7 @@ TEST(EarlyPictures, RefinedMeshGivesTheSamePictures) {
   const TriMesh m = make_annulus(24, 1);
   const WallpaperGroup& g = find_group("**");
   const OutputOptions oo = small_pictures();
-  EarlyPictures early(m, g, oo);
+  EarlyPictures early(m, g, oo, true);
   const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{}, early.hook());
   ASSERT_GT(r.added_vertices, 0);
   const EmbeddingRenderSetup* setup = nullptr;
@@ -77,7 +77,7 @@ TEST(EarlyPictures, ARasterOfAnotherCutIsNotUsed) {
   const WallpaperGroup& g = find_group("442");
   const std::vector<int> marks = suggest_marks(m, g);
   const OutputOptions oo = small_pictures();
-  EarlyPictures early(m, g, oo);
+  EarlyPictures early(m, g, oo, true);
   (void)embed(m, g, marks, EmbedOptions{}, early.hook());
   EmbedOptions other;
   other.cut_seed = 7;
@@ -94,6 +94,18 @@ TEST(EarlyPictures, ARasterOfAnotherCutIsNotUsed) {
   expect_same_renders(m, g, r, oo, early);
 }
 
+TEST(EarlyPictures, NoRasterWhenAskedForNone) {
+  const TriMesh m = make_bumpy_blob(2, 0.3);
+  const WallpaperGroup& g = find_group("442");
+  const OutputOptions oo = small_pictures();
+  EarlyPictures early(m, g, oo, false);
+  const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{}, early.hook());
+  const EmbeddingRenderSetup* setup = nullptr;
+  const SceneRaster* raster = nullptr;
+  EXPECT_FALSE(early.take(m, r.cut, &setup, &raster));
+  expect_same_renders(m, g, r, oo, early);
+}
+
 TEST(EarlyPictures, NothingStartedWhenNoRenderIsDrawn) {
   const TriMesh m = make_icosphere(2);
   const WallpaperGroup& g = find_group("442");
@@ -103,7 +115,7 @@ TEST(EarlyPictures, NothingStartedWhenNoRenderIsDrawn) {
     if (variant == 1) oo.png = false;
     if (variant == 2) oo.render_face_budget = m.num_faces() - 1;
     EXPECT_FALSE(draws_render(oo, m.num_faces())) << variant;
-    EarlyPictures early(m, g, oo);
+    EarlyPictures early(m, g, oo, true);
     const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{}, early.hook());
     const EmbeddingRenderSetup* setup = nullptr;
     const SceneRaster* raster = nullptr;
@@ -118,7 +130,7 @@ TEST(EarlyPictures, AFailingPictureLeavesNoPartialFile) {
   const WallpaperGroup& g = find_group("442");
   const OutputOptions oo = small_pictures();
   for (const char* blocked : {"tile.png", "render.png", "render_uv.png"}) {
-    EarlyPictures early(m, g, oo);
+    EarlyPictures early(m, g, oo, true);
     const EmbedResult r = embed(m, g, suggest_marks(m, g), EmbedOptions{}, early.hook());
     const test::TempDir d("orb_early_fail");
     fs::create_directories(d.path() / blocked);  // a folder where the picture goes

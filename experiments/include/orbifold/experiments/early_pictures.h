@@ -15,8 +15,15 @@ namespace orb {
 class EarlyPictures {
  public:
   /// `input`: the mesh given to embed(), by reference (keep it alive while this lives); g and oo
-  /// are copied. Starts nothing when the options draw no PNG.
-  EarlyPictures(const TriMesh& input, const WallpaperGroup& g, const OutputOptions& oo);
+  /// are copied. Starts nothing when the options draw no PNG. early_raster: also rasterize the
+  /// renders (else only the font); default spare_core_for_raster().
+  EarlyPictures(const TriMesh& input, const WallpaperGroup& g, const OutputOptions& oo,
+                bool early_raster = spare_core_for_raster());
+  /// Whether the machine has a core beyond the two the solve's OpenMP kernels use
+  /// (hardware_concurrency() > 2). On 2 cores under load the raster drawn beside the weights, the
+  /// assembly and the factorization slowed them by more than its own cost (bench/README.md
+  /// "Session 8: outputs"), so there it is drawn after the solve.
+  static bool spare_core_for_raster();
   ~EarlyPictures();  ///< waits for the raster thread
   EarlyPictures(const EarlyPictures&) = delete;
   EarlyPictures& operator=(const EarlyPictures&) = delete;
