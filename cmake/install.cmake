@@ -14,7 +14,7 @@ install(TARGETS orb_core orb_groups orb_embeddings orb_analysis orb_experiments 
 foreach(layer core groups embeddings analysis experiments)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${layer}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
-install(TARGETS orbifold RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS orbifold orbifold_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})  # the launcher and its program
 install(EXPORT orbifoldTargets NAMESPACE orbifold:: DESTINATION ${ORB_INSTALL_CMAKEDIR})
 
 set(ORB_WITH_OPENMP ${OpenMP_CXX_FOUND})

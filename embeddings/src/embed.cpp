@@ -1,6 +1,7 @@
 // The orbifold-Tutte method: normalization, checks, boundary-chord refinement, cut, weights, then
 // the shared parts (frames, glued assembly, linear-system solver, measurement, shape fix) and status.
 #include "orbifold/embeddings/embed.h"
+#include "orbifold/embeddings/auto_marks.h"
 #include <Eigen/Dense>
 #include <complex>
 #include <algorithm>
@@ -117,13 +118,13 @@ struct OrbifoldSolver::Impl {
     return out;
   }
 
-  Impl(const TriMesh& m, const WallpaperGroup& g, const std::vector<int>& marks, const EmbedOptions& o,
-       const CutReadyHook& on_cut = nullptr)
-      : mesh(m), group(g), opt(o) {
-    if (opt.flip_fallback && can_flip(opt.negative_weights)) {
-      input = m;
-      input_marks = marks;
-    }
+  std::vector<int> marks;  // as given, or as suggested after the check (suggest = true)
+
+  Impl(const TriMesh& m, const WallpaperGroup& g, const std::vector<int>& given_marks, const EmbedOptions& o,
+       const CutReadyHook& on_cut = nullptr, bool suggest = false)
+      : mesh(m), group(g), opt(o), marks(given_marks) {
+    const bool keep_input = opt.flip_fallback && can_flip(opt.negative_weights);
+    if (keep_input) input = m;
     std::string why;
     if (!opt.valid(&why)) throw InputError("invalid embed options: " + why);
     progress_stage("check");
@@ -144,6 +145,11 @@ struct OrbifoldSolver::Impl {
     if (added_vertices > 0 || topo->face_edge.size() != 3 * static_cast<size_t>(mesh.num_faces()))
       topo = std::make_unique<EdgeTopology>(mesh);
     setup.validate = seconds_since(t0);
+    if (suggest) {
+      progress_stage("cones");
+      marks = suggest_marks(m, group);  // the caller's mesh and units: the cones suggest_marks(m) gives
+    }
+    if (keep_input) input_marks = marks;
     progress_stage("cut");
     t0 = Clock::now();
     oc = make_orbifold_cut(mesh, *topo, group, marks, opt.cut_seed);
@@ -324,6 +330,7 @@ struct OrbifoldSolver::Impl {
     r.method = "orbifold-tutte";
     r.options = to_json(opt);
     r.group_conway = group.conway;
+    r.marks = marks;
     r.group_iuc = group.iuc;
     r.group_paper_type = group.paper_type;
     r.shape_fix_kind = group.shape_fix;
@@ -391,25 +398,39 @@ struct OrbifoldSolver::Impl {
   }
 };
 
-OrbifoldSolver::OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
-                               const EmbedOptions& options, const CutReadyHook& on_cut) {
+namespace {
+/// Builds the solver's Impl; if the system with kept negative weights cannot be solved, rebuilds it
+/// with kFlipFreePolicy (suggesting the marks again: the same mesh gives the same marks).
+template <class Impl>
+std::unique_ptr<Impl> make_impl(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
+                                bool suggest, const EmbedOptions& options, const CutReadyHook& on_cut) {
   bool cut_reported = false;  // a rebuild makes the same cut: reported once
   const CutReadyHook once = [&](const TriMesh& m, const OrbifoldCut& c) {
     cut_reported = true;
     if (on_cut) on_cut(m, c);
   };
+  std::unique_ptr<Impl> impl;
   try {
-    impl_.reset(new Impl(mesh, group, marks, options, on_cut ? once : CutReadyHook()));
+    impl.reset(new Impl(mesh, group, marks, options, on_cut ? once : CutReadyHook(), suggest));
   } catch (const SolverError& e) {
     // Kept negative weights can make the glued system indefinite.
     if (!(options.flip_fallback && can_flip(options.negative_weights))) throw;
     EmbedOptions o = options;
     o.negative_weights = kFlipFreePolicy;
-    impl_.reset(new Impl(mesh, group, marks, o, on_cut && !cut_reported ? once : CutReadyHook()));
-    impl_->weight_fallback = std::string("the system with ") + to_string(options.negative_weights) +
-                             " negative weights could not be solved (" + e.what() + ")";
+    impl.reset(new Impl(mesh, group, marks, o, on_cut && !cut_reported ? once : CutReadyHook(), suggest));
+    impl->weight_fallback = std::string("the system with ") + to_string(options.negative_weights) +
+                            " negative weights could not be solved (" + e.what() + ")";
   }
+  return impl;
 }
+}  // namespace
+
+OrbifoldSolver::OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
+                               const EmbedOptions& options, const CutReadyHook& on_cut)
+    : impl_(make_impl<Impl>(mesh, group, marks, false, options, on_cut)) {}
+OrbifoldSolver::OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, SuggestedMarks,
+                               const EmbedOptions& options, const CutReadyHook& on_cut)
+    : impl_(make_impl<Impl>(mesh, group, {}, true, options, on_cut)) {}
 OrbifoldSolver::~OrbifoldSolver() = default;
 OrbifoldSolver::OrbifoldSolver(OrbifoldSolver&&) noexcept = default;
 namespace {
@@ -479,6 +500,11 @@ const StageTimes& OrbifoldSolver::setup_times() const { return impl_->setup; }
 EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
                   const EmbedOptions& options, const CutReadyHook& on_cut) {
   OrbifoldSolver s(mesh, group, marks, options, on_cut);
+  return s.solve_once();
+}
+EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, SuggestedMarks,
+                  const EmbedOptions& options, const CutReadyHook& on_cut) {
+  OrbifoldSolver s(mesh, group, SuggestedMarks{}, options, on_cut);
   return s.solve_once();
 }
 

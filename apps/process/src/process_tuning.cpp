@@ -1,4 +1,5 @@
 #include "orbifold/apps/process_tuning.h"
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -22,23 +23,48 @@ std::vector<EnvSetting> tuned_environment(const char* glibc_tunables, const char
   return out;
 }
 
-void tune_allocator(char** argv) {
+namespace {
 #if defined(__linux__) && defined(__GLIBC__)
-  if (std::getenv("ORB_NO_ALLOCATOR_TUNING")) return;
+/// Sets the tuned environment and executes `program` with argv; on failure puts the environment
+/// back, marks it untuned for children and returns.
+void exec_with_tuned_environment(const char* program, char** argv) {
   const char* old_tunables = std::getenv("GLIBC_TUNABLES");
   const std::string old = old_tunables ? old_tunables : "";
   const std::vector<EnvSetting> set = tuned_environment(old_tunables, std::getenv("OMP_WAIT_POLICY"));
-  if (set.empty()) return;
   for (const EnvSetting& e : set)
     if (::setenv(e.name.c_str(), e.value.c_str(), 1) != 0) return;
-  ::execv("/proc/self/exe", argv);
+  ::execv(program, argv);
+  const int exec_errno = errno;
   // exec failed: carry on untuned, and do not let children try again.
   if (old_tunables) ::setenv("GLIBC_TUNABLES", old.c_str(), 1);
   else ::unsetenv("GLIBC_TUNABLES");
   for (const EnvSetting& e : set)
     if (e.name == "OMP_WAIT_POLICY") ::unsetenv("OMP_WAIT_POLICY");
   ::setenv("ORB_NO_ALLOCATOR_TUNING", "1", 1);
+  errno = exec_errno;
+}
+#endif
+}  // namespace
+
+void tune_allocator(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__)
+  if (std::getenv("ORB_NO_ALLOCATOR_TUNING")) return;
+  if (tuned_environment(std::getenv("GLIBC_TUNABLES"), std::getenv("OMP_WAIT_POLICY")).empty()) return;
+  exec_with_tuned_environment("/proc/self/exe", argv);
 #else
+  (void)argv;
+#endif
+}
+
+void exec_tuned(const char* program, char** argv) {
+#if defined(__linux__) && defined(__GLIBC__)
+  if (!std::getenv("ORB_NO_ALLOCATOR_TUNING")) {
+    exec_with_tuned_environment(program, argv);
+    if (std::getenv("ORB_NO_ALLOCATOR_TUNING")) return;  // the exec itself failed
+  }
+  ::execv(program, argv);
+#else
+  (void)program;
   (void)argv;
 #endif
 }

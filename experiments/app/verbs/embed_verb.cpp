@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 #include "cli_common.h"
 #include "orbifold/core/io.h"
-#include "orbifold/embeddings/auto_marks.h"
 #include "orbifold/embeddings/embed.h"
 #include "orbifold/experiments/early_pictures.h"
 #include "orbifold/experiments/output_folder.h"
@@ -67,11 +66,11 @@ int cmd_embed(const EmbedArgs& a) {
   EmbedResult r;
   try {
     if (marks.empty() && !g.marks().empty()) {
-      progress.stage("cones");
-      check_topology(m, g);
-      marks = suggest_marks(m, g);
+      r = embed(m, g, SuggestedMarks{}, eo, early_pictures.hook());  // cones chosen after embed's mesh check
+      marks = r.marks;
+    } else {
+      r = embed(m, g, marks, eo, early_pictures.hook());
     }
-    r = embed(m, g, marks, eo, early_pictures.hook());
   } catch (const MeshError&) {
     name_the_problems();
     throw;

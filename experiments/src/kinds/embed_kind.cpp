@@ -142,11 +142,9 @@ public:
           std::vector<int>& marks = resolved_.runs[static_cast<size_t>(i)].marks;  // as chosen
           const WallpaperGroup g =
               r.group_file.empty() ? find_group(r.group) : load_group_file(resolve_path(r.group_file, c_.source_dir));
-          if (marks.empty() && !g.marks().empty()) {
-            check_topology(mesh, g);
-            marks = suggest_marks(mesh, g);
-          }
-          const EmbedResult res = embed(mesh, g, marks, r.embed);
+          const bool suggest = marks.empty() && !g.marks().empty();  // cones chosen after embed's mesh check
+          const EmbedResult res = suggest ? embed(mesh, g, SuggestedMarks{}, r.embed) : embed(mesh, g, marks, r.embed);
+          if (suggest) marks = res.marks;
           write_embedding_outputs(run_dir, mesh, g, res, r.embed, c_.outputs, {{"run", r.name}, {"marks", marks}});
           RunRecord ok;
           ok.status = to_string(res.status);

@@ -107,6 +107,7 @@ struct EmbedResult : ParameterizationResult {
   const TriMesh& mesh(const TriMesh& input) const { return added_vertices > 0 ? refined_mesh : input; }
   double predicted_factor_mb = 0; ///< factor memory predicted by the symbolic analysis
   SystemSpectrum conditioning;    ///< options.conditioning: extreme eigenvalues of the system solved
+  std::vector<int> marks;         ///< the marks embedded, in the group's mark order (given or suggested)
   std::string brief_report() const override;
   /// The summary.json record: the common keys plus group, tile, roles, weights, residuals of every
   /// equation family, shape fix, seams.
@@ -128,11 +129,22 @@ using CutReadyHook = std::function<void(const TriMesh& mesh, const OrbifoldCut& 
 EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
                   const EmbedOptions& options = {}, const CutReadyHook& on_cut = nullptr);
 
+/// In place of marks: the marks suggest_marks(mesh, group) chooses (auto_marks.h), chosen after the
+/// solver's own topology check so the mesh is checked once; EmbedResult::marks has them.
+struct SuggestedMarks {};
+/// embed() with suggested marks: the same result as embed(mesh, group, suggest_marks(mesh, group),
+/// options) after check_topology(mesh, group). Throws as embed() does.
+EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, SuggestedMarks,
+                  const EmbedOptions& options = {}, const CutReadyHook& on_cut = nullptr);
+
 /// Factors once, re-solves: new tiles of the same group shape (e.g. other moduli) reuse the
 /// factorization, since only right-hand sides change.
 class OrbifoldSolver {
 public:
   OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
+                 const EmbedOptions& options = {}, const CutReadyHook& on_cut = nullptr);
+  /// The marks chosen by suggest_marks(mesh, group) once the mesh is checked (SuggestedMarks).
+  OrbifoldSolver(const TriMesh& mesh, const WallpaperGroup& group, SuggestedMarks,
                  const EmbedOptions& options = {}, const CutReadyHook& on_cut = nullptr);
   ~OrbifoldSolver();
   OrbifoldSolver(OrbifoldSolver&&) noexcept;

@@ -35,6 +35,11 @@ std::vector<EnvSetting> tuned_environment(const char* glibc_tunables, const char
 /// argv as main() got it. Returns only if no re-exec happened (or it failed).
 void tune_allocator(char** argv);
 
+/// The launcher's half (experiments/app/launcher.cpp): executes `program` (a path) with argv in the
+/// environment tune_allocator would set (unchanged with ORB_NO_ALLOCATOR_TUNING), so that a
+/// program calling tune_allocator starts once, not twice. Returns only if the exec failed (errno).
+void exec_tuned(const char* program, char** argv);
+
 /// A "VmXXX" field of /proc/self/status in kB (e.g. "VmHWM", the peak resident set), or -1 where
 /// there is no such file or field.
 long process_status_kb(const char* field);
