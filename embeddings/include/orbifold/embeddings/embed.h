@@ -131,7 +131,9 @@ EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::v
 
 /// In place of marks: the marks suggest_marks(mesh, group) chooses (auto_marks.h), chosen after the
 /// solver's own topology check so the mesh is checked once; EmbedResult::marks has them.
-struct SuggestedMarks {};
+struct SuggestedMarks {
+  explicit SuggestedMarks() = default;  // so that embed(m, g, {}) still means "no marks"
+};
 /// embed() with suggested marks: the same result as embed(mesh, group, suggest_marks(mesh, group),
 /// options) after check_topology(mesh, group). Throws as embed() does.
 EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, SuggestedMarks,
