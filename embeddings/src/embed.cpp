@@ -504,7 +504,7 @@ EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::v
 }
 EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, SuggestedMarks,
                   const EmbedOptions& options, const CutReadyHook& on_cut) {
-  OrbifoldSolver s(mesh, group, SuggestedMarks{}, options, on_cut);
+  OrbifoldSolver s(mesh, group, kSuggestedMarks, options, on_cut);
   return s.solve_once();
 }
 

@@ -230,14 +230,14 @@ TEST(SolverParts, SolveOnceIsTheSolveAndThenRefusesToSolveAgain) {
 }
 
 TEST(SolverParts, SuggestedMarksAreTheSuggestionAfterTheCheck) {
-  // embed(m, g, SuggestedMarks{}) chooses the cones inside the solver, after its own topology
+  // embed(m, g, kSuggestedMarks) chooses the cones inside the solver, after its own topology
   // check, so the mesh is checked once: the same marks and the same map as suggesting them first.
   for (const WallpaperGroup& g : builtin_groups()) {
     if (g.marks().empty()) continue;
     const TriMesh m = test::mesh_of(g.topology, 5);
     const std::vector<int> marks = suggest_marks(m, g);
     const EmbedResult given = embed(m, g, marks);
-    const EmbedResult chosen = embed(m, g, SuggestedMarks{});
+    const EmbedResult chosen = embed(m, g, kSuggestedMarks);
     ASSERT_TRUE(given.usable()) << g.conway << ": " << given.message;
     EXPECT_EQ(given.marks, marks) << g.conway;
     EXPECT_EQ(chosen.marks, marks) << g.conway;
@@ -245,14 +245,14 @@ TEST(SolverParts, SuggestedMarksAreTheSuggestionAfterTheCheck) {
     EXPECT_EQ((chosen.uv - given.uv).norm(), 0.0) << g.conway;
     EXPECT_EQ(chosen.uv_faces, given.uv_faces) << g.conway;
     // The solver object too, and the marks sit where the cut put its cone roles.
-    OrbifoldSolver s(m, g, SuggestedMarks{}, {});
+    OrbifoldSolver s(m, g, kSuggestedMarks, {});
     for (size_t k = 0; k < marks.size(); ++k)
       EXPECT_EQ(s.cut().role_vertex.at(s.cut().mark_roles[k]), marks[k]) << g.conway << " mark " << k;
   }
   // A mesh of the wrong topology is refused by the check, before any cone is chosen.
   const WallpaperGroup sphere_group = find_group("442");
   try {
-    embed(test::mesh_of(SurfaceType::Torus, 1), sphere_group, SuggestedMarks{});
+    embed(test::mesh_of(SurfaceType::Torus, 1), sphere_group, kSuggestedMarks);
     ADD_FAILURE() << "a torus for 442 was accepted";
   } catch (const MeshError& e) {
     EXPECT_NE(std::string(e.what()).find("needs a sphere"), std::string::npos) << e.what();

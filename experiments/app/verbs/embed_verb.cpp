@@ -66,7 +66,7 @@ int cmd_embed(const EmbedArgs& a) {
   EmbedResult r;
   try {
     if (marks.empty() && !g.marks().empty()) {
-      r = embed(m, g, SuggestedMarks{}, eo, early_pictures.hook());  // cones chosen after embed's mesh check
+      r = embed(m, g, kSuggestedMarks, eo, early_pictures.hook());  // cones chosen after embed's mesh check
       marks = r.marks;
     } else {
       r = embed(m, g, marks, eo, early_pictures.hook());

@@ -143,7 +143,7 @@ public:
           const WallpaperGroup g =
               r.group_file.empty() ? find_group(r.group) : load_group_file(resolve_path(r.group_file, c_.source_dir));
           const bool suggest = marks.empty() && !g.marks().empty();  // cones chosen after embed's mesh check
-          const EmbedResult res = suggest ? embed(mesh, g, SuggestedMarks{}, r.embed) : embed(mesh, g, marks, r.embed);
+          const EmbedResult res = suggest ? embed(mesh, g, kSuggestedMarks, r.embed) : embed(mesh, g, marks, r.embed);
           if (suggest) marks = res.marks;
           write_embedding_outputs(run_dir, mesh, g, res, r.embed, c_.outputs, {{"run", r.name}, {"marks", marks}});
           RunRecord ok;

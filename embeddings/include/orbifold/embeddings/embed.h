@@ -129,11 +129,13 @@ using CutReadyHook = std::function<void(const TriMesh& mesh, const OrbifoldCut& 
 EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, const std::vector<int>& marks,
                   const EmbedOptions& options = {}, const CutReadyHook& on_cut = nullptr);
 
-/// In place of marks: the marks suggest_marks(mesh, group) chooses (auto_marks.h), chosen after the
+/// In place of marks (pass kSuggestedMarks): the marks suggest_marks(mesh, group) chooses (auto_marks.h), chosen after the
 /// solver's own topology check so the mesh is checked once; EmbedResult::marks has them.
 struct SuggestedMarks {
-  explicit SuggestedMarks() = default;  // so that embed(m, g, {}) still means "no marks"
+  struct Tag {};
+  constexpr explicit SuggestedMarks(Tag) {}  // no default: embed(m, g, {}) still means "no marks"
 };
+inline constexpr SuggestedMarks kSuggestedMarks{SuggestedMarks::Tag{}};
 /// embed() with suggested marks: the same result as embed(mesh, group, suggest_marks(mesh, group),
 /// options) after check_topology(mesh, group). Throws as embed() does.
 EmbedResult embed(const TriMesh& mesh, const WallpaperGroup& group, SuggestedMarks,
