@@ -112,7 +112,7 @@ TEST(ProcessTuning, LauncherRunsTheProgramNextToItAndPassesItsExitCode) {
   ASSERT_TRUE(std::filesystem::exists(program)) << program;
   const test::TempDir d("launcher");
   auto run = [&](const std::string& exe, const std::string& args, int* rc) {
-    const std::string cmd = "'" + exe + "' " + args + " > '" + (d / "out.txt").string() + "' 2>&1";
+    const std::string cmd = "'" + exe + "' " + args + " > '" + (d / "out.txt") + "' 2>&1";
     const int st = std::system(cmd.c_str());
     *rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     std::ifstream in(d / "out.txt");
@@ -130,7 +130,7 @@ TEST(ProcessTuning, LauncherRunsTheProgramNextToItAndPassesItsExitCode) {
   // A launcher without its program says so and exits 5 (internal error), naming what it looked for.
   std::filesystem::copy_file(launcher, d / "orbifold");
   std::filesystem::permissions(d / "orbifold", std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
-  const std::string alone = run((d / "orbifold").string(), "--version", &rc_l);
+  const std::string alone = run((d / "orbifold"), "--version", &rc_l);
   EXPECT_EQ(rc_l, 5);
   EXPECT_NE(alone.find("orbifold-cli"), std::string::npos) << alone;
 }

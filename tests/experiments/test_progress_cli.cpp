@@ -60,7 +60,8 @@ TEST(ProgressCli, EmbedPrintsEveryStageThenTheTotal) {
   // The stages in pipeline order, each a line "orbifold: NAME S s (elapsed S s)", or with the
   // stage's detail "orbifold: NAME S s, DETAIL (elapsed S s)" (factor: the unknowns, solve:
   // the CG iterations or "direct").
-  const std::vector<std::string> order = {"read",   "check mesh", "cones",   "check",     "cut",
+  // The cones are chosen inside embed(), after its mesh check (kSuggestedMarks).
+  const std::vector<std::string> order = {"read",   "check mesh", "check",   "cones",     "cut",
                                           "weights", "assemble",  "factor",  "solve",     "shape fix",
                                           "measure", "draw tile", "write obj", "write summary", "commit"};
   size_t at = 0;
