@@ -18,7 +18,7 @@
 #include "orbifold/core/fork_safety.h"
 #include "orbifold/core/io.h"
 #include "orbifold/core/repair.h"
-#include "orbifold/embeddings/auto_marks.h"
+#include "orbifold/embeddings/embed.h"
 #include "orbifold/experiments/output_folder.h"
 #include "orbifold/experiments/sweep.h"
 #include "orbifold/experiments/sweep_journal.h"
@@ -104,11 +104,9 @@ std::vector<SweepRow> sweep_one_mesh(const std::string& mesh_path, const SweepCo
       }
       row.group = g.conway;
       std::vector<int> marks = r.marks;
-      if (marks.empty() && !g.marks().empty()) {
-        check_topology(mesh, g);
-        marks = suggest_marks(mesh, g);
-      }
-      const EmbedResult res = embed(mesh, g, marks, r.embed);
+      const bool suggest = marks.empty() && !g.marks().empty();  // cones chosen after embed's mesh check
+      const EmbedResult res = suggest ? embed(mesh, g, kSuggestedMarks, r.embed) : embed(mesh, g, marks, r.embed);
+      if (suggest) marks = res.marks;
       const MeasureStats st = measure_stats(res.distortion);
       row.mean_K = res.distortion_mean;
       row.max_K = res.distortion_max;
