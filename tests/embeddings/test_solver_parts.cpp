@@ -244,6 +244,8 @@ TEST(SolverParts, SuggestedMarksAreTheSuggestionAfterTheCheck) {
     ASSERT_EQ(chosen.uv.rows(), given.uv.rows()) << g.conway;
     EXPECT_EQ((chosen.uv - given.uv).norm(), 0.0) << g.conway;
     EXPECT_EQ(chosen.uv_faces, given.uv_faces) << g.conway;
+    // The map itself: seam twins under the isometry, cones on their tile points, harmonic, no flips.
+    test::expect_orbifold_invariants(m, g, chosen, EmbedOptions{}.weights);
     // The solver object too, and the marks sit where the cut put its cone roles.
     OrbifoldSolver s(m, g, kSuggestedMarks, {});
     for (size_t k = 0; k < marks.size(); ++k)
